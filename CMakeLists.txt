@@ -1,0 +1,77 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+cmake_minimum_required(VERSION 3.20)
+project(Advancing_front_surface_mesher VERSION 0.1.0 LANGUAGES CXX)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(AFSM_BUILD_TESTS "Build the Catch2 tests" ON)
+option(AFSM_BUILD_EXAMPLES "Build the examples" ON)
+option(AFSM_BUILD_BENCHMARKS "Build the benchmarks" OFF)
+option(AFSM_WITH_OCCT "Build the OpenCASCADE adapter and tools" OFF)
+option(AFSM_WITH_MPI "Build the MPI driver" OFF)
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+# CGAL brings Boost and GMP/MPFR; Eigen is used for the small linear algebra of the geometry.
+find_package(CGAL 5.5 REQUIRED)
+find_package(Boost 1.74 REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+
+add_library(Advancing_front_surface_mesher INTERFACE)
+add_library(CGAL::Advancing_front_surface_mesher ALIAS Advancing_front_surface_mesher)
+target_compile_features(Advancing_front_surface_mesher INTERFACE cxx_std_17)
+target_include_directories(
+  Advancing_front_surface_mesher
+  INTERFACE $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+            $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(Advancing_front_surface_mesher INTERFACE CGAL::CGAL Boost::boost
+                                                               Eigen3::Eigen)
+
+install(TARGETS Advancing_front_surface_mesher EXPORT Advancing_front_surface_mesherTargets)
+install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+set(AFSM_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/Advancing_front_surface_mesher)
+install(EXPORT Advancing_front_surface_mesherTargets NAMESPACE CGAL:: DESTINATION ${AFSM_CMAKE_DIR})
+configure_package_config_file(
+  cmake/Advancing_front_surface_mesherConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/Advancing_front_surface_mesherConfig.cmake
+  INSTALL_DESTINATION ${AFSM_CMAKE_DIR})
+write_basic_package_version_file(
+  ${CMAKE_CURRENT_BINARY_DIR}/Advancing_front_surface_mesherConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion ARCH_INDEPENDENT)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/Advancing_front_surface_mesherConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/Advancing_front_surface_mesherConfigVersion.cmake
+        DESTINATION ${AFSM_CMAKE_DIR})
+
+# Warnings for the project's own targets; the headers are compiled by every test, so a warning in
+# them shows up here. -Werror is left to the caller (CI sets it) so that a newer compiler does not
+# break a user's build.
+set(AFSM_WARNING_FLAGS -Wall -Wextra -Wpedantic)
+
+if(AFSM_WITH_OCCT)
+  find_package(OpenCASCADE QUIET)
+  if(NOT OpenCASCADE_FOUND)
+    message(WARNING "AFSM_WITH_OCCT is ON but OpenCASCADE was not found: the OpenCASCADE parts are skipped")
+    set(AFSM_WITH_OCCT OFF)
+  endif()
+endif()
+if(AFSM_WITH_MPI)
+  find_package(MPI QUIET COMPONENTS CXX)
+  if(NOT MPI_CXX_FOUND)
+    message(WARNING "AFSM_WITH_MPI is ON but MPI was not found: the MPI driver is skipped")
+    set(AFSM_WITH_MPI OFF)
+  endif()
+endif()
+
+if(AFSM_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()
+if(AFSM_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(test)
+endif()
+if(AFSM_BUILD_BENCHMARKS)
+  add_subdirectory(benchmark)
+endif()
