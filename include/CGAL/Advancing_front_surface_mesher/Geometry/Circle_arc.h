@@ -60,7 +60,7 @@ public:
     const double qx = q.dot(m_x), qy = q.dot(m_y);
     const double ref = hint ? *hint : m_dom.min;
     double t;
-    if (std::hypot(qx, qy) <= 1e-300)
+    if (std::hypot(qx, qy) <= 1e-13 * m_r)
       t = m_dom.clamp(ref);
     else {
       t = std::atan2(qy, qx);

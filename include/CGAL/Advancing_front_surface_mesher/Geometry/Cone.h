@@ -69,7 +69,7 @@ public:
     const Vec3 l = m_f.local(p);
     const double rho = std::hypot(l.x(), l.y());
     const double ref = hint ? hint->x() : 0.0;
-    const double u0 = rho > 0 ? std::atan2(l.y(), l.x()) : ref;
+    const double u0 = rho > 1e-13 * (m_r + l.norm()) ? std::atan2(l.y(), l.x()) : ref;
     // In the half-plane at u0 the point is (rho, z); the generatrix at u0 is (R + v sin a,
     // v cos a) and the one at u0 + pi is (-(R + v sin a), v cos a).
     const double v1 = (rho - m_r) * m_sin + l.z() * m_cos;

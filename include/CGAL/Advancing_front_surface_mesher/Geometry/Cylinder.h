@@ -55,7 +55,7 @@ public:
       return r;
     const Vec3 l = m_f.local(p);
     const double ref = hint ? hint->x() : 0.0;
-    double u = std::hypot(l.x(), l.y()) > 0 ? std::atan2(l.y(), l.x()) : ref;
+    double u = std::hypot(l.x(), l.y()) > 1e-13 * m_r ? std::atan2(l.y(), l.x()) : ref;
     u = hint ? internal::wrap_near(u, ref, internal::two_pi)
              : internal::wrap_into(u, 0, internal::two_pi);
     r.success = true;

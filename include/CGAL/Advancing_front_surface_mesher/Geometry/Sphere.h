@@ -59,7 +59,7 @@ public:
     const Vec3 l = m_f.local(p);
     const double rho = std::hypot(l.x(), l.y()), n = l.norm();
     const double ref = hint ? hint->x() : 0.0;
-    double u = rho > 0 ? std::atan2(l.y(), l.x()) : ref;
+    double u = rho > 1e-13 * n ? std::atan2(l.y(), l.x()) : ref;
     u = hint ? internal::wrap_near(u, ref, internal::two_pi)
              : internal::wrap_into(u, 0, internal::two_pi);
     const double v = n > 0 ? std::atan2(l.z(), rho) : (hint ? hint->y() : 0.0);

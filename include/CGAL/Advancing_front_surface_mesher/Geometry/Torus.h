@@ -64,9 +64,9 @@ public:
     const Vec3 l = m_f.local(p);
     const double rho = std::hypot(l.x(), l.y());
     const Vec2 ref = hint ? *hint : Vec2(0, 0);
-    double u = rho > 0 ? std::atan2(l.y(), l.x()) : ref.x();
+    double u = rho > 1e-13 * m_R ? std::atan2(l.y(), l.x()) : ref.x();
     const double dr = rho - m_R;
-    double v = std::hypot(dr, l.z()) > 0 ? std::atan2(l.z(), dr) : ref.y();
+    double v = std::hypot(dr, l.z()) > 1e-13 * m_r ? std::atan2(l.z(), dr) : ref.y();
     if (hint) {
       u = internal::wrap_near(u, ref.x(), internal::two_pi);
       v = internal::wrap_near(v, ref.y(), internal::two_pi);
