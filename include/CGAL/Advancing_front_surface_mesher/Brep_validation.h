@@ -9,6 +9,8 @@
 // closed loops (in the topology and in each face's parameter plane), correctly oriented loops,
 // parameter curves on their edges, vertices on their curves, and at most two faces per edge.
 
+#include <CGAL/Advancing_front_surface_mesher/Geometry/Types.h>
+
 #include <CGAL/number_utils.h>
 
 #include <cmath>
@@ -175,7 +177,7 @@ private:
     const auto& loop = m_t.loop(f, l);
     const std::string where = name("face", f.id()) + " loop " + std::to_string(l);
     const double ftol = CGAL::to_double(m_t.tolerance(f));
-    const Parameter_box box = m_t.parameter_bounds(f);
+    const auto box = m_t.parameter_bounds(f);
     const double uv_diag = std::hypot(box.u.length(), box.v.length());
     double area = 0;
     const std::size_t n = loop.size();
