@@ -46,9 +46,13 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/Advancing_front_surface_mesherConfig.c
         DESTINATION ${AFSM_CMAKE_DIR})
 
 # Warnings for the project's own targets; the headers are compiled by every test, so a warning in
-# them shows up here. -Werror is left to the caller (CI sets it) so that a newer compiler does not
-# break a user's build.
+# them shows up here. -Werror is an option (CI sets it) so that a newer compiler does not break a
+# user's build.
+option(AFSM_WERROR "Treat warnings in the project's own targets as errors" OFF)
 set(AFSM_WARNING_FLAGS -Wall -Wextra -Wpedantic)
+if(AFSM_WERROR)
+  list(APPEND AFSM_WARNING_FLAGS -Werror)
+endif()
 
 if(AFSM_WITH_OCCT)
   find_package(OpenCASCADE QUIET)
