@@ -27,7 +27,8 @@ double face_area(const Traits& t, Traits::Face_index f) {
       const auto [t0, t1] = t.parameter_range(t.edge(c));
       for (int k = 0; k < 64; ++k) {
         const double s = k / 64.0;
-        poly.push_back(t.parameter_point(c, t.is_reversed(c) ? t1 + (t0 - t1) * s : t0 + (t1 - t0) * s));
+        poly.push_back(
+            t.parameter_point(c, t.is_reversed(c) ? t1 + (t0 - t1) * s : t0 + (t1 - t0) * s));
       }
     }
     polys.push_back(poly);
@@ -37,7 +38,9 @@ double face_area(const Traits& t, Traits::Face_index f) {
     for (const auto& poly : polys)
       for (std::size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++)
         if ((poly[i].y() > p.y()) != (poly[j].y() > p.y()) &&
-            p.x() < (poly[j].x() - poly[i].x()) * (p.y() - poly[i].y()) / (poly[j].y() - poly[i].y()) + poly[i].x())
+            p.x() <
+                (poly[j].x() - poly[i].x()) * (p.y() - poly[i].y()) / (poly[j].y() - poly[i].y()) +
+                    poly[i].x())
           in = !in;
     return in;
   };

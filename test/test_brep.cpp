@@ -57,8 +57,7 @@ double enclosed_volume(const Traits& t) {
         // except the disks of the cylinder, handled by a radius test.
         const Point_2 uv(b.u.min + (i + 0.5) * du, b.v.min + (j + 0.5) * dv);
         if (t.surface_type(f) == "plane" && t.number_of_loops(f) == 1 &&
-            t.curve_type(t.edge(t.loop(f, 0)[0])) == "circle" &&
-            std::hypot(uv.x(), uv.y()) > 1.0)
+            t.curve_type(t.edge(t.loop(f, 0)[0])) == "circle" && std::hypot(uv.x(), uv.y()) > 1.0)
           continue;
         const auto e = t.evaluate(f, uv, 1);
         const double area = std::sqrt(CGAL::cross_product(e.du, e.dv).squared_length()) * du * dv;
@@ -92,7 +91,8 @@ TEST_CASE("closed builders enclose their volume with outward normals", "[brep]")
   const Brep_3 sph = AFSM::make_sphere(1.5);
   CHECK(enclosed_volume(Traits(sph)) == Approx(4.0 / 3 * AFSM::internal::pi * 3.375).epsilon(1e-3));
   const Brep_3 tor = AFSM::make_torus(3.0, 1.0);
-  CHECK(enclosed_volume(Traits(tor)) == Approx(2 * AFSM::internal::pi * AFSM::internal::pi * 3.0).epsilon(1e-3));
+  CHECK(enclosed_volume(Traits(tor)) ==
+        Approx(2 * AFSM::internal::pi * AFSM::internal::pi * 3.0).epsilon(1e-3));
   const Brep_3 body = AFSM::make_nurbs_body();
   const double v = enclosed_volume(Traits(body));
   CHECK(v > 1.0); // bulging outwards from the unit cube
@@ -188,8 +188,9 @@ TEST_CASE("the stretched patch is stretched as requested", "[brep]") {
   for (int i = 1; i < 10; ++i)
     for (int j = 1; j < 10; ++j) {
       const auto box = t.parameter_bounds(Traits::Face_index(0));
-      const auto e = t.evaluate(Traits::Face_index(0),
-                                Point_2(box.u.min + box.u.length() * i / 10, box.v.min + box.v.length() * j / 10), 1);
+      const auto e = t.evaluate(
+          Traits::Face_index(0),
+          Point_2(box.u.min + box.u.length() * i / 10, box.v.min + box.v.length() * j / 10), 1);
       ratios.push_back(std::sqrt(e.dv.squared_length() / e.du.squared_length()));
     }
   std::sort(ratios.begin(), ratios.end());
@@ -255,21 +256,26 @@ TEST_CASE("malformed B-reps fail validation with the right error", "[brep][valid
                    {e2, false, AFSM::Line_segment<2>(Vec2(0, 1), Vec2(0, 0))}});
     const auto r = AFSM::validate_brep(Traits(b));
     CHECK(r.has(Brep_error::open_loop));
-    CHECK_THAT(r.to_string(), Catch::Contains("ends at vertex 2 but coedge 2 (edge 2) starts at vertex 3"));
+    CHECK_THAT(r.to_string(),
+               Catch::Contains("ends at vertex 2 but coedge 2 (edge 2) starts at vertex 3"));
   }
   SECTION("edge used by more than two faces") {
     Brep_3 b = AFSM::make_box(Vec3(0, 0, 0), Vec3(1, 1, 1));
     // A fin: a third face on the box's edge from (0,0,0) to (1,0,0).
     Brep_3::Edge_index e0;
     for (std::size_t i = 0; i < b.number_of_edges(); ++i)
-      if (b.edge(Brep_3::Edge_index(i)).source.id() == 0 && b.edge(Brep_3::Edge_index(i)).target.id() == 1)
+      if (b.edge(Brep_3::Edge_index(i)).source.id() == 0 &&
+          b.edge(Brep_3::Edge_index(i)).target.id() == 1)
         e0 = Brep_3::Edge_index(i);
     REQUIRE(e0.is_valid());
     const auto& ed = b.edge(e0);
-    const auto fin = b.add_face(AFSM::Plane(AFSM::Frame(Vec3::Zero(), Vec3(0, 1, -1), Vec3::UnitX())));
+    const auto fin =
+        b.add_face(AFSM::Plane(AFSM::Frame(Vec3::Zero(), Vec3(0, 1, -1), Vec3::UnitX())));
     const auto top = b.add_vertex(Vec3(0.5, -0.5, -0.5));
-    const auto s1 = b.add_edge(AFSM::Line_segment<3>(Vec3(1, 0, 0), Vec3(0.5, -0.5, -0.5)), ed.target, top);
-    const auto s2 = b.add_edge(AFSM::Line_segment<3>(Vec3(0.5, -0.5, -0.5), Vec3(0, 0, 0)), top, ed.source);
+    const auto s1 =
+        b.add_edge(AFSM::Line_segment<3>(Vec3(1, 0, 0), Vec3(0.5, -0.5, -0.5)), ed.target, top);
+    const auto s2 =
+        b.add_edge(AFSM::Line_segment<3>(Vec3(0.5, -0.5, -0.5), Vec3(0, 0, 0)), top, ed.source);
     const double h = std::sqrt(0.5);
     b.add_loop(fin, {{e0, false, AFSM::Line_segment<2>(Vec2(0, 0), Vec2(1, 0))},
                      {s1, false, AFSM::Line_segment<2>(Vec2(1, 0), Vec2(0.5, h))},
@@ -291,7 +297,8 @@ TEST_CASE("malformed B-reps fail validation with the right error", "[brep][valid
     Brep_3 b;
     constexpr double tp = AFSM::internal::two_pi, hp = AFSM::internal::pi / 2;
     const auto s = b.add_vertex(Vec3(0, 0, -1)), n = b.add_vertex(Vec3(0, 0, 1));
-    const auto seam = b.add_edge(AFSM::Circle_arc<3>(Vec3::Zero(), Vec3::UnitX(), Vec3::UnitZ(), 1.0, -hp, hp), s, n);
+    const auto seam = b.add_edge(
+        AFSM::Circle_arc<3>(Vec3::Zero(), Vec3::UnitX(), Vec3::UnitZ(), 1.0, -hp, hp), s, n);
     const auto ps = b.add_degenerate_edge(s, {0, tp});
     const auto f = b.add_face(AFSM::Sphere(AFSM::Frame(), 1.0));
     b.add_loop(f, {{ps, false, AFSM::Line_segment<2>(Vec2(0, -hp), Vec2(tp, -hp), 0, tp)},
@@ -312,9 +319,9 @@ TEST_CASE("construction errors name the entity", "[brep]") {
   Brep_3 b;
   CHECK_THROWS_WITH(b.add_vertex(Vec3(0, std::nan(""), 0)), Catch::Contains("vertex 0"));
   const auto v = b.add_vertex(Vec3::Zero());
-  CHECK_THROWS_WITH(b.add_edge(AFSM::Line_segment<3>(Vec3::Zero(), Vec3::UnitX()), v,
-                               Brep_3::Vertex_index(7)),
-                    Catch::Contains("edge target: no entity with index 7"));
+  CHECK_THROWS_WITH(
+      b.add_edge(AFSM::Line_segment<3>(Vec3::Zero(), Vec3::UnitX()), v, Brep_3::Vertex_index(7)),
+      Catch::Contains("edge target: no entity with index 7"));
   CHECK_THROWS_WITH(b.add_edge(AFSM::Line_segment<3>(Vec3::Zero(), Vec3::UnitX()), v, v,
                                AFSM::Interval{0.5, 2.0}),
                     Catch::Contains("outside its curve's domain"));

@@ -26,8 +26,8 @@ namespace {
 AFSM::Nurbs_curve<3> cubic_nurbs() {
   // Non-uniform knots with a double interior knot (C1 there) and uneven weights.
   std::vector<double> knots{0, 0, 0, 0, 0.2, 0.5, 0.5, 0.9, 1, 1, 1, 1};
-  std::vector<Vec3> pts{{0, 0, 0}, {1, 2, 0}, {2, 2, 1}, {3, 0, 2}, {4, -1, 1},
-                        {5, 0, 0}, {6, 2, -1}, {7, 1, 0}};
+  std::vector<Vec3> pts{{0, 0, 0},  {1, 2, 0}, {2, 2, 1},  {3, 0, 2},
+                        {4, -1, 1}, {5, 0, 0}, {6, 2, -1}, {7, 1, 0}};
   std::vector<double> w{1, 0.5, 2, 1, 1.5, 0.8, 1, 1};
   return AFSM::Nurbs_curve<3>(3, knots, pts, w);
 }
@@ -43,8 +43,10 @@ AFSM::Nurbs_surface wavy_surface() {
 std::vector<std::pair<std::string, Curve_3>> sample_curves() {
   std::vector<std::pair<std::string, Curve_3>> c;
   c.emplace_back("line", AFSM::Line_segment<3>(Vec3(0, 0, 0), Vec3(1, 2, 3), -1.0, 2.0));
-  c.emplace_back("arc", AFSM::Circle_arc<3>(Vec3(1, 1, 0), Vec3(1, 1, 0), Vec3(0, 0, 1), 2.0, 0.3, 2.5));
-  c.emplace_back("full circle", AFSM::Circle_arc<3>(Vec3(0, 0, 0), Vec3::UnitX(), Vec3::UnitY(), 1.5));
+  c.emplace_back("arc",
+                 AFSM::Circle_arc<3>(Vec3(1, 1, 0), Vec3(1, 1, 0), Vec3(0, 0, 1), 2.0, 0.3, 2.5));
+  c.emplace_back("full circle",
+                 AFSM::Circle_arc<3>(Vec3(0, 0, 0), Vec3::UnitX(), Vec3::UnitY(), 1.5));
   const double s = std::sqrt(0.5);
   c.emplace_back("rational bezier",
                  AFSM::Bezier_curve<3>({Vec3(1, 0, 0), Vec3(1, 1, 0), Vec3(0, 1, 0)}, {1, s, 1}));
@@ -60,8 +62,8 @@ std::vector<std::pair<std::string, Curve_3>> sample_curves() {
   c.emplace_back("composite", AFSM::Composite_curve<3>(pieces));
   auto surf = std::make_shared<const AFSM::Surface>(wavy_surface());
   c.emplace_back("curve on surface",
-                 AFSM::Curve_on_surface(surf, AFSM::Circle_arc<2>(Vec2(0.5, 0.5), Vec2(1, 0),
-                                                                  Vec2(0, 1), 0.3)));
+                 AFSM::Curve_on_surface(
+                     surf, AFSM::Circle_arc<2>(Vec2(0.5, 0.5), Vec2(1, 0), Vec2(0, 1), 0.3)));
   return c;
 }
 
@@ -107,8 +109,7 @@ TEST_CASE("rational Bezier with weight sqrt(1/2) is an exact quarter circle", "[
   CHECK(AFSM::internal::arc_length(q, 0, 1) == Approx(AFSM::internal::pi / 2).epsilon(1e-10));
 }
 
-TEST_CASE("arc length matches a dense polyline and its inverse recovers the parameter",
-          "[curve]") {
+TEST_CASE("arc length matches a dense polyline and its inverse recovers the parameter", "[curve]") {
   for (const auto& [name, c] : sample_curves()) {
     INFO(name);
     const AFSM::Interval dom = AFSM::domain(c);

@@ -18,8 +18,7 @@ namespace {
 
 template <class Priority>
 std::vector<std::size_t> order(const Priority& p, std::vector<AFSM::Front_side_info> sides) {
-  std::sort(sides.begin(), sides.end(),
-            [&](const auto& a, const auto& b) { return p(a) < p(b); });
+  std::sort(sides.begin(), sides.end(), [&](const auto& a, const auto& b) { return p(a) < p(b); });
   std::vector<std::size_t> ids;
   for (const auto& s : sides)
     ids.push_back(s.id);

@@ -50,8 +50,8 @@ AFSM::Ferguson_patch ferguson() {
 struct Sample {
   std::string name;
   Surface surface;
-  AFSM::Parameter_box box;   // where to sample
-  double max_offset;         // below the smallest radius of curvature
+  AFSM::Parameter_box box; // where to sample
+  double max_offset;       // below the smallest radius of curvature
 };
 
 std::vector<Sample> samples() {
@@ -65,8 +65,10 @@ std::vector<Sample> samples() {
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 4; ++j)
       bz.emplace_back(i, j, 0.3 * ((i * j) % 2));
-  s.push_back({"bezier", AFSM::Bezier_surface(3, 4, bz, {1, 2, 1, 1, 0.5, 1, 1, 1, 1, 3, 1, 1}),
-               {{0, 1}, {0, 1}}, 0.05});
+  s.push_back({"bezier",
+               AFSM::Bezier_surface(3, 4, bz, {1, 2, 1, 1, 0.5, 1, 1, 1, 1, 3, 1, 1}),
+               {{0, 1}, {0, 1}},
+               0.05});
   s.push_back({"nurbs", bicubic(), {{0, 1}, {0, 2}}, 0.05});
   s.push_back({"ferguson", ferguson(), {{0, 1}, {0, 1}}, 0.05});
   return s;
@@ -93,8 +95,12 @@ TEST_CASE("surface derivatives agree with finite differences", "[surface]") {
       auto at = [&](double du, double dv) {
         return AFSM::evaluate(s.surface, uv + Vec2(du, dv), 1);
       };
-      const Vec3 du = (AFSM::point(s.surface, uv + Vec2(h, 0)) - AFSM::point(s.surface, uv - Vec2(h, 0))) / (2 * h);
-      const Vec3 dv = (AFSM::point(s.surface, uv + Vec2(0, h)) - AFSM::point(s.surface, uv - Vec2(0, h))) / (2 * h);
+      const Vec3 du =
+          (AFSM::point(s.surface, uv + Vec2(h, 0)) - AFSM::point(s.surface, uv - Vec2(h, 0))) /
+          (2 * h);
+      const Vec3 dv =
+          (AFSM::point(s.surface, uv + Vec2(0, h)) - AFSM::point(s.surface, uv - Vec2(0, h))) /
+          (2 * h);
       const Vec3 duu = (at(h, 0).du - at(-h, 0).du) / (2 * h);
       const Vec3 duv = (at(0, h).du - at(0, -h).du) / (2 * h);
       const Vec3 dvu = (at(h, 0).dv - at(-h, 0).dv) / (2 * h);
@@ -135,7 +141,8 @@ TEST_CASE("normals at singular points are the limit normals", "[surface][pole]")
   std::vector<Vec3> pts;
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j)
-      pts.push_back(j == 0 ? Vec3(0, 0, 1) : Vec3(j * std::cos(i * 0.6), j * std::sin(i * 0.6), 1 - 0.2 * j * j));
+      pts.push_back(j == 0 ? Vec3(0, 0, 1)
+                           : Vec3(j * std::cos(i * 0.6), j * std::sin(i * 0.6), 1 - 0.2 * j * j));
   const AFSM::Bezier_surface fan(3, 3, pts);
   const Vec3 at_pole = fan.normal(Vec2(0.5, 0.0));
   const Vec3 near_pole = fan.normal(Vec2(0.5, 1e-4));
@@ -154,9 +161,11 @@ TEST_CASE("surface projection recovers points moved along the normal", "[surface
       const Vec3 p = foot + d * AFSM::normal(s.surface, uv);
       for (bool with_hint : {false, true}) {
         INFO("hint " << with_hint);
-        const auto r = with_hint
-                           ? AFSM::project(s.surface, p, Vec2(uv + Vec2(0.01 * s.box.u.length(), -0.01 * s.box.v.length())))
-                           : AFSM::project(s.surface, p);
+        const auto r =
+            with_hint
+                ? AFSM::project(s.surface, p,
+                                Vec2(uv + Vec2(0.01 * s.box.u.length(), -0.01 * s.box.v.length())))
+                : AFSM::project(s.surface, p);
         REQUIRE(r.success);
         CHECK(r.distance == Approx(std::abs(d)).margin(1e-9));
         CHECK((r.point - foot).norm() <= 1e-7);
@@ -166,7 +175,8 @@ TEST_CASE("surface projection recovers points moved along the normal", "[surface
   }
 }
 
-TEST_CASE("free-form projection is the nearest point, also off the patch", "[surface][projection]") {
+TEST_CASE("free-form projection is the nearest point, also off the patch",
+          "[surface][projection]") {
   for (const auto& s : samples()) {
     if (s.name != "bezier" && s.name != "nurbs" && s.name != "ferguson")
       continue;
@@ -176,13 +186,13 @@ TEST_CASE("free-form projection is the nearest point, also off the patch", "[sur
     const int n = 400;
     for (int i = 0; i <= n; ++i)
       for (int j = 0; j <= n; ++j)
-        grid.push_back(AFSM::point(s.surface, Vec2(b.u.min + b.u.length() * i / n,
-                                                   b.v.min + b.v.length() * j / n)));
+        grid.push_back(AFSM::point(
+            s.surface, Vec2(b.u.min + b.u.length() * i / n, b.v.min + b.v.length() * j / n)));
     Random rnd(5);
     for (int k = 0; k < 30; ++k) {
       // Points anywhere around the patch, many with their nearest point on its boundary.
-      const Vec3 p = AFSM::point(s.surface, random_uv(rnd, b, 0.0)) +
-                     rnd.uniform(0, 1.5) * rnd.unit_vector();
+      const Vec3 p =
+          AFSM::point(s.surface, random_uv(rnd, b, 0.0)) + rnd.uniform(0, 1.5) * rnd.unit_vector();
       double brute = std::numeric_limits<double>::infinity();
       for (const Vec3& q : grid)
         brute = std::min(brute, (q - p).norm());

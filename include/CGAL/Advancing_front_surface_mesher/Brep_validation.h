@@ -27,24 +27,31 @@ namespace Advancing_front_surface_mesher {
 
 /// What is wrong with a B-rep entity.
 enum class Brep_error {
-  face_without_loop,                    ///< a face has no boundary loop
-  open_loop,                            ///< consecutive coedges of a loop do not share a vertex
-  loop_not_closed_in_parameter_space,   ///< consecutive parameter curves leave a gap
-  inverted_loop,                        ///< an outer loop runs clockwise or an inner one counter-clockwise
-  edge_used_by_more_than_two_faces,     ///< a non-manifold edge
-  parameter_curve_off_edge,             ///< the surface image of a parameter curve leaves its edge
-  vertex_off_curve                      ///< an edge's curve does not end at its vertices
+  face_without_loop,                  ///< a face has no boundary loop
+  open_loop,                          ///< consecutive coedges of a loop do not share a vertex
+  loop_not_closed_in_parameter_space, ///< consecutive parameter curves leave a gap
+  inverted_loop, ///< an outer loop runs clockwise or an inner one counter-clockwise
+  edge_used_by_more_than_two_faces, ///< a non-manifold edge
+  parameter_curve_off_edge,         ///< the surface image of a parameter curve leaves its edge
+  vertex_off_curve                  ///< an edge's curve does not end at its vertices
 };
 
 inline const char* to_string(Brep_error e) {
   switch (e) {
-  case Brep_error::face_without_loop: return "face without loop";
-  case Brep_error::open_loop: return "open loop";
-  case Brep_error::loop_not_closed_in_parameter_space: return "loop not closed in parameter space";
-  case Brep_error::inverted_loop: return "inverted loop";
-  case Brep_error::edge_used_by_more_than_two_faces: return "edge used by more than two faces";
-  case Brep_error::parameter_curve_off_edge: return "parameter curve off its edge";
-  case Brep_error::vertex_off_curve: return "vertex off its curve";
+  case Brep_error::face_without_loop:
+    return "face without loop";
+  case Brep_error::open_loop:
+    return "open loop";
+  case Brep_error::loop_not_closed_in_parameter_space:
+    return "loop not closed in parameter space";
+  case Brep_error::inverted_loop:
+    return "inverted loop";
+  case Brep_error::edge_used_by_more_than_two_faces:
+    return "edge used by more than two faces";
+  case Brep_error::parameter_curve_off_edge:
+    return "parameter curve off its edge";
+  case Brep_error::vertex_off_curve:
+    return "vertex off its curve";
   }
   return "unknown";
 }
@@ -145,12 +152,12 @@ private:
     const double tv1 = std::max(tol, CGAL::to_double(m_t.tolerance(m_t.target(e))));
     if (d0 > tv0)
       add(Brep_error::vertex_off_curve, name("edge", e.id()),
-          "starts " + num(d0) + " from its source vertex " +
-              std::to_string(m_t.source(e).id()) + " (tolerance " + num(tv0) + ")");
+          "starts " + num(d0) + " from its source vertex " + std::to_string(m_t.source(e).id()) +
+              " (tolerance " + num(tv0) + ")");
     if (d1 > tv1)
       add(Brep_error::vertex_off_curve, name("edge", e.id()),
-          "ends " + num(d1) + " from its target vertex " +
-              std::to_string(m_t.target(e).id()) + " (tolerance " + num(tv1) + ")");
+          "ends " + num(d1) + " from its target vertex " + std::to_string(m_t.target(e).id()) +
+              " (tolerance " + num(tv1) + ")");
   }
 
   void check_face(Face_index f) {
@@ -200,17 +207,16 @@ private:
       if (g3 > tol3 || g2 > 1e-6 * uv_diag)
         add(Brep_error::loop_not_closed_in_parameter_space, where,
             "gap between coedge " + std::to_string(i) + " and coedge " +
-                std::to_string((i + 1) % n) + ": " + num(g2) +
-                " in parameter space, " + num(g3) + " in 3D (tolerance " +
-                num(tol3) + ")");
+                std::to_string((i + 1) % n) + ": " + num(g2) + " in parameter space, " + num(g3) +
+                " in 3D (tolerance " + num(tol3) + ")");
       area += signed_area(c);
     }
     const bool outer = l == 0;
     const double tiny = 1e-12 * uv_diag * uv_diag;
     if ((outer && !(area > tiny)) || (!outer && !(area < -tiny)))
       add(Brep_error::inverted_loop, where,
-          std::string(outer ? "outer" : "inner") + " loop has signed parameter area " +
-              num(area) + "; outer loops must run counter-clockwise and inner loops "
+          std::string(outer ? "outer" : "inner") + " loop has signed parameter area " + num(area) +
+              "; outer loops must run counter-clockwise and inner loops "
               "clockwise in the parameter plane");
   }
 
@@ -230,8 +236,7 @@ private:
     return a;
   }
 
-  void check_parameter_curve(Face_index f, Coedge_index c, const std::string& where,
-                             double ftol) {
+  void check_parameter_curve(Face_index f, Coedge_index c, const std::string& where, double ftol) {
     const Edge_index e = m_t.edge(c);
     const auto [t0, t1] = m_t.parameter_range(e);
     const double tol = std::max(ftol, CGAL::to_double(m_t.tolerance(e)));
@@ -247,8 +252,7 @@ private:
     if (worst > tol)
       add(Brep_error::parameter_curve_off_edge, where,
           "parameter curve of edge " + std::to_string(e.id()) + " lies " + num(worst) +
-              " from the edge at t = " + num(worst_t) + " (tolerance " +
-              num(tol) + ")");
+              " from the edge at t = " + num(worst_t) + " (tolerance " + num(tol) + ")");
   }
 
   const Traits& m_t;

@@ -26,8 +26,8 @@ namespace internal {
 
 // Corners of a hexahedron as in a unit cube (bit 0: x, bit 1: y, bit 2: z), and its faces as
 // corner quadruples counter-clockwise seen from outside.
-constexpr std::array<std::array<int, 4>, 6> hex_faces{{{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
-                                                      {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}}};
+constexpr std::array<std::array<int, 4>, 6> hex_faces{
+    {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}}};
 
 /// A closed body of hexahedral topology: 8 vertices, 12 edges, 6 four-sided faces. `edge_curve`
 /// gives the curve from corner a to corner b on [0, 1]; `face_surface` gives a face's surface
@@ -51,8 +51,9 @@ inline Brep_3 make_hexahedron(const Hex_spec& spec) {
     const auto key = std::minmax(a, c);
     auto it = edges.find(key);
     if (it == edges.end())
-      it = edges.emplace(key, b.add_edge(spec.edge_curve(key.first, key.second), v[key.first],
-                                         v[key.second]))
+      it = edges
+               .emplace(key, b.add_edge(spec.edge_curve(key.first, key.second), v[key.first],
+                                        v[key.second]))
                .first;
     return it->second;
   };
@@ -133,8 +134,8 @@ inline Brep_3 make_box(const Vec3& lo, const Vec3& hi) {
   s.corners = internal::box_corners(lo, hi);
   s.edge_curve = [c = s.corners](int a, int b) { return Curve_3(Line_segment<3>(c[a], c[b])); };
   s.face_surface = [c = s.corners](const std::array<int, 4>& q) {
-    return Surface(Plane(Frame(c[q[0]], (c[q[1]] - c[q[0]]).cross(c[q[3]] - c[q[0]]),
-                               c[q[1]] - c[q[0]])));
+    return Surface(
+        Plane(Frame(c[q[0]], (c[q[1]] - c[q[0]]).cross(c[q[3]] - c[q[0]]), c[q[1]] - c[q[0]])));
   };
   s.corner_uv = [c = s.corners](const std::array<int, 4>& q) {
     const double a = (c[q[1]] - c[q[0]]).norm(), h = (c[q[3]] - c[q[0]]).norm();
@@ -156,7 +157,8 @@ inline Brep_3 make_cylinder(double radius, double height) {
   const auto v0 = b.add_vertex(Vec3(radius, 0, 0)), v1 = b.add_vertex(Vec3(radius, 0, height));
   const auto e_base = b.add_edge(Circle_arc<3>(base.origin, base.x, base.y, radius), v0, v0);
   const auto e_top = b.add_edge(Circle_arc<3>(top.origin, top.x, top.y, radius), v1, v1);
-  const auto e_seam = b.add_edge(Line_segment<3>(Vec3(radius, 0, 0), Vec3(radius, 0, height), 0, height), v0, v1);
+  const auto e_seam =
+      b.add_edge(Line_segment<3>(Vec3(radius, 0, 0), Vec3(radius, 0, height), 0, height), v0, v1);
   const auto lateral = b.add_face(Cylinder(base, radius));
   b.add_loop(lateral, {{e_base, false, Line_segment<2>(Vec2(0, 0), Vec2(tp, 0), 0, tp)},
                        {e_seam, false, Line_segment<2>(Vec2(tp, 0), Vec2(tp, height), 0, height)},
@@ -178,7 +180,8 @@ inline Brep_3 make_sphere(double radius) {
   constexpr double tp = internal::two_pi, hp = internal::pi / 2;
   Brep_3 b;
   const auto south = b.add_vertex(Vec3(0, 0, -radius)), north = b.add_vertex(Vec3(0, 0, radius));
-  const auto seam = b.add_edge(Circle_arc<3>(Vec3::Zero(), Vec3::UnitX(), Vec3::UnitZ(), radius, -hp, hp), south, north);
+  const auto seam = b.add_edge(
+      Circle_arc<3>(Vec3::Zero(), Vec3::UnitX(), Vec3::UnitZ(), radius, -hp, hp), south, north);
   const auto ps = b.add_degenerate_edge(south, {0, tp});
   const auto pn = b.add_degenerate_edge(north, {0, tp});
   const auto f = b.add_face(Sphere(Frame(), radius));
@@ -196,8 +199,10 @@ inline Brep_3 make_torus(double major_radius, double minor_radius) {
   constexpr double tp = internal::two_pi;
   Brep_3 b;
   const auto v = b.add_vertex(Vec3(major_radius + minor_radius, 0, 0));
-  const auto parallel = b.add_edge(Circle_arc<3>(Vec3::Zero(), Vec3::UnitX(), Vec3::UnitY(), major_radius + minor_radius), v, v);
-  const auto meridian = b.add_edge(Circle_arc<3>(Vec3(major_radius, 0, 0), Vec3::UnitX(), Vec3::UnitZ(), minor_radius), v, v);
+  const auto parallel = b.add_edge(
+      Circle_arc<3>(Vec3::Zero(), Vec3::UnitX(), Vec3::UnitY(), major_radius + minor_radius), v, v);
+  const auto meridian = b.add_edge(
+      Circle_arc<3>(Vec3(major_radius, 0, 0), Vec3::UnitX(), Vec3::UnitZ(), minor_radius), v, v);
   const auto f = b.add_face(t);
   b.add_loop(f, {{parallel, false, Line_segment<2>(Vec2(0, 0), Vec2(tp, 0), 0, tp)},
                  {meridian, false, Line_segment<2>(Vec2(tp, 0), Vec2(tp, tp), 0, tp)},

@@ -24,8 +24,8 @@ public:
 
   Circle_arc(const Vec<D>& center, const Vec<D>& x_axis, const Vec<D>& y_axis, double radius,
              double t_min = 0, double t_max = internal::two_pi)
-      : m_c(center), m_x(x_axis.normalized()), m_y(y_axis.normalized()), m_r(radius),
-        m_dom{t_min, t_max} {
+      : m_c(center), m_x(x_axis.normalized()), m_y(y_axis.normalized()),
+        m_r(radius), m_dom{t_min, t_max} {
     if (!(radius > 0))
       throw std::invalid_argument("circle radius must be positive");
     if (!(t_max > t_min) || t_max - t_min > internal::two_pi * (1 + 1e-12))

@@ -45,9 +45,9 @@ public:
             (piece_eval(i - 1, piece_domain(i - 1).max, 0).point - piece_eval(i, d.min, 0).point)
                 .norm();
         if (gap > tolerance)
-          throw std::invalid_argument("composite curve: piece " + std::to_string(i) +
-                                      " starts " + std::to_string(gap) +
-                                      " away from the end of piece " + std::to_string(i - 1));
+          throw std::invalid_argument("composite curve: piece " + std::to_string(i) + " starts " +
+                                      std::to_string(gap) + " away from the end of piece " +
+                                      std::to_string(i - 1));
       }
     }
   }

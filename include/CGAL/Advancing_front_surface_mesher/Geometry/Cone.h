@@ -5,6 +5,7 @@
 #ifndef CGAL_ADVANCING_FRONT_SURFACE_MESHER_GEOMETRY_CONE_H
 #define CGAL_ADVANCING_FRONT_SURFACE_MESHER_GEOMETRY_CONE_H
 
+#include <CGAL/Advancing_front_surface_mesher/internal/Periodicity.h>
 #include <CGAL/Advancing_front_surface_mesher/Geometry/Frame.h>
 
 #include <cmath>
@@ -17,7 +18,7 @@ namespace Advancing_front_surface_mesher {
 /// S(u, v) = O + (R + v sin a)(cos u x + sin u y) + v cos a z, with a the semi-angle and R the
 /// radius at v = 0 (the convention of STEP and OpenCASCADE). The apex, at v = -R / sin a, is a
 /// singular point where Su vanishes; the natural normal points away from the axis.
-class Cone {
+class Cone : public internal::Angular_periodicity<true, false> {
 public:
   static constexpr const char* type_name() { return "cone"; }
 
@@ -35,10 +36,6 @@ public:
   double semi_angle() const { return m_a; }
   double apex_v() const { return -m_r / m_sin; }
   Parameter_box bounds() const { return {{0, internal::two_pi}, {}}; }
-  bool is_u_periodic() const { return true; }
-  bool is_v_periodic() const { return false; }
-  double u_period() const { return internal::two_pi; }
-  double v_period() const { return 0; }
 
   Surface_derivatives evaluate(const Vec2& uv, int /*order*/ = 0) const {
     const double c = std::cos(uv.x()), s = std::sin(uv.x());

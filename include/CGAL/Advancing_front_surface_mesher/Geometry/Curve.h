@@ -49,7 +49,8 @@ public:
 
   /// The chain rule: C' = Su u' + Sv v', C'' = Suu u'^2 + 2 Suv u' v' + Svv v'^2 + Su u'' + Sv v''.
   Curve_derivatives<3> evaluate(double t, int order = 0) const {
-    const Curve_derivatives<2> c = std::visit([&](const auto& x) { return x.evaluate(t, order); }, m_c);
+    const Curve_derivatives<2> c =
+        std::visit([&](const auto& x) { return x.evaluate(t, order); }, m_c);
     const Surface_derivatives s = Advancing_front_surface_mesher::evaluate(*m_s, c.point, order);
     Curve_derivatives<3> r;
     r.point = s.point;

@@ -5,6 +5,7 @@
 #ifndef CGAL_ADVANCING_FRONT_SURFACE_MESHER_GEOMETRY_CYLINDER_H
 #define CGAL_ADVANCING_FRONT_SURFACE_MESHER_GEOMETRY_CYLINDER_H
 
+#include <CGAL/Advancing_front_surface_mesher/internal/Periodicity.h>
 #include <CGAL/Advancing_front_surface_mesher/Geometry/Frame.h>
 
 #include <cmath>
@@ -16,7 +17,7 @@ namespace Advancing_front_surface_mesher {
 
 /// S(u, v) = O + r (cos u x + sin u y) + v z: u is the angle (period 2 pi), v the height along
 /// the axis. The natural normal points away from the axis.
-class Cylinder {
+class Cylinder : public internal::Angular_periodicity<true, false> {
 public:
   static constexpr const char* type_name() { return "cylinder"; }
 
@@ -28,10 +29,6 @@ public:
   const Frame& frame() const { return m_f; }
   double radius() const { return m_r; }
   Parameter_box bounds() const { return {{0, internal::two_pi}, {}}; }
-  bool is_u_periodic() const { return true; }
-  bool is_v_periodic() const { return false; }
-  double u_period() const { return internal::two_pi; }
-  double v_period() const { return 0; }
 
   Surface_derivatives evaluate(const Vec2& uv, int /*order*/ = 0) const {
     const double c = std::cos(uv.x()), s = std::sin(uv.x());
@@ -44,9 +41,7 @@ public:
     return r;
   }
   Vec3 point(const Vec2& uv) const { return evaluate(uv).point; }
-  Vec3 normal(const Vec2& uv) const {
-    return std::cos(uv.x()) * m_f.x + std::sin(uv.x()) * m_f.y;
-  }
+  Vec3 normal(const Vec2& uv) const { return std::cos(uv.x()) * m_f.x + std::sin(uv.x()) * m_f.y; }
 
   /// Exact. A point on the axis is equidistant from a whole circle and gets the hint's angle.
   Surface_projection project(const Vec3& p, std::optional<Vec2> hint = std::nullopt) const {

@@ -5,6 +5,7 @@
 #ifndef CGAL_ADVANCING_FRONT_SURFACE_MESHER_GEOMETRY_FERGUSON_PATCH_H
 #define CGAL_ADVANCING_FRONT_SURFACE_MESHER_GEOMETRY_FERGUSON_PATCH_H
 
+#include <CGAL/Advancing_front_surface_mesher/internal/Periodicity.h>
 #include <CGAL/Advancing_front_surface_mesher/Geometry/Types.h>
 #include <CGAL/Advancing_front_surface_mesher/internal/Surface_algorithms.h>
 
@@ -17,7 +18,7 @@ namespace Advancing_front_surface_mesher {
 
 /// A Ferguson (bicubic Hermite) patch on [0, 1]^2, given at its four corners (i, j) in {0, 1}^2
 /// by the point, the tangents Su and Sv and the twist Suv.
-class Ferguson_patch {
+class Ferguson_patch : public internal::Angular_periodicity<false, false> {
 public:
   static constexpr const char* type_name() { return "ferguson"; }
 
@@ -40,10 +41,6 @@ public:
   }
 
   Parameter_box bounds() const { return {{0, 1}, {0, 1}}; }
-  bool is_u_periodic() const { return false; }
-  bool is_v_periodic() const { return false; }
-  double u_period() const { return 0; }
-  double v_period() const { return 0; }
   std::vector<double> u_breakpoints() const { return {0, 1}; }
   std::vector<double> v_breakpoints() const { return {0, 1}; }
 

@@ -166,23 +166,31 @@ public:
     return to_point2(Advancing_front_surface_mesher::point(m_b->coedge(c).parameter_curve, t));
   }
   Vector_2 parameter_tangent(Coedge_index c, FT t) const {
-    const Vec2 d = Advancing_front_surface_mesher::evaluate(m_b->coedge(c).parameter_curve, t, 1).d1;
+    const Vec2 d =
+        Advancing_front_surface_mesher::evaluate(m_b->coedge(c).parameter_curve, t, 1).d1;
     return Vector_2(d.x(), d.y());
   }
 
   // Surfaces
   Parameter_box parameter_bounds(Face_index f) const { return m_b->face(f).parameter_box; }
-  bool is_u_periodic(Face_index f) const { return Advancing_front_surface_mesher::is_u_periodic(surface(f)); }
-  bool is_v_periodic(Face_index f) const { return Advancing_front_surface_mesher::is_v_periodic(surface(f)); }
+  bool is_u_periodic(Face_index f) const {
+    return Advancing_front_surface_mesher::is_u_periodic(surface(f));
+  }
+  bool is_v_periodic(Face_index f) const {
+    return Advancing_front_surface_mesher::is_v_periodic(surface(f));
+  }
   FT u_period(Face_index f) const { return Advancing_front_surface_mesher::u_period(surface(f)); }
   FT v_period(Face_index f) const { return Advancing_front_surface_mesher::v_period(surface(f)); }
   FT tolerance(Face_index f) const { return m_b->face(f).tolerance; }
-  std::string surface_type(Face_index f) const { return Advancing_front_surface_mesher::type_name(surface(f)); }
+  std::string surface_type(Face_index f) const {
+    return Advancing_front_surface_mesher::type_name(surface(f));
+  }
 
   Surface_evaluation evaluate(Face_index f, const Point_2& uv, int order = 0) const {
-    const Surface_derivatives d = Advancing_front_surface_mesher::evaluate(surface(f), to_vec(uv), order);
-    return {to_point(d.point), to_vector(d.du), to_vector(d.dv),
-            to_vector(d.duu), to_vector(d.duv), to_vector(d.dvv)};
+    const Surface_derivatives d =
+        Advancing_front_surface_mesher::evaluate(surface(f), to_vec(uv), order);
+    return {to_point(d.point), to_vector(d.du),  to_vector(d.dv),
+            to_vector(d.duu),  to_vector(d.duv), to_vector(d.dvv)};
   }
   Point_3 point(Face_index f, const Point_2& uv) const { return evaluate(f, uv, 0).point; }
   /// The unit outward normal of the face: the surface's natural normal, flipped on a reversed face.
@@ -210,7 +218,9 @@ private:
   static Vec3 to_vec(const Point_3& p) {
     return Vec3(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
   }
-  static Vec2 to_vec(const Point_2& p) { return Vec2(CGAL::to_double(p.x()), CGAL::to_double(p.y())); }
+  static Vec2 to_vec(const Point_2& p) {
+    return Vec2(CGAL::to_double(p.x()), CGAL::to_double(p.y()));
+  }
 
   static Advancing_front_surface_mesher::Curve_projection<3>
   restricted_projection(const Brep_3::Edge& ed, const Vec3& p) {

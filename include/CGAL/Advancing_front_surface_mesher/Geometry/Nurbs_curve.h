@@ -27,8 +27,8 @@ public:
 
   Nurbs_curve(int degree, std::vector<double> knots, std::vector<Vec<D>> control_points,
               std::vector<double> weights = {})
-      : m_basis(degree, std::move(knots), control_points.size()), m_points(std::move(control_points)),
-        m_weights(std::move(weights)) {
+      : m_basis(degree, std::move(knots), control_points.size()),
+        m_points(std::move(control_points)), m_weights(std::move(weights)) {
     if (m_weights.empty())
       m_weights.assign(m_points.size(), 1.0);
     if (m_weights.size() != m_points.size())

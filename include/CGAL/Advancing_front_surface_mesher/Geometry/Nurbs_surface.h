@@ -5,6 +5,7 @@
 #ifndef CGAL_ADVANCING_FRONT_SURFACE_MESHER_GEOMETRY_NURBS_SURFACE_H
 #define CGAL_ADVANCING_FRONT_SURFACE_MESHER_GEOMETRY_NURBS_SURFACE_H
 
+#include <CGAL/Advancing_front_surface_mesher/internal/Periodicity.h>
 #include <CGAL/Advancing_front_surface_mesher/Geometry/Types.h>
 #include <CGAL/Advancing_front_surface_mesher/internal/Bspline_basis.h>
 #include <CGAL/Advancing_front_surface_mesher/internal/Surface_algorithms.h>
@@ -19,7 +20,7 @@ namespace Advancing_front_surface_mesher {
 
 /// A tensor-product non-uniform rational B-spline surface of any degrees. Control points and
 /// weights are stored row by row: index i * n_v + j for the i-th in u and the j-th in v.
-class Nurbs_surface {
+class Nurbs_surface : public internal::Angular_periodicity<false, false> {
 public:
   static constexpr const char* type_name() { return "bspline"; }
 
@@ -52,11 +53,9 @@ public:
   const Vec3& control_point(std::size_t i, std::size_t j) const { return m_points[i * n_v() + j]; }
   double weight(std::size_t i, std::size_t j) const { return m_weights[i * n_v() + j]; }
 
-  Parameter_box bounds() const { return {{m_bu.t_min(), m_bu.t_max()}, {m_bv.t_min(), m_bv.t_max()}}; }
-  bool is_u_periodic() const { return false; }
-  bool is_v_periodic() const { return false; }
-  double u_period() const { return 0; }
-  double v_period() const { return 0; }
+  Parameter_box bounds() const {
+    return {{m_bu.t_min(), m_bu.t_max()}, {m_bv.t_min(), m_bv.t_max()}};
+  }
   std::vector<double> u_breakpoints() const { return m_bu.breakpoints(); }
   std::vector<double> v_breakpoints() const { return m_bv.breakpoints(); }
 

@@ -5,6 +5,7 @@
 #ifndef CGAL_ADVANCING_FRONT_SURFACE_MESHER_GEOMETRY_PLANE_H
 #define CGAL_ADVANCING_FRONT_SURFACE_MESHER_GEOMETRY_PLANE_H
 
+#include <CGAL/Advancing_front_surface_mesher/internal/Periodicity.h>
 #include <CGAL/Advancing_front_surface_mesher/Geometry/Frame.h>
 
 #include <optional>
@@ -14,7 +15,7 @@ namespace CGAL {
 namespace Advancing_front_surface_mesher {
 
 /// The plane S(u, v) = O + u x + v y of a frame; its natural normal is the frame's z.
-class Plane {
+class Plane : public internal::Angular_periodicity<false, false> {
 public:
   static constexpr const char* type_name() { return "plane"; }
 
@@ -22,10 +23,6 @@ public:
 
   const Frame& frame() const { return m_f; }
   Parameter_box bounds() const { return {}; }
-  bool is_u_periodic() const { return false; }
-  bool is_v_periodic() const { return false; }
-  double u_period() const { return 0; }
-  double v_period() const { return 0; }
 
   Surface_derivatives evaluate(const Vec2& uv, int /*order*/ = 0) const {
     Surface_derivatives r;

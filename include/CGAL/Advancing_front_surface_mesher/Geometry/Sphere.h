@@ -5,6 +5,7 @@
 #ifndef CGAL_ADVANCING_FRONT_SURFACE_MESHER_GEOMETRY_SPHERE_H
 #define CGAL_ADVANCING_FRONT_SURFACE_MESHER_GEOMETRY_SPHERE_H
 
+#include <CGAL/Advancing_front_surface_mesher/internal/Periodicity.h>
 #include <CGAL/Advancing_front_surface_mesher/Geometry/Frame.h>
 
 #include <algorithm>
@@ -18,7 +19,7 @@ namespace Advancing_front_surface_mesher {
 /// S(u, v) = O + r (cos v (cos u x + sin u y) + sin v z): u the longitude (period 2 pi), v the
 /// latitude in [-pi/2, pi/2]; the poles v = -pi/2 and v = pi/2 are singular (Su = 0). The
 /// natural normal points outwards.
-class Sphere {
+class Sphere : public internal::Angular_periodicity<true, false> {
 public:
   static constexpr const char* type_name() { return "sphere"; }
 
@@ -29,11 +30,9 @@ public:
 
   const Frame& frame() const { return m_f; }
   double radius() const { return m_r; }
-  Parameter_box bounds() const { return {{0, internal::two_pi}, {-internal::pi / 2, internal::pi / 2}}; }
-  bool is_u_periodic() const { return true; }
-  bool is_v_periodic() const { return false; }
-  double u_period() const { return internal::two_pi; }
-  double v_period() const { return 0; }
+  Parameter_box bounds() const {
+    return {{0, internal::two_pi}, {-internal::pi / 2, internal::pi / 2}};
+  }
 
   Surface_derivatives evaluate(const Vec2& uv, int /*order*/ = 0) const {
     const double cu = std::cos(uv.x()), su = std::sin(uv.x());

@@ -23,13 +23,15 @@
 namespace CGAL {
 namespace Advancing_front_surface_mesher {
 
-using Surface =
-    std::variant<Plane, Cylinder, Cone, Sphere, Torus, Bezier_surface, Nurbs_surface, Ferguson_patch>;
+using Surface = std::variant<Plane, Cylinder, Cone, Sphere, Torus, Bezier_surface, Nurbs_surface,
+                             Ferguson_patch>;
 
 inline Surface_derivatives evaluate(const Surface& s, const Vec2& uv, int order = 0) {
   return std::visit([&](const auto& x) { return x.evaluate(uv, order); }, s);
 }
-inline Vec3 point(const Surface& s, const Vec2& uv) { return evaluate(s, uv, 0).point; }
+inline Vec3 point(const Surface& s, const Vec2& uv) {
+  return evaluate(s, uv, 0).point;
+}
 /// The unit natural normal Su x Sv (limit value at singular points).
 inline Vec3 normal(const Surface& s, const Vec2& uv) {
   return std::visit([&](const auto& x) { return x.normal(uv); }, s);

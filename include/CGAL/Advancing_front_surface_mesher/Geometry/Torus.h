@@ -5,6 +5,7 @@
 #ifndef CGAL_ADVANCING_FRONT_SURFACE_MESHER_GEOMETRY_TORUS_H
 #define CGAL_ADVANCING_FRONT_SURFACE_MESHER_GEOMETRY_TORUS_H
 
+#include <CGAL/Advancing_front_surface_mesher/internal/Periodicity.h>
 #include <CGAL/Advancing_front_surface_mesher/Geometry/Frame.h>
 
 #include <cmath>
@@ -16,7 +17,7 @@ namespace Advancing_front_surface_mesher {
 
 /// S(u, v) = O + (R + r cos v)(cos u x + sin u y) + r sin v z, R > r > 0: doubly periodic
 /// (period 2 pi in u and in v). The natural normal points out of the tube.
-class Torus {
+class Torus : public internal::Angular_periodicity<true, true> {
 public:
   static constexpr const char* type_name() { return "torus"; }
 
@@ -30,10 +31,6 @@ public:
   double major_radius() const { return m_R; }
   double minor_radius() const { return m_r; }
   Parameter_box bounds() const { return {{0, internal::two_pi}, {0, internal::two_pi}}; }
-  bool is_u_periodic() const { return true; }
-  bool is_v_periodic() const { return true; }
-  double u_period() const { return internal::two_pi; }
-  double v_period() const { return internal::two_pi; }
 
   Surface_derivatives evaluate(const Vec2& uv, int /*order*/ = 0) const {
     const double cu = std::cos(uv.x()), su = std::sin(uv.x());

@@ -53,8 +53,8 @@ struct Parameter_box {
 };
 
 /// The result of a projection onto a curve. `success` is false when no stationary point of the
-/// distance was found; `parameter` and `point` then hold the best point seen, which callers must not
-/// take for a foot point.
+/// distance was found; `parameter` and `point` then hold the best point seen, which callers must
+/// not take for a foot point.
 template <int D>
 struct Curve_projection {
   bool success = false;

@@ -38,8 +38,8 @@ Curve_projection<D> newton_project_on_curve(const Curve& c, const Vec<D>& p, dou
     const double speed2 = e.d1.squaredNorm();
     const double f = diff.dot(e.d1);
     const double diffn = std::sqrt(dist2);
-    const bool stationary = std::abs(f) <= 1e-12 * diffn * std::sqrt(speed2) + 1e-300 ||
-                            diffn <= 1e-14 * scale;
+    const bool stationary =
+        std::abs(f) <= 1e-12 * diffn * std::sqrt(speed2) + 1e-300 || diffn <= 1e-14 * scale;
     const bool at_min_end = t <= dom.min && f >= 0;
     const bool at_max_end = t >= dom.max && f <= 0;
     if (stationary || at_min_end || at_max_end) {
@@ -127,8 +127,7 @@ Curve_projection<D> global_project_on_curve(const Curve& c, const Vec<D>& p,
 /// With a hint: the foot point in the hint's basin (Newton from the hint), the global search
 /// only when Newton fails. Without a hint: the nearest point of the whole curve.
 template <int D, class Curve>
-Curve_projection<D> project_on_curve(const Curve& c, const Vec<D>& p,
-                                     std::optional<double> hint) {
+Curve_projection<D> project_on_curve(const Curve& c, const Vec<D>& p, std::optional<double> hint) {
   if (!p.allFinite())
     return {};
   if (hint && std::isfinite(*hint)) {
@@ -152,8 +151,8 @@ double arc_length(const Curve& c, double t0, double t1) {
   for (std::size_t i = 1; i <= b.size() && a < t1; ++i) {
     const double end = i < b.size() ? std::min(b[i], t1) : t1;
     if (end > a) {
-      total += boost::math::quadrature::gauss_kronrod<double, 15>::integrate(speed, a, end, 12,
-                                                                           1e-11);
+      total +=
+          boost::math::quadrature::gauss_kronrod<double, 15>::integrate(speed, a, end, 12, 1e-11);
       a = end;
     }
   }

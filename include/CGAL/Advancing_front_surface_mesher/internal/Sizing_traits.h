@@ -20,14 +20,15 @@ namespace internal {
 template <class S, class P, class = void>
 struct Has_metric : std::false_type {};
 template <class S, class P>
-struct Has_metric<S, P, std::void_t<decltype(std::declval<const S&>().metric(std::declval<const P&>()))>>
+struct Has_metric<S, P,
+                  std::void_t<decltype(std::declval<const S&>().metric(std::declval<const P&>()))>>
     : std::true_type {};
 
 template <class S, class = void>
 struct Has_box_min_spacing : std::false_type {};
 template <class S>
-struct Has_box_min_spacing<S, std::void_t<decltype(std::declval<const S&>().min_spacing(std::declval<const CGAL::Bbox_3&>()))>>
-    : std::true_type {};
+struct Has_box_min_spacing<S, std::void_t<decltype(std::declval<const S&>().min_spacing(
+                                  std::declval<const CGAL::Bbox_3&>()))>> : std::true_type {};
 
 /// The smallest spacing in a box: the model's own answer where it has one, the global
 /// minimum otherwise (always a valid lower bound).

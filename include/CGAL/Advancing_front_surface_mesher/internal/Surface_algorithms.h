@@ -184,9 +184,8 @@ Surface_projection global_project_on_surface(const Surface& s, const Vec3& p,
       if (local_min)
         starts.push_back(i * nv + j);
     }
-  std::sort(starts.begin(), starts.end(), [&](std::size_t a, std::size_t c) {
-    return d[a] < d[c] || (d[a] == d[c] && a < c);
-  });
+  std::sort(starts.begin(), starts.end(),
+            [&](std::size_t a, std::size_t c) { return d[a] < d[c] || (d[a] == d[c] && a < c); });
   if (starts.size() > 8)
     starts.resize(8);
   Surface_projection best;
