@@ -6,15 +6,243 @@
 #define CGAL_ADVANCING_FRONT_SURFACE_MESHER_H
 
 /// \file Advancing_front_surface_mesher.h
-/// The package's entry header: the concepts' models (native B-rep geometry and its traits, the
-/// size specifications, the front priorities, the default visitor) and B-rep validation.
+/// The package's entry header: `advancing_front_surface_mesh()`, the mesher class, and the
+/// concepts' models (native B-rep geometry and its traits, size specifications, front
+/// priorities, the default visitor) with B-rep validation.
 
+#include <CGAL/Advancing_front_surface_mesher/Advancing_front_mesher.h>
 #include <CGAL/Advancing_front_surface_mesher/Brep_validation.h>
 #include <CGAL/Advancing_front_surface_mesher/Front_priority.h>
 #include <CGAL/Advancing_front_surface_mesher/Geometry/Brep_3.h>
 #include <CGAL/Advancing_front_surface_mesher/Geometry/Brep_builders.h>
 #include <CGAL/Advancing_front_surface_mesher/Geometry/Native_brep_traits_3.h>
+#include <CGAL/Advancing_front_surface_mesher/Mesher_result.h>
 #include <CGAL/Advancing_front_surface_mesher/Mesher_visitor.h>
 #include <CGAL/Advancing_front_surface_mesher/Sizing/Uniform_mesh_size_3.h>
+#include <CGAL/Advancing_front_surface_mesher/parameters.h>
+
+#include <CGAL/Kernel_traits.h>
+#include <CGAL/Named_function_parameters.h>
+#include <CGAL/boost/graph/named_params_helper.h>
+#include <CGAL/property_map.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <iostream>
+#include <optional>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <type_traits>
+#include <vector>
+
+namespace CGAL {
+namespace Advancing_front_surface_mesher {
+namespace internal {
+
+/// The triangle count a size specification implies: the integral of 1 / (area of an
+/// equilateral triangle of side h) over the faces' parameter boxes (an upper bound for trimmed
+/// faces).
+template <class BRepTraits, class Sizing>
+double estimated_triangles(const BRepTraits& brep, const Sizing& sizing) {
+  double n = 0;
+  for (auto f : brep.faces()) {
+    const Face_geometry<BRepTraits, Sizing> g(brep, f, sizing);
+    const Parameter_box& b = g.box();
+    const int k = 12;
+    const double du = b.u.length() / k, dv = b.v.length() / k;
+    for (int i = 0; i < k; ++i)
+      for (int j = 0; j < k; ++j) {
+        const Surface_derivatives e = g.evaluate(Vec2(b.u.min + (i + 0.5) * du, b.v.min + (j + 0.5) * dv), 1);
+        const double h = g.spacing(e.point);
+        n += e.du.cross(e.dv).norm() * du * dv / (0.4330127018922193 * h * h);
+      }
+  }
+  return n;
+}
+
+// A visitor passed by value sits const inside the named parameters: the mesher works on a copy.
+// One passed with std::ref is used itself, so that its caller sees what it recorded.
+template <class V>
+V& mutable_visitor(V& v, std::optional<V>&) {
+  return v;
+}
+template <class V>
+V& mutable_visitor(const V& v, std::optional<V>& copy) {
+  copy.emplace(v);
+  return *copy;
+}
+
+template <class Sizing>
+void check_sizing(const Sizing& sizing) {
+  const double h = CGAL::to_double(sizing.min_spacing());
+  if (!(h > 0) || !std::isfinite(h)) {
+    std::ostringstream os;
+    os << "mesh size specification: the minimum spacing must be a positive number, got " << h;
+    throw std::invalid_argument(os.str());
+  }
+}
+
+} // namespace internal
+
+/// \ingroup PkgAdvancingFrontSurfaceMesherRef
+/// Meshes the faces of a B-rep into `mesh`, any `MutableFaceGraph`, and reports what it did.
+///
+/// Throws `std::invalid_argument` for an empty B-rep or an invalid size, `Invalid_brep` with
+/// every problem for an invalid B-rep, and `std::length_error` when the estimated triangle
+/// count exceeds the limit; nothing is written into `mesh` then. A face that cannot be meshed
+/// does not throw: its report carries the reason and the other faces are meshed.
+///
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{front_priority} a model of `FrontPriority` (default `Old_sides_first()`).
+///     \cgalParamNEnd
+///   \cgalParamNBegin{ideal_point_method} `Ideal_point_method::improved` (default) or `standard`.
+///     \cgalParamNEnd
+///   \cgalParamNBegin{enhance} whether to swap and smooth (default `true`). \cgalParamNEnd
+///   \cgalParamNBegin{faces_to_mesh} a range of face ids (default: all). \cgalParamNEnd
+///   \cgalParamNBegin{maximum_number_of_triangles} refuse above this estimate (default 5e7).
+///     \cgalParamNEnd
+///   \cgalParamNBegin{vertex_point_map} the output mesh's point map. \cgalParamNEnd
+///   \cgalParamNBegin{face_patch_map} written: mesh face to B-rep face id. \cgalParamNEnd
+///   \cgalParamNBegin{edge_is_constrained_map} written: whether a mesh edge lies on a B-rep edge.
+///     \cgalParamNEnd
+///   \cgalParamNBegin{vertex_brep_entity_map} written: mesh vertex to `Brep_entity`. \cgalParamNEnd
+///   \cgalParamNBegin{visitor} a model of `AdvancingFrontMesherVisitor`. \cgalParamNEnd
+///   \cgalParamNBegin{verbose} print a summary to `std::cerr` (default `false`). \cgalParamNEnd
+/// \cgalNamedParamsEnd
+template <class BRepTraits, class Sizing, class FaceGraph,
+          class NamedParameters = parameters::Default,
+          std::enable_if_t<!std::is_arithmetic<Sizing>::value, int> = 0>
+Mesher_result advancing_front_surface_mesh(const BRepTraits& brep, const Sizing& sizing,
+                                           FaceGraph& mesh,
+                                           const NamedParameters& np = parameters::Default()) {
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  using CGAL::parameters::get_parameter_reference;
+  using clock = std::chrono::steady_clock;
+  const auto t_start = clock::now();
+
+  if (brep.number_of_faces() == 0)
+    throw std::invalid_argument("the B-rep has no face to mesh");
+  internal::check_sizing(sizing);
+  check_brep(brep);
+
+  const double limit = double(choose_parameter(get_parameter(np, internal_np::maximum_number_of_triangles), 5e7));
+  const double estimate = internal::estimated_triangles(brep, sizing);
+  if (!(estimate <= limit)) {
+    std::ostringstream os;
+    os << "the size specification asks for about " << std::llround(estimate)
+       << " triangles, more than the limit of " << std::llround(limit)
+       << " (raise maximum_number_of_triangles to allow it)";
+    throw std::length_error(os.str());
+  }
+
+  using Priority_t = std::decay_t<decltype(choose_parameter(get_parameter(np, internal_np::front_priority), Old_sides_first()))>;
+  const Priority_t priority = choose_parameter(get_parameter(np, internal_np::front_priority), Old_sides_first());
+  Default_mesher_visitor default_visitor;
+  decltype(auto) given = choose_parameter(get_parameter_reference(np, CGAL::internal_np::visitor), default_visitor);
+  using Visitor_t = std::remove_cv_t<std::remove_reference_t<decltype(given)>>;
+  std::optional<Visitor_t> copy;
+  Visitor_t& visitor = internal::mutable_visitor(given, copy);
+  const bool verbose = choose_parameter(get_parameter(np, CGAL::internal_np::verbose), false);
+
+  typename Advancing_front_mesher<BRepTraits, Sizing, Priority_t, Visitor_t>::Options opt;
+  opt.ideal_point = choose_parameter(get_parameter(np, internal_np::ideal_point_method), Ideal_point_method::improved);
+  opt.enhance = choose_parameter(get_parameter(np, internal_np::enhance), true);
+  Advancing_front_mesher<BRepTraits, Sizing, Priority_t, Visitor_t> mesher(brep, sizing, priority, visitor, opt);
+
+  // The faces in id order, whatever order they were asked in: the mesh does not depend on it.
+  std::vector<typename BRepTraits::Face_index> faces;
+  if constexpr (!CGAL::parameters::is_default_parameter<NamedParameters, internal_np::faces_to_mesh_t>::value) {
+    for (std::size_t id : get_parameter(np, internal_np::faces_to_mesh)) {
+      if (id >= brep.number_of_faces())
+        throw std::invalid_argument("faces_to_mesh: no face " + std::to_string(id) + " (the B-rep has " +
+                                    std::to_string(brep.number_of_faces()) + ")");
+      faces.push_back(typename BRepTraits::Face_index(id));
+    }
+    std::sort(faces.begin(), faces.end());
+    faces.erase(std::unique(faces.begin(), faces.end()), faces.end());
+  } else {
+    for (auto f : brep.faces())
+      faces.push_back(f);
+  }
+
+  Mesher_result result;
+  for (auto f : brep.faces()) {
+    Face_report r;
+    r.face = f.id();
+    r.surface_type = brep.surface_type(f);
+    result.faces.push_back(r);
+  }
+  const auto t0 = clock::now();
+  mesher.discretize_curves();
+  const auto t1 = clock::now();
+  result.seconds_discretize = std::chrono::duration<double>(t1 - t0).count();
+  visitor.on_stage_finished("discretize curves", result.seconds_discretize);
+
+  std::vector<internal::Face_mesh> meshes(faces.size());
+  for (std::size_t i = 0; i < faces.size(); ++i) {
+    if (visitor.stop_requested()) {
+      result.faces[faces[i].id()].status = Face_status::stopped;
+      continue;
+    }
+    result.faces[faces[i].id()] = mesher.mesh_face(faces[i], meshes[i]);
+    result.ideal_point += result.faces[faces[i].id()].ideal_point;
+  }
+  result.seconds_triangulate = mesher.seconds_triangulate();
+  result.seconds_enhance = mesher.seconds_enhance();
+  visitor.on_stage_finished("triangulate", result.seconds_triangulate);
+  visitor.on_stage_finished("enhance", result.seconds_enhance);
+
+  const auto t2 = clock::now();
+  // Faces that failed keep their boundary but contribute no triangles.
+  for (std::size_t i = 0; i < faces.size(); ++i)
+    if (result.faces[faces[i].id()].status != Face_status::meshed)
+      meshes[i].triangles.clear();
+  const Merged_mesh merged = mesher.merge(faces, meshes, result);
+  auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point), get_property_map(CGAL::vertex_point, mesh));
+  using GT = boost::graph_traits<FaceGraph>;
+  auto fpm = choose_parameter(get_parameter(np, CGAL::internal_np::face_patch),
+                              CGAL::Constant_property_map<typename GT::face_descriptor, std::size_t>(0));
+  auto ecm = choose_parameter(get_parameter(np, CGAL::internal_np::edge_is_constrained),
+                              CGAL::Constant_property_map<typename GT::edge_descriptor, bool>(false));
+  auto vem = choose_parameter(get_parameter(np, internal_np::vertex_brep_entity_map),
+                              CGAL::Constant_property_map<typename GT::vertex_descriptor, Brep_entity>(Brep_entity()));
+  mesher.write(merged, mesh, vpm, fpm, ecm, vem, result);
+  result.seconds_merge = std::chrono::duration<double>(clock::now() - t2).count();
+  visitor.on_stage_finished("merge", result.seconds_merge);
+
+  if (verbose) {
+    std::cerr << "advancing_front_surface_mesh: " << faces.size() << " faces, "
+              << result.failed_faces() << " failed, " << result.triangles << " triangles, "
+              << result.vertices << " vertices, " << result.boundary_edges << " boundary edges, "
+              << result.nonmanifold_edges << " non-manifold edges, "
+              << std::chrono::duration<double>(clock::now() - t_start).count() << " s\n";
+    for (const Face_report& r : result.faces)
+      if (r.status != Face_status::meshed && r.status != Face_status::not_meshed)
+        std::cerr << "  " << r.reason << "\n";
+  }
+  return result;
+}
+
+/// The same with a uniform target edge length `size`.
+template <class BRepTraits, class FaceGraph, class NamedParameters = parameters::Default>
+Mesher_result advancing_front_surface_mesh(const BRepTraits& brep, double size, FaceGraph& mesh,
+                                           const NamedParameters& np = parameters::Default()) {
+  using Kernel = typename CGAL::Kernel_traits<typename BRepTraits::Point_3>::Kernel;
+  if (!(size > 0) || !std::isfinite(size)) {
+    std::ostringstream os;
+    os << "target edge length must be a positive number, got " << size;
+    throw std::invalid_argument(os.str());
+  }
+  return advancing_front_surface_mesh(brep, Uniform_mesh_size_3<Kernel>(size), mesh, np);
+}
+
+} // namespace Advancing_front_surface_mesher
+
+using Advancing_front_surface_mesher::advancing_front_surface_mesh;
+
+} // namespace CGAL
 
 #endif

@@ -1,0 +1,279 @@
+// Copyright (c) 2026 The Advancing_front_surface_mesher authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Author(s): The Advancing_front_surface_mesher authors
+
+#ifndef CGAL_ADVANCING_FRONT_SURFACE_MESHER_ADVANCING_FRONT_MESHER_H
+#define CGAL_ADVANCING_FRONT_SURFACE_MESHER_ADVANCING_FRONT_MESHER_H
+
+// The mesher, step by step (paper figure 4): discretize every B-rep edge once, build each
+// face's initial front, triangulate it, enhance it, merge the face meshes by their shared edge
+// nodes. The steps are public so that remeshing and parallel drivers can call them one by one;
+// a face's mesh depends only on that face, its boundary nodes and the size specification.
+
+#include <CGAL/Advancing_front_surface_mesher/Front_priority.h>
+#include <CGAL/Advancing_front_surface_mesher/Mesher_result.h>
+#include <CGAL/Advancing_front_surface_mesher/Mesher_visitor.h>
+#include <CGAL/Advancing_front_surface_mesher/internal/Curve_discretizer.h>
+#include <CGAL/Advancing_front_surface_mesher/internal/Enhancer.h>
+#include <CGAL/Advancing_front_surface_mesher/internal/Face_geometry.h>
+#include <CGAL/Advancing_front_surface_mesher/internal/Front_triangulator.h>
+#include <CGAL/Advancing_front_surface_mesher/internal/Initial_front.h>
+
+#include <CGAL/boost/graph/Euler_operations.h>
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/boost/graph/properties.h>
+
+#include <boost/graph/graph_traits.hpp>
+
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <unordered_map>
+#include <unordered_set>
+#include <vector>
+
+namespace CGAL {
+namespace Advancing_front_surface_mesher {
+
+/// What a mesh vertex lies on: a B-rep vertex, an edge (at parameter `u`) or a face (at
+/// `(u, v)`).
+struct Brep_entity {
+  enum Kind { vertex, edge, face } kind = vertex;
+  std::size_t id = 0;
+  double u = 0, v = 0;
+};
+
+/// The merged mesh as arrays: points, triangles (outward oriented), and per element the B-rep
+/// entity it belongs to.
+struct Merged_mesh {
+  std::vector<Vec3> points;
+  std::vector<Brep_entity> vertex_entity;
+  std::vector<std::array<std::size_t, 3>> triangles;
+  std::vector<std::size_t> triangle_face;
+  std::unordered_set<std::uint64_t> brep_edges; // undirected vertex pairs lying on B-rep edges
+  static std::uint64_t edge_key(std::size_t a, std::size_t b) {
+    return a < b ? (std::uint64_t(a) << 32 | b) : (std::uint64_t(b) << 32 | a);
+  }
+};
+
+/// \ingroup PkgAdvancingFrontSurfaceMesherRef
+/// The advancing-front surface mesher over a model of `BRepMeshingTraits_3` and of
+/// `MeshSizeSpecification_3`, with a `FrontPriority` policy and a visitor.
+template <class BRepTraits, class Sizing, class Priority = Old_sides_first,
+          class Visitor = Default_mesher_visitor>
+class Advancing_front_mesher {
+public:
+  using Face_index = typename BRepTraits::Face_index;
+  using Geometry = internal::Face_geometry<BRepTraits, Sizing>;
+  using Face_mesh = internal::Face_mesh;
+  using Front = std::vector<std::array<std::uint32_t, 2>>;
+
+  struct Options {
+    Ideal_point_method ideal_point = Ideal_point_method::improved;
+    bool enhance = true;
+  };
+
+  Advancing_front_mesher(const BRepTraits& brep, const Sizing& sizing, const Priority& priority,
+                         Visitor& visitor, const Options& options)
+      : m_brep(brep), m_sizing(sizing), m_priority(priority), m_visitor(visitor), m_opt(options) {}
+
+  /// Step 1: the nodes of every B-rep edge, once; both faces of an edge use them.
+  void discretize_curves() {
+    m_num = internal::Boundary_numbering();
+    m_num.number_of_vertices = m_brep.number_of_vertices();
+    std::size_t next = m_num.number_of_vertices;
+    for (auto e : m_brep.edges()) {
+      m_num.edges.push_back(internal::discretize_edge(m_brep, e, m_sizing));
+      m_num.edge_offset.push_back(next);
+      if (!m_brep.is_degenerate(e))
+        next += m_num.edges.back().segments() - 1;
+      m_visitor.on_edge_discretized(e, m_num.edges.back().t.size());
+    }
+    m_num.total = next;
+    m_discretized = true;
+  }
+  const internal::Boundary_numbering& boundary_numbering() const { return m_num; }
+
+  /// Step 2: the face's boundary nodes (into `mesh`) and its initial front.
+  Front initial_front(Face_index f, Face_mesh& mesh) const {
+    require_discretized();
+    const Geometry g(m_brep, f, m_sizing);
+    return internal::Initial_front_builder<BRepTraits, Sizing>(g, m_num).build(mesh);
+  }
+
+  /// Steps 3 and 4: triangulates the region bounded by `front` and enhances it.
+  Face_report triangulate(Face_index f, Face_mesh& mesh, const Front& front) {
+    Face_report rep;
+    rep.face = f.id();
+    rep.surface_type = m_brep.surface_type(f);
+    rep.boundary_nodes = mesh.boundary_nodes;
+    const Geometry g(m_brep, f, m_sizing);
+    m_visitor.on_face_started(f);
+    typename internal::Front_triangulator<Geometry, Priority, Visitor>::Options o;
+    o.method = m_opt.ideal_point;
+    internal::Front_triangulator<Geometry, Priority, Visitor> tri(g, m_priority, m_visitor, o, rep);
+    auto t0 = std::chrono::steady_clock::now();
+    rep.status = tri.run(mesh, front);
+    auto t1 = std::chrono::steady_clock::now();
+    m_seconds_triangulate += std::chrono::duration<double>(t1 - t0).count();
+    if (rep.status == Face_status::meshed && m_opt.enhance)
+      internal::Enhancer<Geometry>(g, mesh).run();
+    m_seconds_enhance += std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
+    if (rep.status != Face_status::meshed && rep.reason.empty())
+      rep.reason = to_string(rep.status);
+    if (rep.status != Face_status::meshed)
+      rep.reason = "face " + std::to_string(f.id()) + " (" + rep.surface_type + "): " + rep.reason;
+    rep.triangles = mesh.triangles.size();
+    rep.interior_nodes = mesh.nodes.size() - mesh.boundary_nodes;
+    m_visitor.on_face_finished(f, rep);
+    return rep;
+  }
+
+  /// Steps 2 to 4 for one face.
+  Face_report mesh_face(Face_index f, Face_mesh& mesh) {
+    const Front front = initial_front(f, mesh);
+    return triangulate(f, mesh, front);
+  }
+
+  /// Step 5: the face meshes merged by their shared boundary nodes (exactly: by index), the
+  /// triangles oriented along the faces' outward normals, the ones collapsed at poles removed.
+  /// `meshes[i]` belongs to `faces[i]`; interior nodes are numbered in the order of `faces`.
+  Merged_mesh merge(const std::vector<Face_index>& faces, const std::vector<Face_mesh>& meshes,
+                    Mesher_result& result) const {
+    require_discretized();
+    Merged_mesh out;
+    for (auto v : m_brep.vertices()) {
+      out.points.push_back(internal::to_vec3(m_brep.point(v)));
+      out.vertex_entity.push_back({Brep_entity::vertex, v.id(), 0, 0});
+    }
+    for (auto e : m_brep.edges()) {
+      const auto& d = m_num.edges[e.id()];
+      if (m_brep.is_degenerate(e))
+        continue;
+      for (std::size_t k = 1; k + 1 < d.t.size(); ++k) {
+        out.points.push_back(d.points[k]);
+        out.vertex_entity.push_back({Brep_entity::edge, e.id(), d.t[k], 0});
+      }
+    }
+    for (std::size_t i = 0; i < faces.size(); ++i) {
+      const Face_mesh& m = meshes[i];
+      std::vector<std::size_t> id(m.nodes.size());
+      for (std::size_t k = 0; k < m.nodes.size(); ++k) {
+        if (k < m.boundary_nodes) {
+          id[k] = m.nodes[k].vertex;
+          continue;
+        }
+        id[k] = out.points.size();
+        out.points.push_back(m.nodes[k].point);
+        out.vertex_entity.push_back({Brep_entity::face, faces[i].id(), m.nodes[k].uv.x(), m.nodes[k].uv.y()});
+      }
+      // Consecutive boundary nodes that are not both on a pole are B-rep edge pieces.
+      const bool rev = m_brep.is_reversed(faces[i]);
+      for (const internal::Triangle& t : m.triangles) {
+        std::array<std::size_t, 3> g{id[t[0]], id[t[1]], id[t[2]]};
+        if (g[0] == g[1] || g[1] == g[2] || g[2] == g[0]) {
+          ++result.degenerate_triangles_removed;
+          continue;
+        }
+        if (rev)
+          std::swap(g[1], g[2]);
+        out.triangles.push_back(g);
+        out.triangle_face.push_back(faces[i].id());
+      }
+    }
+    mark_brep_edges(out);
+    count_edges(out, result);
+    return out;
+  }
+
+  /// Writes a merged mesh into any `MutableFaceGraph`, filling the output property maps.
+  template <class FaceGraph, class VPM, class FacePatchMap, class EdgeMap, class EntityMap>
+  void write(const Merged_mesh& m, FaceGraph& g, VPM vpm, FacePatchMap fpm, EdgeMap ecm,
+             EntityMap vem, Mesher_result& result) const {
+    using GT = boost::graph_traits<FaceGraph>;
+    using P = typename boost::property_traits<VPM>::value_type;
+    std::vector<typename GT::vertex_descriptor> vd(m.points.size());
+    for (std::size_t i = 0; i < m.points.size(); ++i) {
+      vd[i] = add_vertex(g);
+      put(vpm, vd[i], P(m.points[i].x(), m.points[i].y(), m.points[i].z()));
+      put(vem, vd[i], m.vertex_entity[i]);
+    }
+    for (std::size_t t = 0; t < m.triangles.size(); ++t) {
+      const std::array<typename GT::vertex_descriptor, 3> tri{vd[m.triangles[t][0]], vd[m.triangles[t][1]], vd[m.triangles[t][2]]};
+      const auto f = CGAL::Euler::add_face(tri, g);
+      if (f == GT::null_face()) {
+        ++result.nonmanifold_edges; // the face graph cannot hold it
+        continue;
+      }
+      put(fpm, f, m.triangle_face[t]);
+    }
+    // Vertex descriptors back to indices, to look the edges up among the B-rep edge pieces.
+    std::unordered_map<typename GT::vertex_descriptor, std::size_t,
+                       boost::hash<typename GT::vertex_descriptor>>
+        idx;
+    for (std::size_t i = 0; i < vd.size(); ++i)
+      idx[vd[i]] = i;
+    for (auto e : edges(g)) {
+      const auto h = halfedge(e, g);
+      put(ecm, e, m.brep_edges.count(Merged_mesh::edge_key(idx[source(h, g)], idx[target(h, g)])) > 0);
+    }
+    result.vertices = num_vertices(g);
+    result.triangles = num_faces(g);
+  }
+
+private:
+  void require_discretized() const {
+    if (!m_discretized)
+      throw std::logic_error("Advancing_front_mesher: discretize_curves() must come first");
+  }
+
+  void mark_brep_edges(Merged_mesh& out) const {
+    for (auto e : m_brep.edges()) {
+      if (m_brep.is_degenerate(e))
+        continue;
+      const auto& d = m_num.edges[e.id()];
+      const std::size_t n = d.t.size();
+      auto gid = [&](std::size_t k) {
+        return k == 0 ? m_brep.source(e).id()
+                      : (k == n - 1 ? m_brep.target(e).id() : m_num.edge_offset[e.id()] + k - 1);
+      };
+      for (std::size_t k = 0; k + 1 < n; ++k)
+        out.brep_edges.insert(Merged_mesh::edge_key(gid(k), gid(k + 1)));
+    }
+  }
+
+  static void count_edges(const Merged_mesh& m, Mesher_result& r) {
+    std::unordered_map<std::uint64_t, int> count;
+    count.reserve(m.triangles.size() * 2);
+    for (const auto& t : m.triangles)
+      for (int k = 0; k < 3; ++k)
+        ++count[Merged_mesh::edge_key(t[k], t[(k + 1) % 3])];
+    r.boundary_edges = r.nonmanifold_edges = 0;
+    for (const auto& [k, c] : count) {
+      r.boundary_edges += c == 1;
+      r.nonmanifold_edges += c > 2;
+    }
+  }
+
+public:
+  double seconds_triangulate() const { return m_seconds_triangulate; }
+  double seconds_enhance() const { return m_seconds_enhance; }
+
+private:
+  const BRepTraits& m_brep;
+  const Sizing& m_sizing;
+  const Priority& m_priority;
+  Visitor& m_visitor;
+  Options m_opt;
+  internal::Boundary_numbering m_num;
+  bool m_discretized = false;
+  double m_seconds_triangulate = 0, m_seconds_enhance = 0;
+};
+
+} // namespace Advancing_front_surface_mesher
+} // namespace CGAL
+
+#endif

@@ -1,0 +1,106 @@
+// Copyright (c) 2026 The Advancing_front_surface_mesher authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Author(s): The Advancing_front_surface_mesher authors
+
+#ifndef CGAL_ADVANCING_FRONT_SURFACE_MESHER_MESHER_RESULT_H
+#define CGAL_ADVANCING_FRONT_SURFACE_MESHER_MESHER_RESULT_H
+
+// What a run of the mesher reports: a status per face with its reason, counts, timings per
+// stage, and the statistics of the ideal-point computation (paper figures 7-9).
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Advancing_front_surface_mesher {
+
+/// How the meshing of one B-rep face ended.
+enum class Face_status {
+  not_meshed,     ///< not requested, or not reached because the run stopped
+  meshed,         ///< the front closed
+  front_stalled,  ///< no valid triangle could be formed for the remaining front sides
+  step_limit,     ///< the number of steps exceeded the limit derived from the face's area
+  invalid_front,  ///< the boundary discretization gives no closable front (too few sides)
+  stopped         ///< the visitor asked to stop
+};
+
+inline const char* to_string(Face_status s) {
+  switch (s) {
+  case Face_status::not_meshed: return "not meshed";
+  case Face_status::meshed: return "meshed";
+  case Face_status::front_stalled: return "front stalled";
+  case Face_status::step_limit: return "step limit reached";
+  case Face_status::invalid_front: return "invalid initial front";
+  case Face_status::stopped: return "stopped";
+  }
+  return "unknown";
+}
+
+/// Which ideal-point computation the triangulator uses (paper section 3).
+enum class Ideal_point_method {
+  standard, ///< bisector in parameter space, then Newton; a diverged Newton's last iterate is used
+  improved  ///< 3D midpoint, anisotropy-free normal, relaxed Newton restarts, 3D fallback
+};
+
+/// Counters of the ideal-point computation, summed over the faces.
+struct Ideal_point_statistics {
+  std::size_t calls = 0;             ///< ideal points computed
+  std::size_t newton_iterations = 0; ///< Newton steps over all calls
+  std::size_t restarts = 0;          ///< Newton restarts with a reduced relaxation factor
+  std::size_t fallbacks = 0;         ///< 3D constructions with projection (all restarts failed)
+  std::size_t failures = 0;          ///< calls whose result did not converge (best point used)
+
+  Ideal_point_statistics& operator+=(const Ideal_point_statistics& o) {
+    calls += o.calls;
+    newton_iterations += o.newton_iterations;
+    restarts += o.restarts;
+    fallbacks += o.fallbacks;
+    failures += o.failures;
+    return *this;
+  }
+};
+
+/// The report of one B-rep face.
+struct Face_report {
+  std::size_t face = 0;
+  Face_status status = Face_status::not_meshed;
+  std::string reason;                  ///< where and why, when the face failed
+  std::string surface_type;
+  std::size_t triangles = 0;
+  std::size_t interior_nodes = 0;
+  std::size_t boundary_nodes = 0;
+  std::size_t peak_front_size = 0;     ///< the largest number of front sides during the run
+  std::size_t rejected_candidates = 0; ///< candidate triangles found invalid
+  std::size_t relaxations = 0;         ///< sides that needed relaxed criteria
+  Ideal_point_statistics ideal_point;
+};
+
+/// The report of a whole run.
+struct Mesher_result {
+  std::vector<Face_report> faces;
+  std::size_t vertices = 0;
+  std::size_t triangles = 0;
+  std::size_t boundary_edges = 0;     ///< mesh edges with one triangle
+  std::size_t nonmanifold_edges = 0;  ///< mesh edges with more than two triangles
+  std::size_t degenerate_triangles_removed = 0; ///< collapsed at poles, by design
+  double seconds_discretize = 0, seconds_triangulate = 0, seconds_enhance = 0, seconds_merge = 0;
+  Ideal_point_statistics ideal_point;
+
+  std::size_t failed_faces() const {
+    std::size_t n = 0;
+    for (const Face_report& f : faces)
+      n += f.status != Face_status::meshed && f.status != Face_status::not_meshed;
+    return n;
+  }
+  /// Every requested face meshed and the merged mesh free of non-manifold edges.
+  bool is_success() const { return failed_faces() == 0 && nonmanifold_edges == 0; }
+};
+
+} // namespace Advancing_front_surface_mesher
+} // namespace CGAL
+
+#endif

@@ -1,0 +1,110 @@
+// Copyright (c) 2026 The Advancing_front_surface_mesher authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Author(s): The Advancing_front_surface_mesher authors
+
+#ifndef CGAL_ADVANCING_FRONT_SURFACE_MESHER_INTERNAL_CURVE_DISCRETIZER_H
+#define CGAL_ADVANCING_FRONT_SURFACE_MESHER_INTERNAL_CURVE_DISCRETIZER_H
+
+// Places the nodes of every B-rep edge once: the spacing follows the size specification along
+// the arc length, so that the number of segments is the integral of ds / h(s), rounded, and
+// the nodes divide that integral evenly (smooth spacing, no tiny last segment).
+
+#include <CGAL/Advancing_front_surface_mesher/Geometry/Types.h>
+
+#include <CGAL/number_utils.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <vector>
+
+namespace CGAL {
+namespace Advancing_front_surface_mesher {
+namespace internal {
+
+/// The nodes of one edge, from its source (t0) to its target (t1), ends included.
+struct Edge_discretization {
+  std::vector<double> t;
+  std::vector<Vec3> points;
+  std::size_t segments() const { return t.empty() ? 0 : t.size() - 1; }
+};
+
+template <class P>
+Vec3 to_vec3(const P& p) {
+  return Vec3(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
+}
+
+/// Depends only on the edge and the size specification: the same nodes whichever face or
+/// process asks.
+template <class Traits, class Sizing>
+Edge_discretization discretize_edge(const Traits& tr, typename Traits::Edge_index e,
+                                    const Sizing& sizing) {
+  using Point_3 = typename Traits::Point_3;
+  Edge_discretization d;
+  const auto range = tr.parameter_range(e);
+  const double t0 = CGAL::to_double(range.first), t1 = CGAL::to_double(range.second);
+  const Vec3 ps = to_vec3(tr.point(tr.source(e))), pt = to_vec3(tr.point(tr.target(e)));
+  if (tr.is_degenerate(e)) {
+    d.t = {t0, t1};
+    d.points = {ps, pt};
+    return d;
+  }
+  auto spacing = [&](const Vec3& x) {
+    return CGAL::to_double(sizing.spacing(Point_3(x.x(), x.y(), x.z())));
+  };
+  auto density = [&](double t) { return 1.0 / spacing(to_vec3(tr.point(e, t))); };
+  // Samples dense enough that h varies little between them: a first coarse estimate of the
+  // segment count sets the final sampling.
+  auto integrate = [&](int n, std::vector<double>& ts, std::vector<double>& cum) {
+    ts.resize(n + 1);
+    cum.assign(n + 1, 0.0);
+    for (int i = 0; i <= n; ++i)
+      ts[i] = t0 + (t1 - t0) * i / n;
+    for (int i = 0; i < n; ++i) {
+      const double len = CGAL::to_double(tr.arc_length(e, ts[i], ts[i + 1]));
+      const double mid = 0.5 * (ts[i] + ts[i + 1]);
+      // Simpson's rule for the density over the piece.
+      const double w = (density(ts[i]) + 4 * density(mid) + density(ts[i + 1])) / 6;
+      cum[i + 1] = cum[i] + len * w;
+    }
+  };
+  std::vector<double> ts, cum;
+  integrate(16, ts, cum);
+  const int n = static_cast<int>(std::min(1e6, std::max(16.0, 8 * std::ceil(cum.back()))));
+  if (n > 16)
+    integrate(n, ts, cum);
+  const double total = cum.back();
+  const bool closed = tr.source(e) == tr.target(e);
+  // A closed edge needs three segments to bound anything; a strongly curved one two, so that
+  // two edges between the same vertices never collapse onto one chord.
+  const double chord = (ps - pt).norm();
+  const double length = CGAL::to_double(tr.arc_length(e, t0, t1));
+  std::size_t segs = static_cast<std::size_t>(std::max(1.0, std::round(total)));
+  if (closed)
+    segs = std::max<std::size_t>(segs, 3);
+  else if (chord < 0.9 * length)
+    segs = std::max<std::size_t>(segs, 2);
+  d.t.push_back(t0);
+  std::size_t j = 0;
+  for (std::size_t k = 1; k < segs; ++k) {
+    const double target = total * k / segs;
+    while (j + 1 < cum.size() && cum[j + 1] < target)
+      ++j;
+    const double a = cum[j], b = cum[j + 1];
+    const double s = b > a ? (target - a) / (b - a) : 0.0;
+    d.t.push_back(ts[j] + s * (ts[j + 1] - ts[j]));
+  }
+  d.t.push_back(t1);
+  d.points.reserve(d.t.size());
+  d.points.push_back(ps);
+  for (std::size_t k = 1; k + 1 < d.t.size(); ++k)
+    d.points.push_back(to_vec3(tr.point(e, d.t[k])));
+  d.points.push_back(pt);
+  return d;
+}
+
+} // namespace internal
+} // namespace Advancing_front_surface_mesher
+} // namespace CGAL
+
+#endif

@@ -1,0 +1,172 @@
+// Copyright (c) 2026 The Advancing_front_surface_mesher authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Author(s): The Advancing_front_surface_mesher authors
+
+#ifndef CGAL_ADVANCING_FRONT_SURFACE_MESHER_INTERNAL_ENHANCER_H
+#define CGAL_ADVANCING_FRONT_SURFACE_MESHER_INTERNAL_ENHANCER_H
+
+// The mesh enhancer of one face (paper section 2): diagonal swaps that raise the worse 3D
+// quality of the two triangles, then smoothing of the interior nodes — each moved to the mean
+// of its neighbours in 3D and projected back on the surface — kept only where every incident
+// triangle stays valid in parameter space and no worse in 3D. Boundary nodes (on B-rep edges and
+// vertices) never move, and B-rep edges are never swapped: they have one triangle in the face.
+
+#include <CGAL/Advancing_front_surface_mesher/internal/Face_geometry.h>
+#include <CGAL/Advancing_front_surface_mesher/internal/Front_triangulator.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+
+#include <algorithm>
+#include <array>
+#include <cstdint>
+#include <unordered_map>
+#include <vector>
+
+namespace CGAL {
+namespace Advancing_front_surface_mesher {
+namespace internal {
+
+template <class Geometry>
+class Enhancer {
+public:
+  using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+
+  Enhancer(const Geometry& g, Face_mesh& m) : m_g(g), m_m(m) {}
+
+  void run(int swap_passes = 3, int smoothing_passes = 3) {
+    for (int i = 0; i < swap_passes; ++i)
+      if (swap_pass() == 0)
+        break;
+    for (int i = 0; i < smoothing_passes; ++i)
+      smooth_pass();
+    for (int i = 0; i < swap_passes; ++i)
+      if (swap_pass() == 0)
+        break;
+  }
+
+private:
+  bool left_turn(std::uint32_t a, std::uint32_t b, std::uint32_t c) const {
+    const Vec2 &A = m_m.nodes[a].uv, &B = m_m.nodes[b].uv, &C = m_m.nodes[c].uv;
+    return CGAL::orientation(K::Point_2(A.x(), A.y()), K::Point_2(B.x(), B.y()),
+                             K::Point_2(C.x(), C.y())) == CGAL::LEFT_TURN;
+  }
+  // 3D quality, or -1 for a triangle folded against the surface normal.
+  double quality(std::uint32_t a, std::uint32_t b, std::uint32_t c) const {
+    const Face_node &na = m_m.nodes[a], &nb = m_m.nodes[b], &nc = m_m.nodes[c];
+    const Vec3 nt = (nb.point - na.point).cross(nc.point - na.point);
+    const Vec3 ns = m_g.natural_normal((na.uv + nb.uv + nc.uv) / 3);
+    if (!(nt.dot(ns) > 0))
+      return -1;
+    return gamma_quality(na.point, nb.point, nc.point);
+  }
+  bool collapsed(const Triangle& t) const {
+    auto same = [&](std::uint32_t i, std::uint32_t j) {
+      return m_m.nodes[i].vertex != no_vertex && m_m.nodes[i].vertex == m_m.nodes[j].vertex;
+    };
+    return same(t[0], t[1]) || same(t[1], t[2]) || same(t[2], t[0]);
+  }
+  static std::uint64_t edge_key(std::uint32_t a, std::uint32_t b) {
+    return a < b ? (std::uint64_t(a) << 32 | b) : (std::uint64_t(b) << 32 | a);
+  }
+
+  std::size_t swap_pass() {
+    std::vector<Triangle>& tris = m_m.triangles;
+    // Interior edges in a fixed order: the triangles on both sides.
+    std::unordered_map<std::uint64_t, std::array<std::uint32_t, 2>> adj;
+    adj.reserve(tris.size() * 2);
+    for (std::uint32_t t = 0; t < tris.size(); ++t)
+      for (int k = 0; k < 3; ++k) {
+        auto& e = adj.try_emplace(edge_key(tris[t][k], tris[t][(k + 1) % 3]), std::array<std::uint32_t, 2>{no_id, no_id}).first->second;
+        (e[0] == no_id ? e[0] : e[1]) = t;
+      }
+    std::vector<std::uint64_t> keys;
+    keys.reserve(adj.size());
+    for (const auto& [k, e] : adj)
+      if (e[1] != no_id)
+        keys.push_back(k);
+    std::sort(keys.begin(), keys.end());
+    std::vector<char> touched(tris.size(), 0);
+    std::size_t swaps = 0;
+    for (std::uint64_t k : keys) {
+      const auto e = adj[k];
+      if (touched[e[0]] || touched[e[1]])
+        continue; // its neighbourhood changed in this pass
+      Triangle& t1 = tris[e[0]];
+      Triangle& t2 = tris[e[1]];
+      if (collapsed(t1) || collapsed(t2))
+        continue;
+      // Rotate so that t1 = (a, b, c) and t2 = (b, a, d).
+      const std::uint32_t ea = std::uint32_t(k >> 32), eb = std::uint32_t(k & 0xffffffffu);
+      int i1 = 0;
+      while (!((t1[i1] == ea && t1[(i1 + 1) % 3] == eb) || (t1[i1] == eb && t1[(i1 + 1) % 3] == ea)))
+        ++i1;
+      const std::uint32_t a = t1[i1], b = t1[(i1 + 1) % 3], c = t1[(i1 + 2) % 3];
+      std::uint32_t d = no_id;
+      for (int j = 0; j < 3; ++j)
+        if (t2[j] != a && t2[j] != b)
+          d = t2[j];
+      if (d == no_id || c == d)
+        continue;
+      if (!left_turn(c, a, d) || !left_turn(d, b, c))
+        continue;
+      const double before = std::min(quality(a, b, c), quality(b, a, d));
+      const double after = std::min(quality(c, a, d), quality(d, b, c));
+      if (after > before + 1e-6) {
+        t1 = {c, a, d};
+        t2 = {d, b, c};
+        touched[e[0]] = touched[e[1]] = 1;
+        ++swaps;
+      }
+    }
+    return swaps;
+  }
+
+  void smooth_pass() {
+    const std::size_t n = m_m.nodes.size();
+    std::vector<std::vector<std::uint32_t>> around(n);
+    for (std::uint32_t t = 0; t < m_m.triangles.size(); ++t)
+      for (std::uint32_t v : m_m.triangles[t])
+        around[v].push_back(t);
+    for (std::uint32_t v = std::uint32_t(m_m.boundary_nodes); v < n; ++v) {
+      if (around[v].empty())
+        continue;
+      Vec3 mean = Vec3::Zero();
+      double old_q = 1;
+      for (std::uint32_t t : around[v]) {
+        const Triangle& tr = m_m.triangles[t];
+        for (std::uint32_t w : tr)
+          if (w != v)
+            mean += m_m.nodes[w].point;
+        old_q = std::min(old_q, quality(tr[0], tr[1], tr[2]));
+      }
+      mean /= double(2 * around[v].size());
+      const auto uv = m_g.project(mean, m_m.nodes[v].uv);
+      if (!uv)
+        continue;
+      const Face_node saved = m_m.nodes[v];
+      m_m.nodes[v].uv = *uv;
+      m_m.nodes[v].point = m_g.point(*uv);
+      double new_q = 1;
+      bool ok = true;
+      for (std::uint32_t t : around[v]) {
+        const Triangle& tr = m_m.triangles[t];
+        if (!left_turn(tr[0], tr[1], tr[2])) {
+          ok = false;
+          break;
+        }
+        new_q = std::min(new_q, quality(tr[0], tr[1], tr[2]));
+      }
+      if (!ok || new_q < old_q)
+        m_m.nodes[v] = saved;
+    }
+  }
+
+  const Geometry& m_g;
+  Face_mesh& m_m;
+};
+
+} // namespace internal
+} // namespace Advancing_front_surface_mesher
+} // namespace CGAL
+
+#endif

@@ -1,0 +1,110 @@
+// Copyright (c) 2026 The Advancing_front_surface_mesher authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Author(s): The Advancing_front_surface_mesher authors
+
+#ifndef CGAL_ADVANCING_FRONT_SURFACE_MESHER_INTERNAL_FACE_GEOMETRY_H
+#define CGAL_ADVANCING_FRONT_SURFACE_MESHER_INTERNAL_FACE_GEOMETRY_H
+
+// One B-rep face seen by the triangulator: surface evaluation in native coordinates, the size
+// specification, and the local metric M = G / h^2 (G the first fundamental form), in which a
+// parameter-space vector of the target length has unit length.
+
+#include <CGAL/Advancing_front_surface_mesher/Geometry/Types.h>
+#include <CGAL/Advancing_front_surface_mesher/internal/Curve_discretizer.h>
+
+#include <Eigen/Dense>
+
+#include <CGAL/number_utils.h>
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+
+namespace CGAL {
+namespace Advancing_front_surface_mesher {
+namespace internal {
+
+template <class Traits, class Sizing>
+class Face_geometry {
+public:
+  using Face_index = typename Traits::Face_index;
+  using Point_2 = typename Traits::Point_2;
+  using Point_3 = typename Traits::Point_3;
+
+  Face_geometry(const Traits& t, Face_index f, const Sizing& s)
+      : m_t(t), m_f(f), m_s(s), m_box(t.parameter_bounds(f)), m_reversed(t.is_reversed(f)) {}
+
+  const Traits& traits() const { return m_t; }
+  Face_index face() const { return m_f; }
+  const Parameter_box& box() const { return m_box; }
+
+  Surface_derivatives evaluate(const Vec2& uv, int order) const {
+    const auto e = m_t.evaluate(m_f, Point_2(uv.x(), uv.y()), order);
+    Surface_derivatives d;
+    d.point = to_vec3(e.point);
+    d.du = to_vec3(e.du);
+    d.dv = to_vec3(e.dv);
+    d.duu = to_vec3(e.duu);
+    d.duv = to_vec3(e.duv);
+    d.dvv = to_vec3(e.dvv);
+    return d;
+  }
+  Vec3 point(const Vec2& uv) const { return evaluate(uv, 0).point; }
+  /// The natural normal Su x Sv (unit), the one a counter-clockwise parameter triangle has.
+  Vec3 natural_normal(const Vec2& uv) const {
+    const Vec3 n = to_vec3(m_t.normal(m_f, Point_2(uv.x(), uv.y())));
+    return m_reversed ? Vec3(-n) : n;
+  }
+  double spacing(const Vec3& p) const {
+    return CGAL::to_double(m_s.spacing(Point_3(p.x(), p.y(), p.z())));
+  }
+  std::optional<Vec2> project(const Vec3& p, const Vec2& hint) const {
+    const auto r = m_t.project(m_f, Point_3(p.x(), p.y(), p.z()), Point_2(hint.x(), hint.y()));
+    if (!r.success)
+      return std::nullopt;
+    return Vec2(CGAL::to_double(r.uv.x()), CGAL::to_double(r.uv.y()));
+  }
+
+  /// The metric at uv. Where the first fundamental form is singular (a pole, an apex) it is
+  /// taken at a point moved towards `inward`, which stands for the nearby interior.
+  Eigen::Matrix2d metric(const Vec2& uv, const Vec2& inward = Vec2::Zero()) const {
+    Vec2 q = uv;
+    const double scale = std::max(m_box.u.length(), m_box.v.length());
+    Vec2 dir = inward.norm() > 0 ? Vec2(inward.normalized()) : Vec2(center() - uv);
+    if (dir.norm() > 0)
+      dir.normalize();
+    for (int k = 0; k < 6; ++k) {
+      const Surface_derivatives e = evaluate(q, 1);
+      Eigen::Matrix2d g;
+      g << e.du.dot(e.du), e.du.dot(e.dv), e.du.dot(e.dv), e.dv.dot(e.dv);
+      const double tr = g.trace();
+      if (g.determinant() > 1e-10 * tr * tr && tr > 0) {
+        const double h = spacing(e.point);
+        return g / (h * h);
+      }
+      q = uv + dir * scale * std::pow(10.0, -6 + k);
+    }
+    // A whole neighbourhood is singular: an isotropic guess keeps the front moving.
+    const double h = spacing(point(uv));
+    const Surface_derivatives e = evaluate(center(), 1);
+    const double s = std::max(e.du.squaredNorm(), e.dv.squaredNorm());
+    return Eigen::Matrix2d::Identity() * s / (h * h);
+  }
+
+  Vec2 center() const {
+    return Vec2(0.5 * (m_box.u.min + m_box.u.max), 0.5 * (m_box.v.min + m_box.v.max));
+  }
+
+private:
+  const Traits& m_t;
+  Face_index m_f;
+  const Sizing& m_s;
+  Parameter_box m_box;
+  bool m_reversed;
+};
+
+} // namespace internal
+} // namespace Advancing_front_surface_mesher
+} // namespace CGAL
+
+#endif

@@ -1,0 +1,471 @@
+// Copyright (c) 2026 The Advancing_front_surface_mesher authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Author(s): The Advancing_front_surface_mesher authors
+
+#ifndef CGAL_ADVANCING_FRONT_SURFACE_MESHER_INTERNAL_FRONT_TRIANGULATOR_H
+#define CGAL_ADVANCING_FRONT_SURFACE_MESHER_INTERNAL_FRONT_TRIANGULATOR_H
+
+// The advancing-front triangulation of one face in its parameter space (paper section 3):
+// take the side of highest priority, compute its ideal point, gather candidate nodes from the
+// spatial index, form the first valid triangle, update the front; relax the criteria when no
+// candidate fits, and stop the face with a reason when the front cannot move.
+//
+// Validity is decided in parameter space with exact predicates — the image of a valid
+// parameter triangulation under the (injective) surface map is a valid surface mesh — and the
+// triangle must also face the right way and be of acceptable shape in 3D, where 2D and 3D
+// disagree on distorted parametrizations.
+
+#include <CGAL/Advancing_front_surface_mesher/Front_priority.h>
+#include <CGAL/Advancing_front_surface_mesher/Mesher_result.h>
+#include <CGAL/Advancing_front_surface_mesher/internal/Ideal_point.h>
+#include <CGAL/Advancing_front_surface_mesher/internal/Uv_grid.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <queue>
+#include <sstream>
+#include <string>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Advancing_front_surface_mesher {
+namespace internal {
+
+constexpr std::size_t no_vertex = std::numeric_limits<std::size_t>::max();
+constexpr std::uint32_t no_id = std::numeric_limits<std::uint32_t>::max();
+
+/// A node of a face mesh: parameters, 3D point, and the global mesh vertex for boundary nodes
+/// (interior nodes get theirs at the merge).
+struct Face_node {
+  Vec2 uv;
+  Vec3 point;
+  std::size_t vertex;
+};
+
+using Triangle = std::array<std::uint32_t, 3>;
+
+/// The mesh of one face in local node indices; triangles are counter-clockwise in parameter
+/// space. The first `boundary_nodes` nodes are the initial front's.
+struct Face_mesh {
+  std::vector<Face_node> nodes;
+  std::vector<Triangle> triangles;
+  std::size_t boundary_nodes = 0;
+};
+
+/// 3D shape quality 2 r_in / R_circ = 16 A^2 / (a b c (a + b + c)): 1 equilateral, 0 degenerate.
+inline double gamma_quality(const Vec3& a, const Vec3& b, const Vec3& c) {
+  const double la = (b - c).norm(), lb = (c - a).norm(), lc = (a - b).norm();
+  const double area2 = (b - a).cross(c - a).squaredNorm() / 4;
+  const double den = la * lb * lc * (la + lb + lc);
+  return den > 0 ? 16 * area2 / den : 0.0;
+}
+
+template <class Geometry, class Priority, class Visitor>
+class Front_triangulator {
+public:
+  using Key = typename Priority::Key;
+  using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+
+  struct Options {
+    Ideal_point_method method = Ideal_point_method::improved;
+    std::size_t max_steps = 0; // 0: derived from the initial front
+  };
+
+  Front_triangulator(const Geometry& g, const Priority& p, Visitor& v, const Options& o,
+                     Face_report& report)
+      : m_g(g), m_priority(p), m_visitor(v), m_opt(o), m_report(report),
+        m_ideal(g, o.method, report.ideal_point) {}
+
+  /// Meshes the region bounded by `sides` (pairs of node indices of `mesh.nodes`, the region on
+  /// their left) into `mesh.triangles`, adding interior nodes.
+  Face_status run(Face_mesh& mesh, const std::vector<std::array<std::uint32_t, 2>>& sides) {
+    m_mesh = &mesh;
+    if (sides.size() < 3) {
+      m_report.reason = "the initial front has " + std::to_string(sides.size()) + " sides";
+      return Face_status::invalid_front;
+    }
+    setup_grid(sides);
+    m_degree.assign(mesh.nodes.size(), 0);
+    m_in.assign(mesh.nodes.size(), no_id);
+    m_out.assign(mesh.nodes.size(), no_id);
+    for (std::uint32_t i = 0; i < mesh.nodes.size(); ++i)
+      m_grid.insert_node(i, mesh.nodes[i].uv);
+    for (const auto& s : sides)
+      add_side(s[0], s[1]);
+    const std::size_t max_steps =
+        m_opt.max_steps ? m_opt.max_steps : 200 * sides.size() * sides.size() + 10000;
+    std::vector<std::uint32_t> deferred;
+    std::size_t progress_mark = 0;
+    while (m_alive_sides > 0) {
+      if (m_visitor.stop_requested())
+        return Face_status::stopped;
+      if (m_heap.empty()) {
+        if (deferred.empty())
+          break;
+        if (m_mesh->triangles.size() == progress_mark) {
+          describe_stall(deferred);
+          return Face_status::front_stalled;
+        }
+        progress_mark = m_mesh->triangles.size();
+        for (std::uint32_t s : deferred)
+          if (m_sides[s].alive)
+            push(s);
+        deferred.clear();
+        continue;
+      }
+      const auto [key, sid] = m_heap.top();
+      m_heap.pop();
+      if (!m_sides[sid].alive)
+        continue; // a side is in the heap at most once: pushed when created or re-queued
+      if (++m_steps > max_steps) {
+        m_report.reason = "more than " + std::to_string(max_steps) + " steps";
+        return Face_status::step_limit;
+      }
+      bool done = false;
+      for (int level = 0; level < 3 && !done; ++level) {
+        done = advance(sid, level);
+        if (!done && level == 0)
+          ++m_report.relaxations;
+      }
+      if (!done)
+        deferred.push_back(sid);
+      m_visitor.on_front_size(m_g.face(), m_mesh->triangles.size(), m_alive_sides);
+    }
+    return m_alive_sides == 0 ? Face_status::meshed : Face_status::front_stalled;
+  }
+
+private:
+  struct Side {
+    std::uint32_t a, b;
+    bool alive;
+  };
+  struct Level {
+    double search, quality, cos_normal, clearance;
+  };
+  static constexpr Level levels[3] = {
+      {1.6, 0.30, 0.30, 0.45}, {2.5, 0.08, 0.10, 0.30}, {4.0, 0.005, 0.0, 0.12}};
+
+  static std::uint64_t key_of(std::uint32_t a, std::uint32_t b) { return (std::uint64_t(a) << 32) | b; }
+  const Face_node& node(std::uint32_t i) const { return m_mesh->nodes[i]; }
+  static K::Point_2 kp(const Vec2& p) { return K::Point_2(p.x(), p.y()); }
+  static bool left_turn(const Vec2& a, const Vec2& b, const Vec2& c) {
+    return CGAL::orientation(kp(a), kp(b), kp(c)) == CGAL::LEFT_TURN;
+  }
+
+  void setup_grid(const std::vector<std::array<std::uint32_t, 2>>& sides) {
+    const Parameter_box& b = m_g.box();
+    double su = 0, sv = 0;
+    int n = 0;
+    for (int i = 0; i < 5; ++i)
+      for (int j = 0; j < 5; ++j) {
+        const Vec2 uv(b.u.min + b.u.length() * (i + 0.5) / 5, b.v.min + b.v.length() * (j + 0.5) / 5);
+        const Surface_derivatives e = m_g.evaluate(uv, 1);
+        su += e.du.norm();
+        sv += e.dv.norm();
+        ++n;
+      }
+    su = std::max(su / n, 1e-300);
+    sv = std::max(sv / n, 1e-300);
+    double len = 0;
+    for (const auto& s : sides)
+      len += (node(s[0]).point - node(s[1]).point).norm();
+    const double h = std::max(len / sides.size(), 1e-300);
+    m_grid = Uv_grid(b, h / su, h / sv, 4 * sides.size() * sides.size() + 4096);
+  }
+
+  void push(std::uint32_t sid) {
+    Side& s = m_sides[sid];
+    const Vec3& pa = node(s.a).point;
+    const Vec3& pb = node(s.b).point;
+    const double length = (pa - pb).norm();
+    const double target = m_g.spacing(0.5 * (pa + pb));
+    m_heap.push({m_priority(Front_side_info{length, target, m_steps, sid}), sid});
+  }
+
+  void add_side(std::uint32_t a, std::uint32_t b) {
+    const std::uint32_t id = std::uint32_t(m_sides.size());
+    m_sides.push_back({a, b, true});
+    m_map[key_of(a, b)] = id;
+    ++m_degree[a];
+    ++m_degree[b];
+    m_out[a] = id;
+    m_in[b] = id;
+    const Vec2 &pa = node(a).uv, &pb = node(b).uv;
+    m_grid.insert_side(id, pa.cwiseMin(pb), pa.cwiseMax(pb));
+    ++m_alive_sides;
+    m_report.peak_front_size = std::max(m_report.peak_front_size, m_alive_sides);
+    push(id);
+  }
+
+  void kill_side(std::uint32_t id) {
+    Side& s = m_sides[id];
+    s.alive = false;
+    m_map.erase(key_of(s.a, s.b));
+    --m_degree[s.a];
+    --m_degree[s.b];
+    if (m_out[s.a] == id)
+      m_out[s.a] = no_id;
+    if (m_in[s.b] == id)
+      m_in[s.b] = no_id;
+    --m_alive_sides;
+  }
+
+  std::uint32_t find_side(std::uint32_t a, std::uint32_t b) const {
+    auto it = m_map.find(key_of(a, b));
+    return it == m_map.end() ? no_id : it->second;
+  }
+
+  // Tries to form a triangle on side `sid` with the criteria of `level`.
+  bool advance(std::uint32_t sid, int level) {
+    const Level lv = levels[level];
+    const std::uint32_t a = m_sides[sid].a, b = m_sides[sid].b;
+    const Face_node &na = node(a), &nb = node(b);
+    const Vec2 d = nb.uv - na.uv;
+    const Vec2 mid = 0.5 * (na.uv + nb.uv);
+    const Eigen::Matrix2d m = m_g.metric(mid, Vec2(-d.y(), d.x()));
+    const double h = m_g.spacing(0.5 * (na.point + nb.point));
+    const double chord = (nb.point - na.point).norm();
+    const double length = chord > 1e-9 * h ? chord : h * std::sqrt(d.dot(m * d));
+    const double r = std::min(std::max(h, 0.55 * length), 2.0 * length);
+    const Ideal_point ip = m_ideal({na.uv, nb.uv, na.point, nb.point, r, h}, m);
+
+    // Candidates: front nodes near the ideal point, in metric distance (units of h).
+    const Eigen::Matrix2d mi = m.inverse();
+    const double reach = lv.search * r / h;
+    const Vec2 ext(reach * std::sqrt(std::max(mi(0, 0), 0.0)), reach * std::sqrt(std::max(mi(1, 1), 0.0)));
+    std::vector<std::pair<double, std::uint32_t>> cand;
+    auto metric_dist = [&](const Vec2& p, const Vec2& q) {
+      const Vec2 x = p - q;
+      return std::sqrt(std::max(x.dot(m * x), 0.0));
+    };
+    const bool ideal_ok = ip.uv.allFinite();
+    const Vec2 centre = ideal_ok ? ip.uv : mid;
+    m_grid.for_nodes(centre - ext, centre + ext, [&](std::uint32_t i) { return m_degree[i] > 0; },
+                     [&](std::uint32_t i) {
+                       if (i != a && i != b)
+                         cand.push_back({metric_dist(node(i).uv, centre), i});
+                     });
+    for (std::uint32_t nb_side : {m_in[a], m_out[b]})
+      if (nb_side != no_id) {
+        const std::uint32_t i = nb_side == m_in[a] ? m_sides[nb_side].a : m_sides[nb_side].b;
+        if (i != a && i != b)
+          cand.push_back({metric_dist(node(i).uv, centre), i});
+      }
+    std::sort(cand.begin(), cand.end());
+    cand.erase(std::unique(cand.begin(), cand.end()), cand.end());
+    // The new point competes as if it were at half the target distance from the ideal point:
+    // existing nodes closer than that are preferred to creating a node next to them.
+    const double new_rank = 0.5 * r / h;
+    bool tried_new = !ideal_ok;
+    for (const auto& [dist, i] : cand) {
+      if (!tried_new && dist > new_rank) {
+        tried_new = true;
+        if (try_new(sid, ip, m, h, r, lv))
+          return true;
+      }
+      if (dist > reach)
+        break;
+      if (valid(a, b, i, lv, m, h, r, false)) {
+        commit(sid, i);
+        return true;
+      }
+      ++m_report.rejected_candidates;
+    }
+    if (!tried_new && try_new(sid, ip, m, h, r, lv))
+      return true;
+    if (level == 2 && ideal_ok) {
+      // Last resort: lower apexes on the way from the side to the ideal point.
+      for (double f : {0.6, 0.35}) {
+        Ideal_point q = ip;
+        q.uv = mid + f * (ip.uv - mid);
+        q.point = m_g.point(q.uv);
+        if (try_new(sid, q, m, h, r, lv))
+          return true;
+      }
+    }
+    return false;
+  }
+
+  bool try_new(std::uint32_t sid, const Ideal_point& ip, const Eigen::Matrix2d& m, double h,
+               double r, const Level& lv) {
+    if (!ip.uv.allFinite() || !ip.point.allFinite())
+      return false;
+    const std::uint32_t c = std::uint32_t(m_mesh->nodes.size());
+    m_mesh->nodes.push_back({ip.uv, ip.point, no_vertex});
+    m_degree.push_back(0);
+    m_in.push_back(no_id);
+    m_out.push_back(no_id);
+    if (valid(m_sides[sid].a, m_sides[sid].b, c, lv, m, h, r, true)) {
+      m_grid.insert_node(c, ip.uv);
+      commit(sid, c);
+      return true;
+    }
+    ++m_report.rejected_candidates;
+    m_mesh->nodes.pop_back();
+    m_degree.pop_back();
+    m_in.pop_back();
+    m_out.pop_back();
+    return false;
+  }
+
+  bool same_vertex(std::uint32_t i, std::uint32_t j) const {
+    return node(i).vertex != no_vertex && node(i).vertex == node(j).vertex;
+  }
+
+  bool valid(std::uint32_t a, std::uint32_t b, std::uint32_t c, const Level& lv,
+             const Eigen::Matrix2d& m, double h, double r, bool is_new) {
+    const Vec2 &A = node(a).uv, &B = node(b).uv, &C = node(c).uv;
+    if (!left_turn(A, B, C))
+      return false;
+    if (same_vertex(a, c) || same_vertex(b, c))
+      return false;
+    // 3D: orientation against the surface and shape, except for the triangles on a pole side,
+    // which collapse at the merge by design.
+    if (!same_vertex(a, b)) {
+      const Vec3 &pa = node(a).point, &pb = node(b).point, &pc = node(c).point;
+      const Vec3 nt = (pb - pa).cross(pc - pa);
+      const double ntn = nt.norm();
+      if (!(ntn > 0))
+        return false;
+      const Vec3 ns = m_g.natural_normal((A + B + C) / 3);
+      if (nt.dot(ns) < lv.cos_normal * ntn)
+        return false;
+      if (gamma_quality(pa, pb, pc) < lv.quality)
+        return false;
+    }
+    const Vec2 lo = A.cwiseMin(B).cwiseMin(C), hi = A.cwiseMax(B).cwiseMax(C);
+    // No front node inside or on the triangle.
+    bool clear = true;
+    m_grid.for_nodes(lo, hi, [&](std::uint32_t i) { return m_degree[i] > 0; }, [&](std::uint32_t i) {
+      if (!clear || i == a || i == b || i == c)
+        return;
+      const Vec2& P = node(i).uv;
+      if (P.x() < lo.x() || P.y() < lo.y() || P.x() > hi.x() || P.y() > hi.y())
+        return;
+      if (CGAL::orientation(kp(A), kp(B), kp(P)) != CGAL::RIGHT_TURN &&
+          CGAL::orientation(kp(B), kp(C), kp(P)) != CGAL::RIGHT_TURN &&
+          CGAL::orientation(kp(C), kp(A), kp(P)) != CGAL::RIGHT_TURN)
+        clear = false;
+    });
+    if (!clear)
+      return false;
+    // The new edges cross no front side.
+    const bool ac_closes = find_side(c, a) != no_id, cb_closes = find_side(b, c) != no_id;
+    m_grid.for_sides(lo, hi, [&](std::uint32_t s) { return m_sides[s].alive; }, [&](std::uint32_t s) {
+      if (!clear)
+        return;
+      const std::uint32_t p = m_sides[s].a, q = m_sides[s].b;
+      if ((!ac_closes && crosses(a, c, p, q)) || (!cb_closes && crosses(c, b, p, q)))
+        clear = false;
+    });
+    if (!clear)
+      return false;
+    if (is_new && !clearance_ok(c, m, h, r, lv))
+      return false;
+    return true;
+  }
+
+  // Whether segment (i, j) meets side (p, q) other than at a shared node.
+  bool crosses(std::uint32_t i, std::uint32_t j, std::uint32_t p, std::uint32_t q) const {
+    if (i == p || i == q || j == p || j == q)
+      return false;
+    const auto I = kp(node(i).uv), J = kp(node(j).uv), P = kp(node(p).uv), Q = kp(node(q).uv);
+    return CGAL::do_intersect(K::Segment_2(I, J), K::Segment_2(P, Q));
+  }
+
+  // A new node keeps a distance from the front: from its nodes and sides, in the metric.
+  bool clearance_ok(std::uint32_t c, const Eigen::Matrix2d& m, double h, double r, const Level& lv) {
+    const double need = lv.clearance * r / h; // metric units
+    const Eigen::Matrix2d mi = m.inverse();
+    const Vec2 ext(need * std::sqrt(std::max(mi(0, 0), 0.0)), need * std::sqrt(std::max(mi(1, 1), 0.0)));
+    const Vec2 C = node(c).uv;
+    const Eigen::LLT<Eigen::Matrix2d> llt(m);
+    const Eigen::Matrix2d lt = Eigen::Matrix2d(llt.matrixL()).transpose();
+    const Vec2 Cn = lt * C;
+    bool ok = true;
+    m_grid.for_nodes(C - ext, C + ext, [&](std::uint32_t i) { return m_degree[i] > 0; }, [&](std::uint32_t i) {
+      if (ok && i != c && (lt * node(i).uv - Cn).norm() < need)
+        ok = false;
+    });
+    if (!ok)
+      return false;
+    m_grid.for_sides(C - ext, C + ext, [&](std::uint32_t s) { return m_sides[s].alive; }, [&](std::uint32_t s) {
+      if (!ok)
+        return;
+      const Vec2 P = lt * node(m_sides[s].a).uv, Q = lt * node(m_sides[s].b).uv;
+      const Vec2 pq = Q - P;
+      const double t = std::clamp((Cn - P).dot(pq) / std::max(pq.squaredNorm(), 1e-300), 0.0, 1.0);
+      if ((P + t * pq - Cn).norm() < need)
+        ok = false;
+    });
+    return ok;
+  }
+
+  void commit(std::uint32_t sid, std::uint32_t c) {
+    const std::uint32_t a = m_sides[sid].a, b = m_sides[sid].b;
+    m_mesh->triangles.push_back({a, b, c});
+    kill_side(sid);
+    if (const std::uint32_t s = find_side(c, a); s != no_id)
+      kill_side(s);
+    else
+      add_side(a, c);
+    if (const std::uint32_t s = find_side(b, c); s != no_id)
+      kill_side(s);
+    else
+      add_side(c, b);
+    m_visitor.on_triangle_created(m_g.face(), a, b, c);
+  }
+
+  void describe_stall(const std::vector<std::uint32_t>& deferred) {
+    std::size_t open = 0;
+    const Side* first = nullptr;
+    for (std::uint32_t s : deferred)
+      if (m_sides[s].alive) {
+        ++open;
+        if (!first)
+          first = &m_sides[s];
+      }
+    std::ostringstream os;
+    os << open << " front sides could not be closed";
+    if (first) {
+      const Face_node& n = node(first->a);
+      os << ", the first at (u, v) = (" << n.uv.x() << ", " << n.uv.y() << "), xyz = ("
+         << n.point.x() << ", " << n.point.y() << ", " << n.point.z() << ")";
+    }
+    m_report.reason = os.str();
+  }
+
+  const Geometry& m_g;
+  const Priority& m_priority;
+  Visitor& m_visitor;
+  Options m_opt;
+  Face_report& m_report;
+  Ideal_point_solver<Geometry> m_ideal;
+  Face_mesh* m_mesh = nullptr;
+  Uv_grid m_grid;
+  std::vector<Side> m_sides;
+  std::unordered_map<std::uint64_t, std::uint32_t> m_map;
+  std::vector<int> m_degree;
+  std::vector<std::uint32_t> m_in, m_out;
+  std::priority_queue<std::pair<Key, std::uint32_t>, std::vector<std::pair<Key, std::uint32_t>>,
+                      std::greater<std::pair<Key, std::uint32_t>>>
+      m_heap;
+  std::size_t m_alive_sides = 0;
+  std::size_t m_steps = 0;
+};
+
+} // namespace internal
+} // namespace Advancing_front_surface_mesher
+} // namespace CGAL
+
+#endif

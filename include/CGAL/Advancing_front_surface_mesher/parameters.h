@@ -1,0 +1,59 @@
+// Copyright (c) 2026 The Advancing_front_surface_mesher authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Author(s): The Advancing_front_surface_mesher authors
+
+#ifndef CGAL_ADVANCING_FRONT_SURFACE_MESHER_PARAMETERS_H
+#define CGAL_ADVANCING_FRONT_SURFACE_MESHER_PARAMETERS_H
+
+// The package's own named parameters. CGAL's chainable list cannot be extended from outside,
+// so each of ours is a free function that takes the parameters built so far as an optional
+// second argument:
+//   namespace AFSM_np = CGAL::Advancing_front_surface_mesher::parameters;
+//   auto np = AFSM_np::enhance(false, AFSM_np::ideal_point_method(m)).verbose(true);
+// CGAL's own tags (face_patch_map, vertex_point_map, edge_is_constrained_map, visitor, verbose)
+// chain as members as usual.
+
+#include <CGAL/Named_function_parameters.h>
+
+namespace CGAL {
+namespace Advancing_front_surface_mesher {
+namespace internal_np {
+enum front_priority_t { front_priority };
+enum ideal_point_method_t { ideal_point_method };
+enum enhance_t { enhance };
+enum faces_to_mesh_t { faces_to_mesh };
+enum maximum_number_of_triangles_t { maximum_number_of_triangles };
+enum vertex_brep_entity_map_t { vertex_brep_entity_map };
+} // namespace internal_np
+
+namespace parameters {
+
+using Default = CGAL::parameters::Default_named_parameters;
+
+#define CGAL_AFSM_NAMED_PARAMETER(NAME)                                                           \
+  template <class T, class Base = Default>                                                       \
+  CGAL::Named_function_parameters<T, internal_np::NAME##_t, Base> NAME(const T& value,           \
+                                                                       const Base& base = Base()) { \
+    return CGAL::Named_function_parameters<T, internal_np::NAME##_t, Base>(value, base);          \
+  }
+
+/// The front priority object (a model of `FrontPriority`); its type is the compile-time policy.
+CGAL_AFSM_NAMED_PARAMETER(front_priority)
+/// `Ideal_point_method::improved` (default) or `Ideal_point_method::standard`.
+CGAL_AFSM_NAMED_PARAMETER(ideal_point_method)
+/// `false` switches the enhancer (swaps and smoothing) off.
+CGAL_AFSM_NAMED_PARAMETER(enhance)
+/// A range of face ids (`std::size_t`) to mesh; all faces by default.
+CGAL_AFSM_NAMED_PARAMETER(faces_to_mesh)
+/// The estimated triangle count above which meshing is refused (default 50 million).
+CGAL_AFSM_NAMED_PARAMETER(maximum_number_of_triangles)
+/// A writable property map from the output mesh's vertices to `Brep_entity`.
+CGAL_AFSM_NAMED_PARAMETER(vertex_brep_entity_map)
+
+#undef CGAL_AFSM_NAMED_PARAMETER
+
+} // namespace parameters
+} // namespace Advancing_front_surface_mesher
+} // namespace CGAL
+
+#endif
