@@ -91,6 +91,20 @@ public:
     return Eigen::Matrix2d::Identity() * s / (h * h);
   }
 
+  /// The point on the ray from `uv` along `dir` (parameter space) whose 3D distance from
+  /// `from` is `dist` (bisection; the ray's far end when the face is smaller than that).
+  Vec2 at_distance(const Vec2& uv, const Vec2& dir, const Vec3& from, double dist) const {
+    const Vec2 d = dir.normalized();
+    double lo = 0, hi = std::abs(d.x()) * m_box.u.length() + std::abs(d.y()) * m_box.v.length();
+    if ((point(uv + hi * d) - from).norm() < dist)
+      return uv + hi * d;
+    for (int it = 0; it < 40; ++it) {
+      const double x = 0.5 * (lo + hi);
+      ((point(uv + x * d) - from).norm() < dist ? lo : hi) = x;
+    }
+    return uv + hi * d;
+  }
+
   Vec2 center() const {
     return Vec2(0.5 * (m_box.u.min + m_box.u.max), 0.5 * (m_box.v.min + m_box.v.max));
   }

@@ -232,11 +232,15 @@ private:
     const Face_node &na = node(a), &nb = node(b);
     const Vec2 d = nb.uv - na.uv;
     const Vec2 mid = 0.5 * (na.uv + nb.uv);
-    const Eigen::Matrix2d m = m_g.metric(mid, Vec2(-d.y(), d.x()));
     const double h = m_g.spacing(0.5 * (na.point + nb.point));
     const double chord = (nb.point - na.point).norm();
-    const double length = chord > 1e-9 * h ? chord : h * std::sqrt(d.dot(m * d));
-    const double r = std::min(std::max(h, 0.55 * length), 2.0 * length);
+    const Vec2 inward(-d.y(), d.x());
+    // A side on a pole has no length in 3D: its metric is taken half a target length into the
+    // face, where the triangle will be, and its apex is one target length away.
+    const bool on_pole = !(chord > 1e-9 * h);
+    const Eigen::Matrix2d m =
+        on_pole ? m_g.metric(m_g.at_distance(mid, inward, na.point, 0.5 * h), inward) : m_g.metric(mid, inward);
+    const double r = on_pole ? h : std::min(std::max(h, 0.55 * chord), 2.0 * chord);
     const Ideal_point ip = m_ideal({na.uv, nb.uv, na.point, nb.point, r, h}, m);
 
     // Candidates: front nodes near the ideal point, in metric distance (units of h).
@@ -255,12 +259,13 @@ private:
                        if (i != a && i != b)
                          cand.push_back({metric_dist(node(i).uv, centre), i});
                      });
-    for (std::uint32_t nb_side : {m_in[a], m_out[b]})
-      if (nb_side != no_id) {
-        const std::uint32_t i = nb_side == m_in[a] ? m_sides[nb_side].a : m_sides[nb_side].b;
-        if (i != a && i != b)
-          cand.push_back({metric_dist(node(i).uv, centre), i});
-      }
+    // The side's neighbours along the front close corners: always candidates, whatever their
+    // distance.
+    const std::uint32_t prev = m_in[a] != no_id ? m_sides[m_in[a]].a : no_id;
+    const std::uint32_t next = m_out[b] != no_id ? m_sides[m_out[b]].b : no_id;
+    for (std::uint32_t i : {prev, next})
+      if (i != no_id && i != a && i != b)
+        cand.push_back({metric_dist(node(i).uv, centre), i});
     std::sort(cand.begin(), cand.end());
     cand.erase(std::unique(cand.begin(), cand.end()), cand.end());
     // The new point competes as if it were at half the target distance from the ideal point:
@@ -273,8 +278,8 @@ private:
         if (try_new(sid, ip, m, h, r, lv))
           return true;
       }
-      if (dist > reach)
-        break;
+      if (dist > reach && i != prev && i != next)
+        continue;
       if (valid(a, b, i, lv, m, h, r, false)) {
         commit(sid, i);
         return true;
@@ -372,7 +377,34 @@ private:
       return false;
     if (is_new && !clearance_ok(c, m, h, r, lv))
       return false;
+    // No front node next to a new edge either: passing that close would leave a sliver pocket
+    // in the front (rows of nodes on symmetric surfaces are exactly collinear).
+    if (!ac_closes && !edge_clear(a, c, m, h, r, lv))
+      return false;
+    if (!cb_closes && !edge_clear(c, b, m, h, r, lv))
+      return false;
     return true;
+  }
+
+  bool edge_clear(std::uint32_t i, std::uint32_t j, const Eigen::Matrix2d& m, double h, double r,
+                  const Level& lv) {
+    const double need = 0.5 * lv.clearance * r / h;
+    const Eigen::Matrix2d mi = m.inverse();
+    const Vec2 ext(need * std::sqrt(std::max(mi(0, 0), 0.0)), need * std::sqrt(std::max(mi(1, 1), 0.0)));
+    const Vec2 &I = node(i).uv, &J = node(j).uv;
+    const Eigen::Matrix2d lt = Eigen::Matrix2d(Eigen::LLT<Eigen::Matrix2d>(m).matrixL()).transpose();
+    const Vec2 P = lt * I, Q = lt * J, pq = Q - P;
+    bool ok = true;
+    m_grid.for_nodes(I.cwiseMin(J) - ext, I.cwiseMax(J) + ext, [&](std::uint32_t k) { return m_degree[k] > 0; },
+                     [&](std::uint32_t k) {
+                       if (!ok || k == i || k == j)
+                         return;
+                       const Vec2 X = lt * node(k).uv;
+                       const double t = std::clamp((X - P).dot(pq) / std::max(pq.squaredNorm(), 1e-300), 0.0, 1.0);
+                       if ((P + t * pq - X).norm() < need)
+                         ok = false;
+                     });
+    return ok;
   }
 
   // Whether segment (i, j) meets side (p, q) other than at a shared node.
@@ -443,6 +475,19 @@ private:
          << n.point.x() << ", " << n.point.y() << ", " << n.point.z() << ")";
     }
     m_report.reason = os.str();
+#ifdef AFSM_DEBUG_STALL
+    for (std::uint32_t s : deferred)
+      if (m_sides[s].alive) {
+        const auto& sd = m_sides[s];
+        std::fprintf(stderr, "side %u: %u (%.17g %.17g) -> %u (%.17g %.17g) in %u out %u\n", s, sd.a, node(sd.a).uv.x(), node(sd.a).uv.y(), sd.b, node(sd.b).uv.x(), node(sd.b).uv.y(), m_in[sd.a], m_out[sd.b]);
+        for (std::size_t t = 0; t < m_mesh->triangles.size(); ++t) {
+          const auto& tr = m_mesh->triangles[t];
+          if (tr[0] == sd.a || tr[1] == sd.a || tr[2] == sd.a)
+            std::fprintf(stderr, "   tri %zu: %u %u %u\n", t, tr[0], tr[1], tr[2]);
+        }
+      }
+    std::fprintf(stderr, "boundary nodes %zu\n", m_mesh->boundary_nodes);
+#endif
   }
 
   const Geometry& m_g;
