@@ -149,11 +149,14 @@ private:
     std::uint32_t a, b;
     bool alive;
   };
+  // Search radius, minimum quality, minimum cosine with the surface normal, and the clearance
+  // of a new node from front sides and from front nodes (fractions of the apex distance).
   struct Level {
-    double search, quality, cos_normal, clearance;
+    double search, quality, cos_normal, clearance, node_clearance;
   };
-  static constexpr Level levels[3] = {
-      {1.6, 0.30, 0.30, 0.45}, {2.5, 0.08, 0.10, 0.30}, {4.0, 0.005, 0.0, 0.12}};
+  static constexpr Level levels[3] = {{1.6, 0.30, 0.30, 0.45, 0.65},
+                                      {2.5, 0.08, 0.10, 0.30, 0.45},
+                                      {4.0, 0.005, 0.0, 0.12, 0.15}};
 
   static std::uint64_t key_of(std::uint32_t a, std::uint32_t b) { return (std::uint64_t(a) << 32) | b; }
   const Face_node& node(std::uint32_t i) const { return m_mesh->nodes[i]; }
@@ -418,15 +421,17 @@ private:
   // A new node keeps a distance from the front: from its nodes and sides, in the metric.
   bool clearance_ok(std::uint32_t c, const Eigen::Matrix2d& m, double h, double r, const Level& lv) {
     const double need = lv.clearance * r / h; // metric units
+    const double need_node = lv.node_clearance * r / h;
+    const double far = std::max(need, need_node);
     const Eigen::Matrix2d mi = m.inverse();
-    const Vec2 ext(need * std::sqrt(std::max(mi(0, 0), 0.0)), need * std::sqrt(std::max(mi(1, 1), 0.0)));
+    const Vec2 ext(far * std::sqrt(std::max(mi(0, 0), 0.0)), far * std::sqrt(std::max(mi(1, 1), 0.0)));
     const Vec2 C = node(c).uv;
     const Eigen::LLT<Eigen::Matrix2d> llt(m);
     const Eigen::Matrix2d lt = Eigen::Matrix2d(llt.matrixL()).transpose();
     const Vec2 Cn = lt * C;
     bool ok = true;
     m_grid.for_nodes(C - ext, C + ext, [&](std::uint32_t i) { return m_degree[i] > 0; }, [&](std::uint32_t i) {
-      if (ok && i != c && (lt * node(i).uv - Cn).norm() < need)
+      if (ok && i != c && (lt * node(i).uv - Cn).norm() < need_node)
         ok = false;
     });
     if (!ok)
