@@ -1,0 +1,349 @@
+// Copyright (c) 2026 The Advancing_front_surface_mesher authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The mesher on every native test shape: watertight, manifold, outward, free of
+// self-intersections, nodes on the geometry, sizes and shapes as asked; policies, ideal-point
+// methods, determinism, output maps and writers, and refusals of bad input.
+
+#include "test_support.h"
+
+#include <CGAL/Advancing_front_surface_mesher.h>
+#include <CGAL/Advancing_front_surface_mesher/IO/write_mesh.h>
+
+#include <CGAL/Polygon_mesh_processing/orientation.h>
+#include <CGAL/Polygon_mesh_processing/self_intersections.h>
+#include <CGAL/Polyhedron_3.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/helpers.h>
+
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <string>
+#include <vector>
+
+using namespace afsm_test;
+namespace PMP = CGAL::Polygon_mesh_processing;
+namespace NP = AFSM::parameters;
+using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Mesh = CGAL::Surface_mesh<K::Point_3>;
+using Traits = AFSM::Native_brep_traits_3<>;
+using AFSM::Vec3;
+
+namespace {
+
+struct Shape {
+  std::string name;
+  AFSM::Brep_3 brep;
+  double size; // a coarse target length; the tests also use half of it
+  bool closed;
+};
+
+std::vector<Shape> shapes() {
+  return {{"box", AFSM::make_box(Vec3(0, 0, 0), Vec3(2, 1, 0.5)), 0.2, true},
+          {"cylinder", AFSM::make_cylinder(1, 2), 0.2, true},
+          {"sphere", AFSM::make_sphere(1), 0.2, true},
+          {"torus", AFSM::make_torus(3, 1), 0.3, true},
+          {"trimmed nurbs with hole", AFSM::make_trimmed_nurbs_patch_with_hole(), 0.2, false},
+          {"stretched nurbs", AFSM::make_stretched_nurbs_patch(500), 0.2, false},
+          {"nurbs body", AFSM::make_nurbs_body(), 0.15, true}};
+}
+
+struct Output {
+  Mesh mesh;
+  AFSM::Mesher_result result;
+  Mesh::Property_map<Mesh::Face_index, std::size_t> patch;
+  Mesh::Property_map<Mesh::Edge_index, bool> on_edge;
+  Mesh::Property_map<Mesh::Vertex_index, AFSM::Brep_entity> entity;
+};
+
+template <class NamedParameters>
+void mesh_into(const Traits& t, double h, Output& o, const NamedParameters& np) {
+  o.patch = o.mesh.add_property_map<Mesh::Face_index, std::size_t>("f:patch", 0).first;
+  o.on_edge = o.mesh.add_property_map<Mesh::Edge_index, bool>("e:on_edge", false).first;
+  o.entity = o.mesh.add_property_map<Mesh::Vertex_index, AFSM::Brep_entity>("v:entity").first;
+  o.result = CGAL::advancing_front_surface_mesh(
+      t, h, o.mesh, NP::vertex_brep_entity_map(o.entity, np).face_patch_map(o.patch).edge_is_constrained_map(o.on_edge));
+}
+void mesh_into(const Traits& t, double h, Output& o) { mesh_into(t, h, o, NP::Default()); }
+
+struct Stats {
+  double conformity, median_gamma, small_angle_share;
+};
+
+Stats stats(const Mesh& m, double h) {
+  std::size_t in = 0, n = 0;
+  for (auto e : m.edges()) {
+    const double l = std::sqrt(CGAL::squared_distance(m.point(m.vertex(e, 0)), m.point(m.vertex(e, 1))));
+    in += l >= h / std::sqrt(2.0) && l <= h * std::sqrt(2.0);
+    ++n;
+  }
+  std::vector<double> g;
+  std::size_t small = 0;
+  for (auto f : m.faces()) {
+    std::array<Vec3, 3> p;
+    int k = 0;
+    for (auto v : CGAL::vertices_around_face(m.halfedge(f), m))
+      p[k++] = Vec3(m.point(v).x(), m.point(v).y(), m.point(v).z());
+    g.push_back(AFSM::internal::gamma_quality(p[0], p[1], p[2]));
+    double min_angle = 180;
+    for (int i = 0; i < 3; ++i) {
+      const Vec3 a = p[(i + 1) % 3] - p[i], b = p[(i + 2) % 3] - p[i];
+      min_angle = std::min(min_angle, std::acos(std::clamp(a.dot(b) / (a.norm() * b.norm()), -1.0, 1.0)) * 180 / AFSM::internal::pi);
+    }
+    small += min_angle < 20;
+  }
+  std::sort(g.begin(), g.end());
+  return {double(in) / n, g[g.size() / 2], double(small) / g.size()};
+}
+
+// Every node on what its entity says: a vertex, an edge at t, a face at (u, v).
+double worst_node_distance(const Traits& t, const Output& o) {
+  double worst = 0;
+  for (auto v : o.mesh.vertices()) {
+    const AFSM::Brep_entity e = get(o.entity, v);
+    K::Point_3 q;
+    if (e.kind == AFSM::Brep_entity::vertex)
+      q = t.point(Traits::Vertex_index(e.id));
+    else if (e.kind == AFSM::Brep_entity::edge)
+      q = t.point(Traits::Edge_index(e.id), e.u);
+    else
+      q = t.point(Traits::Face_index(e.id), K::Point_2(e.u, e.v));
+    worst = std::max(worst, std::sqrt(CGAL::squared_distance(q, o.mesh.point(v))));
+  }
+  return worst;
+}
+
+} // namespace
+
+TEST_CASE("every native shape meshes watertight, valid and to size at two sizes", "[mesher]") {
+  for (const Shape& s : shapes())
+    for (double h : {s.size, 0.5 * s.size}) {
+      INFO(s.name << " at h = " << h);
+      const Traits t(s.brep);
+      Output o;
+      mesh_into(t, h, o);
+      for (const auto& f : o.result.faces)
+        INFO(f.reason);
+      REQUIRE(o.result.is_success());
+      CHECK(o.result.triangles == o.mesh.number_of_faces());
+      CHECK(CGAL::is_valid_polygon_mesh(o.mesh));
+      CHECK(o.result.nonmanifold_edges == 0);
+      if (s.closed) {
+        CHECK(CGAL::is_closed(o.mesh));
+        CHECK(o.result.boundary_edges == 0);
+        CHECK(PMP::is_outward_oriented(o.mesh));
+      } else {
+        CHECK_FALSE(CGAL::is_closed(o.mesh));
+      }
+      CHECK_FALSE(PMP::does_self_intersect(o.mesh));
+      CHECK(worst_node_distance(t, o) <= 1e-9);
+      const Stats st = stats(o.mesh, h);
+      CHECK(st.conformity >= 0.9);
+      CHECK(st.median_gamma >= 0.9);
+      CHECK(st.small_angle_share < 0.001);
+    }
+}
+
+TEST_CASE("output maps tell the B-rep face, edge and entity of the mesh elements", "[mesher]") {
+  const AFSM::Brep_3 b = AFSM::make_cylinder(1, 2);
+  const Traits t(b);
+  Output o;
+  mesh_into(t, 0.25, o);
+  REQUIRE(o.result.is_success());
+  std::map<std::size_t, std::size_t> per_face;
+  for (auto f : o.mesh.faces())
+    ++per_face[get(o.patch, f)];
+  CHECK(per_face.size() == 3);
+  std::size_t on_edge = 0, entity_edges = 0;
+  for (auto e : o.mesh.edges())
+    on_edge += get(o.on_edge, e);
+  for (auto v : o.mesh.vertices())
+    entity_edges += get(o.entity, v).kind != AFSM::Brep_entity::face;
+  // The B-rep edges are closed curves (two circles) and the seam: as many mesh edges on them as
+  // nodes not inside a face, plus the seam's one more segment than interior nodes.
+  CHECK(on_edge > 0);
+  CHECK(on_edge == entity_edges + 1);
+  // Edges on a B-rep edge have their two ends on B-rep edges or vertices.
+  for (auto e : o.mesh.edges())
+    if (get(o.on_edge, e)) {
+      CHECK(get(o.entity, o.mesh.vertex(e, 0)).kind != AFSM::Brep_entity::face);
+      CHECK(get(o.entity, o.mesh.vertex(e, 1)).kind != AFSM::Brep_entity::face);
+    }
+}
+
+TEST_CASE("a Polyhedron_3 receives the same mesh", "[mesher]") {
+  const AFSM::Brep_3 b = AFSM::make_sphere(1);
+  const Traits t(b);
+  Mesh sm;
+  CGAL::Polyhedron_3<K> poly;
+  const auto r1 = CGAL::advancing_front_surface_mesh(t, 0.2, sm);
+  const auto r2 = CGAL::advancing_front_surface_mesh(t, 0.2, poly);
+  REQUIRE(r2.is_success());
+  CHECK(poly.size_of_facets() == sm.number_of_faces());
+  CHECK(poly.size_of_vertices() == sm.number_of_vertices());
+  CHECK(CGAL::is_closed(poly));
+  CHECK(PMP::is_outward_oriented(poly));
+}
+
+TEST_CASE("the improved ideal point meshes the 500:1 stretched patch; the standard one fails there",
+          "[mesher][ideal point]") {
+  const AFSM::Brep_3 b = AFSM::make_stretched_nurbs_patch(500);
+  const Traits t(b);
+  Output improved, standard;
+  mesh_into(t, 0.1, improved, NP::ideal_point_method(AFSM::Ideal_point_method::improved));
+  mesh_into(t, 0.1, standard, NP::ideal_point_method(AFSM::Ideal_point_method::standard));
+  REQUIRE(improved.result.is_success());
+  CHECK(stats(improved.mesh, 0.1).median_gamma >= 0.9);
+  CHECK(improved.result.ideal_point.failures * 100 <= improved.result.ideal_point.calls);
+  // The standard method's Newton diverges for most sides: the counters show it, and the mesh
+  // it leaves (only the validity checks keep it valid) is far coarser than the size asks.
+  CHECK(standard.result.ideal_point.failures * 2 > standard.result.ideal_point.calls);
+  CHECK(standard.result.triangles * 3 < improved.result.triangles);
+}
+
+TEST_CASE("both front priorities give valid meshes; old sides first keeps the front shorter",
+          "[mesher][priority]") {
+  const AFSM::Brep_3 b = AFSM::make_box(Vec3(0, 0, 0), Vec3(2, 1, 0.5));
+  const Traits t(b);
+  Output old_first, shortest;
+  mesh_into(t, 0.04, old_first, NP::front_priority(AFSM::Old_sides_first()));
+  mesh_into(t, 0.04, shortest, NP::front_priority(AFSM::Shortest_side_first()));
+  REQUIRE(old_first.result.is_success());
+  REQUIRE(shortest.result.is_success());
+  CHECK(CGAL::is_closed(shortest.mesh));
+  CHECK_FALSE(PMP::does_self_intersect(shortest.mesh));
+  // Face 0 is the largest planar face (2 x 1).
+  INFO("peak front: old sides first " << old_first.result.faces[0].peak_front_size
+                                      << ", shortest side first " << shortest.result.faces[0].peak_front_size);
+  CHECK(old_first.result.faces[0].peak_front_size < shortest.result.faces[0].peak_front_size);
+}
+
+namespace {
+std::vector<double> flatten(const Mesh& m) {
+  std::vector<double> out;
+  for (auto v : m.vertices())
+    for (int c = 0; c < 3; ++c)
+      out.push_back(m.point(v)[c]);
+  for (auto f : m.faces())
+    for (auto v : CGAL::vertices_around_face(m.halfedge(f), m))
+      out.push_back(double(v.idx()));
+  return out;
+}
+} // namespace
+
+TEST_CASE("meshes are identical across runs and whatever the face order", "[mesher][determinism]") {
+  const AFSM::Brep_3 b = AFSM::make_nurbs_body();
+  const Traits t(b);
+  Mesh m1, m2, m3;
+  CGAL::advancing_front_surface_mesh(t, 0.12, m1);
+  CGAL::advancing_front_surface_mesh(t, 0.12, m2);
+  std::vector<std::size_t> reversed{5, 4, 3, 2, 1, 0};
+  CGAL::advancing_front_surface_mesh(t, 0.12, m3, NP::faces_to_mesh(reversed));
+  CHECK(flatten(m1) == flatten(m2));
+  CHECK(flatten(m1) == flatten(m3));
+}
+
+TEST_CASE("a face's mesh does not depend on the other faces", "[mesher][determinism]") {
+  const AFSM::Brep_3 b = AFSM::make_nurbs_body();
+  const Traits t(b);
+  const AFSM::Uniform_mesh_size_3<K> size(0.12);
+  AFSM::Default_mesher_visitor v;
+  AFSM::Advancing_front_mesher<Traits, AFSM::Uniform_mesh_size_3<K>> all(t, size, AFSM::Old_sides_first(), v, {});
+  all.discretize_curves();
+  AFSM::internal::Face_mesh alone, among;
+  all.mesh_face(Traits::Face_index(3), alone);
+  for (std::size_t f : {0, 1, 2})
+    all.mesh_face(Traits::Face_index(f), among); // other faces first, then face 3 afresh
+  among = AFSM::internal::Face_mesh();
+  all.mesh_face(Traits::Face_index(3), among);
+  REQUIRE(alone.triangles.size() == among.triangles.size());
+  CHECK(alone.triangles == among.triangles);
+  for (std::size_t i = 0; i < alone.nodes.size(); ++i)
+    CHECK(alone.nodes[i].point == among.nodes[i].point);
+}
+
+namespace {
+struct Counting_visitor : AFSM::Default_mesher_visitor {
+  std::size_t triangles = 0, faces = 0, stop_after = 0;
+  template <class F>
+  void on_triangle_created(F, std::size_t, std::size_t, std::size_t) { ++triangles; }
+  template <class F>
+  void on_face_started(F) { ++faces; }
+  bool stop_requested() const { return stop_after && triangles >= stop_after; }
+};
+} // namespace
+
+TEST_CASE("the visitor sees every triangle and can stop the mesher", "[mesher][visitor]") {
+  const AFSM::Brep_3 b = AFSM::make_box(Vec3(0, 0, 0), Vec3(1, 1, 1));
+  const Traits t(b);
+  Counting_visitor v;
+  Mesh m;
+  const auto r = CGAL::advancing_front_surface_mesh(t, 0.2, m, CGAL::parameters::visitor(std::ref(v)));
+  CHECK(v.faces == 6);
+  CHECK(v.triangles == r.triangles);
+  Counting_visitor stopper;
+  stopper.stop_after = 10;
+  Mesh m2;
+  const auto r2 = CGAL::advancing_front_surface_mesh(t, 0.2, m2, CGAL::parameters::visitor(std::ref(stopper)));
+  CHECK_FALSE(r2.is_success());
+  CHECK(r2.faces[0].status == AFSM::Face_status::stopped);
+}
+
+TEST_CASE("bad input is refused with a clear error", "[mesher][errors]") {
+  Mesh m;
+  const AFSM::Brep_3 empty;
+  CHECK_THROWS_WITH(CGAL::advancing_front_surface_mesh(Traits(empty), 0.1, m), Catch::Contains("no face"));
+  AFSM::Brep_3 broken;
+  broken.add_face(AFSM::Plane());
+  CHECK_THROWS_AS(CGAL::advancing_front_surface_mesh(Traits(broken), 0.1, m), AFSM::Invalid_brep);
+  const AFSM::Brep_3 box = AFSM::make_box(Vec3(0, 0, 0), Vec3(1, 1, 1));
+  const Traits t(box);
+  CHECK_THROWS_WITH(CGAL::advancing_front_surface_mesh(t, 0.0, m), Catch::Contains("positive"));
+  CHECK_THROWS_WITH(CGAL::advancing_front_surface_mesh(t, -1.0, m), Catch::Contains("positive"));
+  CHECK_THROWS_WITH(CGAL::advancing_front_surface_mesh(t, std::nan(""), m), Catch::Contains("positive"));
+  CHECK_THROWS_WITH(CGAL::advancing_front_surface_mesh(t, 1e-4, m), Catch::Contains("triangles, more than the limit"));
+  CHECK_THROWS_WITH(CGAL::advancing_front_surface_mesh(t, 0.1, m, NP::maximum_number_of_triangles(100)),
+                    Catch::Contains("more than the limit of 100"));
+  CHECK_THROWS_WITH(CGAL::advancing_front_surface_mesh(t, 0.1, m, NP::faces_to_mesh(std::vector<std::size_t>{9})),
+                    Catch::Contains("no face 9"));
+  CHECK(m.number_of_faces() == 0); // nothing written by a refused run
+}
+
+TEST_CASE("writers: every format by extension, atomically", "[mesher][io]") {
+  const AFSM::Brep_3 b = AFSM::make_cylinder(1, 1);
+  const Traits t(b);
+  Output o;
+  mesh_into(t, 0.3, o);
+  REQUIRE(o.result.is_success());
+  const std::string dir = "afsm_test_io_";
+  for (const char* ext : {"off", "stl", "ply", "obj", "vtk", "msh"}) {
+    const std::string path = dir + "cyl." + ext;
+    AFSM::write_mesh(path, o.mesh, o.patch);
+    std::ifstream in(path);
+    REQUIRE(in.good());
+    std::string first;
+    std::getline(in, first);
+    CHECK_FALSE(first.empty());
+    std::ifstream part(path + ".part");
+    CHECK_FALSE(part.good());
+    if (std::string(ext) == "msh") {
+      // Three physical groups, one per B-rep face, and every triangle written once.
+      std::string all((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+      CHECK(all.find("$PhysicalNames\n3\n") != std::string::npos);
+      CHECK(all.find("\"face_2\"") != std::string::npos);
+      CHECK(all.find("$Elements\n3 " + std::to_string(o.mesh.number_of_faces())) != std::string::npos);
+    }
+    if (std::string(ext) == "off") {
+      Mesh back;
+      CHECK(CGAL::IO::read_polygon_mesh(path, back));
+      CHECK(back.number_of_faces() == o.mesh.number_of_faces());
+    }
+    std::remove(path.c_str());
+  }
+  CHECK_THROWS_WITH(AFSM::write_mesh("x.unknown", o.mesh, o.patch), Catch::Contains("unknown mesh format"));
+  CHECK_THROWS_WITH(AFSM::write_mesh("/nonexistent-dir/x.off", o.mesh, o.patch), Catch::Contains("cannot write"));
+}
