@@ -19,7 +19,6 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
-#include <unordered_map>
 #include <vector>
 
 namespace CGAL {
@@ -54,7 +53,7 @@ private:
   double quality(std::uint32_t a, std::uint32_t b, std::uint32_t c) const {
     const Face_node &na = m_m.nodes[a], &nb = m_m.nodes[b], &nc = m_m.nodes[c];
     const Vec3 nt = (nb.point - na.point).cross(nc.point - na.point);
-    const Vec3 ns = m_g.natural_normal((na.uv + nb.uv + nc.uv) / 3);
+    const Vec3 ns = na.normal + nb.normal + nc.normal;
     if (!(nt.dot(ns) > 0))
       return -1;
     return gamma_quality(na.point, nb.point, nc.point);
@@ -71,24 +70,21 @@ private:
 
   std::size_t swap_pass() {
     std::vector<Triangle>& tris = m_m.triangles;
-    // Interior edges in a fixed order: the triangles on both sides.
-    std::unordered_map<std::uint64_t, std::array<std::uint32_t, 2>> adj;
-    adj.reserve(tris.size() * 2);
+    // Interior edges in a fixed order, with the triangles on both sides: (edge, triangle) pairs
+    // sorted, so that an interior edge is two consecutive entries.
+    m_edges.clear();
     for (std::uint32_t t = 0; t < tris.size(); ++t)
-      for (int k = 0; k < 3; ++k) {
-        auto& e = adj.try_emplace(edge_key(tris[t][k], tris[t][(k + 1) % 3]), std::array<std::uint32_t, 2>{no_id, no_id}).first->second;
-        (e[0] == no_id ? e[0] : e[1]) = t;
-      }
-    std::vector<std::uint64_t> keys;
-    keys.reserve(adj.size());
-    for (const auto& [k, e] : adj)
-      if (e[1] != no_id)
-        keys.push_back(k);
-    std::sort(keys.begin(), keys.end());
+      for (int k = 0; k < 3; ++k)
+        m_edges.push_back({edge_key(tris[t][k], tris[t][(k + 1) % 3]), t});
+    std::sort(m_edges.begin(), m_edges.end());
     std::vector<char> touched(tris.size(), 0);
     std::size_t swaps = 0;
-    for (std::uint64_t k : keys) {
-      const auto e = adj[k];
+    for (std::size_t x = 0; x + 1 < m_edges.size(); ++x) {
+      if (m_edges[x].first != m_edges[x + 1].first)
+        continue;
+      const std::uint64_t k = m_edges[x].first;
+      const std::array<std::uint32_t, 2> e{m_edges[x].second, m_edges[x + 1].second};
+      ++x;
       if (touched[e[0]] || touched[e[1]])
         continue; // its neighbourhood changed in this pass
       Triangle& t1 = tris[e[0]];
@@ -122,38 +118,46 @@ private:
   }
 
   void smooth_pass() {
+    // The triangles around every node, in compressed rows (no allocation per node).
     const std::size_t n = m_m.nodes.size();
-    std::vector<std::vector<std::uint32_t>> around(n);
+    m_start.assign(n + 1, 0);
+    for (const Triangle& t : m_m.triangles)
+      for (std::uint32_t v : t)
+        ++m_start[v + 1];
+    for (std::size_t i = 0; i < n; ++i)
+      m_start[i + 1] += m_start[i];
+    m_around.resize(m_start[n]);
+    m_fill.assign(m_start.begin(), m_start.end() - 1);
     for (std::uint32_t t = 0; t < m_m.triangles.size(); ++t)
       for (std::uint32_t v : m_m.triangles[t])
-        around[v].push_back(t);
+        m_around[m_fill[v]++] = t;
     for (std::uint32_t v = std::uint32_t(m_m.boundary_nodes); v < n; ++v) {
-      if (around[v].empty())
+      const std::uint32_t* first = m_around.data() + m_start[v];
+      const std::uint32_t* last = m_around.data() + m_start[v + 1];
+      if (first == last)
         continue;
       Vec3 mean = Vec3::Zero();
       double old_q = 1;
-      for (std::uint32_t t : around[v]) {
-        const Triangle& tr = m_m.triangles[t];
+      for (const std::uint32_t* t = first; t != last; ++t) {
+        const Triangle& tr = m_m.triangles[*t];
         for (std::uint32_t w : tr)
           if (w != v)
             mean += m_m.nodes[w].point;
         old_q = std::min(old_q, quality(tr[0], tr[1], tr[2]));
       }
-      mean /= double(2 * around[v].size());
+      mean /= double(2 * (last - first));
       const auto uv = m_g.project(mean, m_m.nodes[v].uv);
       if (!uv)
         continue;
       const Face_node saved = m_m.nodes[v];
       m_m.nodes[v].uv = *uv;
       m_m.nodes[v].point = m_g.point(*uv);
+      m_m.nodes[v].normal = m_g.natural_normal(*uv);
       double new_q = 1;
       bool ok = true;
-      for (std::uint32_t t : around[v]) {
-        const Triangle& tr = m_m.triangles[t];
-        if (!left_turn(tr[0], tr[1], tr[2])) {
-          ok = false;
-          break;
-        }
+      for (const std::uint32_t* t = first; t != last && ok; ++t) {
+        const Triangle& tr = m_m.triangles[*t];
+        ok = left_turn(tr[0], tr[1], tr[2]);
         new_q = std::min(new_q, quality(tr[0], tr[1], tr[2]));
       }
       if (!ok || new_q < old_q)
@@ -163,6 +167,9 @@ private:
 
   const Geometry& m_g;
   Face_mesh& m_m;
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> m_edges;
+  std::vector<std::size_t> m_start, m_fill;
+  std::vector<std::uint32_t> m_around;
 };
 
 } // namespace internal

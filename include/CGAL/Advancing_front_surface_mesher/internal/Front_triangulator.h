@@ -50,6 +50,7 @@ struct Face_node {
   Vec2 uv;
   Vec3 point;
   std::size_t vertex;
+  Vec3 normal; // the surface's natural unit normal there, kept for orientation checks
 };
 
 using Triangle = std::array<std::uint32_t, 3>;
@@ -250,7 +251,8 @@ private:
     const Eigen::Matrix2d mi = m.inverse();
     const double reach = lv.search * r / h;
     const Vec2 ext(reach * std::sqrt(std::max(mi(0, 0), 0.0)), reach * std::sqrt(std::max(mi(1, 1), 0.0)));
-    std::vector<std::pair<double, std::uint32_t>> cand;
+    std::vector<std::pair<double, std::uint32_t>>& cand = m_cand;
+    cand.clear();
     auto metric_dist = [&](const Vec2& p, const Vec2& q) {
       const Vec2 x = p - q;
       return std::sqrt(std::max(x.dot(m * x), 0.0));
@@ -309,7 +311,7 @@ private:
     if (!ip.uv.allFinite() || !ip.point.allFinite())
       return false;
     const std::uint32_t c = std::uint32_t(m_mesh->nodes.size());
-    m_mesh->nodes.push_back({ip.uv, ip.point, no_vertex});
+    m_mesh->nodes.push_back({ip.uv, ip.point, no_vertex, m_g.natural_normal(ip.uv)});
     m_degree.push_back(0);
     m_in.push_back(no_id);
     m_out.push_back(no_id);
@@ -345,8 +347,8 @@ private:
       const double ntn = nt.norm();
       if (!(ntn > 0))
         return false;
-      const Vec3 ns = m_g.natural_normal((A + B + C) / 3);
-      if (nt.dot(ns) < lv.cos_normal * ntn)
+      const Vec3 ns = node(a).normal + node(b).normal + node(c).normal;
+      if (nt.dot(ns) < lv.cos_normal * ntn * ns.norm())
         return false;
       if (gamma_quality(pa, pb, pc) < lv.quality)
         return false;
@@ -510,6 +512,7 @@ private:
   std::priority_queue<std::pair<Key, std::uint32_t>, std::vector<std::pair<Key, std::uint32_t>>,
                       std::greater<std::pair<Key, std::uint32_t>>>
       m_heap;
+  std::vector<std::pair<double, std::uint32_t>> m_cand; // reused: no allocation per step
   std::size_t m_alive_sides = 0;
   std::size_t m_steps = 0;
 };

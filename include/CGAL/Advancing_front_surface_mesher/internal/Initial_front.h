@@ -85,7 +85,8 @@ private:
         vertex = tr.target(e).id();
       else
         vertex = m_num.edge_offset[e.id()] + i - 1;
-      mesh.nodes.push_back({uv(c, d.t[i]), d.points[i], vertex});
+      const Vec2 p = uv(c, d.t[i]);
+      mesh.nodes.push_back({p, d.points[i], vertex, m_g.natural_normal(p)});
     }
   }
 
@@ -100,7 +101,8 @@ private:
     for (std::size_t j = 0; j < k; ++j) {
       const double s = double(j) / k;
       const double t = rev ? t1 + (t0 - t1) * s : t0 + (t1 - t0) * s;
-      mesh.nodes.push_back({uv(c, t), pole, tr.source(e).id()});
+      const Vec2 p = uv(c, t);
+      mesh.nodes.push_back({p, pole, tr.source(e).id(), m_g.natural_normal(p)});
     }
   }
 
