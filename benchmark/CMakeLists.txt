@@ -1,2 +1,5 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-# Benchmarks are added here with the mesher (AFSM_BUILD_BENCHMARKS=ON).
+# Benchmarks (AFSM_BUILD_BENCHMARKS=ON, Release): not part of ctest. See README.md.
+add_executable(afsm_bench_native Performance/native_throughput.cpp)
+target_link_libraries(afsm_bench_native PRIVATE CGAL::Advancing_front_surface_mesher)
+target_compile_options(afsm_bench_native PRIVATE ${AFSM_WARNING_FLAGS})

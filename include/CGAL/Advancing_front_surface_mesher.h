@@ -201,6 +201,7 @@ Mesher_result advancing_front_surface_mesh(const BRepTraits& brep, const Sizing&
     if (result.faces[faces[i].id()].status != Face_status::meshed)
       meshes[i].triangles.clear();
   const Merged_mesh merged = mesher.merge(faces, meshes, result);
+  std::vector<internal::Face_mesh>().swap(meshes); // the merged arrays hold it all now
   auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point), get_property_map(CGAL::vertex_point, mesh));
   using GT = boost::graph_traits<FaceGraph>;
   auto fpm = choose_parameter(get_parameter(np, CGAL::internal_np::face_patch),

@@ -21,6 +21,7 @@
 
 #include <CGAL/boost/graph/Euler_operations.h>
 #include <CGAL/boost/graph/helpers.h>
+#include <CGAL/boost/graph/iterator.h>
 #include <CGAL/boost/graph/properties.h>
 
 #include <boost/graph/graph_traits.hpp>
@@ -202,23 +203,27 @@ public:
       put(vem, vd[i], m.vertex_entity[i]);
     }
     for (std::size_t t = 0; t < m.triangles.size(); ++t) {
-      const std::array<typename GT::vertex_descriptor, 3> tri{vd[m.triangles[t][0]], vd[m.triangles[t][1]], vd[m.triangles[t][2]]};
+      const auto& ids = m.triangles[t];
+      const std::array<typename GT::vertex_descriptor, 3> tri{vd[ids[0]], vd[ids[1]], vd[ids[2]]};
       const auto f = CGAL::Euler::add_face(tri, g);
       if (f == GT::null_face()) {
         ++result.nonmanifold_edges; // the face graph cannot hold it
         continue;
       }
       put(fpm, f, m.triangle_face[t]);
-    }
-    // Vertex descriptors back to indices, to look the edges up among the B-rep edge pieces.
-    std::unordered_map<typename GT::vertex_descriptor, std::size_t,
-                       boost::hash<typename GT::vertex_descriptor>>
-        idx;
-    for (std::size_t i = 0; i < vd.size(); ++i)
-      idx[vd[i]] = i;
-    for (auto e : edges(g)) {
-      const auto h = halfedge(e, g);
-      put(ecm, e, m.brep_edges.count(Merged_mesh::edge_key(idx[source(h, g)], idx[target(h, g)])) > 0);
+      // The face's halfedges run along its vertex triple: mark those on B-rep edges.
+      for (auto h : CGAL::halfedges_around_face(halfedge(f, g), g)) {
+        const auto s = source(h, g), d = target(h, g);
+        std::size_t is = 0, id = 0;
+        for (int k = 0; k < 3; ++k) {
+          if (tri[k] == s)
+            is = ids[k];
+          if (tri[k] == d)
+            id = ids[k];
+        }
+        if (m.brep_edges.count(Merged_mesh::edge_key(is, id)))
+          put(ecm, edge(h, g), true);
+      }
     }
     result.vertices = num_vertices(g);
     result.triangles = num_faces(g);

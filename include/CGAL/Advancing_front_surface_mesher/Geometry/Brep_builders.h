@@ -224,6 +224,11 @@ inline Nurbs_surface make_wavy_nurbs_surface(double u_max = 1, double v_max = 1)
                        {0, 0, 0, 0, 0.55 * v_max, v_max, v_max, v_max, v_max}, 5, 5, pts, w);
 }
 
+/// One face on a whole NURBS patch (clamped knots), bounded by its four iso-curves.
+inline Brep_3 make_nurbs_patch(const Nurbs_surface& surface) {
+  return internal::make_patch_face(surface, std::nullopt);
+}
+
 /// A trimmed NURBS patch: the whole wavy patch with a circular hole, whose trimming curve is a
 /// circle in the parameter plane (its 3D edge is that circle's image on the surface).
 inline Brep_3 make_trimmed_nurbs_patch_with_hole() {

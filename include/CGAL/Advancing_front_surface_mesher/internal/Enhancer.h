@@ -137,13 +137,15 @@ private:
       if (first == last)
         continue;
       Vec3 mean = Vec3::Zero();
-      double old_q = 1;
+      double old_q = 1, old_sum = 0;
       for (const std::uint32_t* t = first; t != last; ++t) {
         const Triangle& tr = m_m.triangles[*t];
         for (std::uint32_t w : tr)
           if (w != v)
             mean += m_m.nodes[w].point;
-        old_q = std::min(old_q, quality(tr[0], tr[1], tr[2]));
+        const double q = quality(tr[0], tr[1], tr[2]);
+        old_q = std::min(old_q, q);
+        old_sum += q;
       }
       mean /= double(2 * (last - first));
       const auto uv = m_g.project(mean, m_m.nodes[v].uv);
@@ -153,14 +155,18 @@ private:
       m_m.nodes[v].uv = *uv;
       m_m.nodes[v].point = m_g.point(*uv);
       m_m.nodes[v].normal = m_g.natural_normal(*uv);
-      double new_q = 1;
+      double new_q = 1, new_sum = 0;
       bool ok = true;
       for (const std::uint32_t* t = first; t != last && ok; ++t) {
         const Triangle& tr = m_m.triangles[*t];
         ok = left_turn(tr[0], tr[1], tr[2]);
-        new_q = std::min(new_q, quality(tr[0], tr[1], tr[2]));
+        const double q = quality(tr[0], tr[1], tr[2]);
+        new_q = std::min(new_q, q);
+        new_sum += q;
       }
-      if (!ok || new_q < old_q)
+      // Better on average without making the worst triangle bad: a good star may trade a little
+      // of its best shape for its mean.
+      if (!ok || new_q < std::min(old_q, 0.7) || new_sum <= old_sum)
         m_m.nodes[v] = saved;
     }
   }

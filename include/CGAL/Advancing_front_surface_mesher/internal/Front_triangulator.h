@@ -155,7 +155,7 @@ private:
   struct Level {
     double search, quality, cos_normal, clearance, node_clearance;
   };
-  static constexpr Level levels[3] = {{1.6, 0.30, 0.30, 0.45, 0.65},
+  static constexpr Level levels[3] = {{1.6, 0.30, 0.30, 0.45, 0.72},
                                       {2.5, 0.08, 0.10, 0.30, 0.45},
                                       {4.0, 0.005, 0.0, 0.12, 0.15}};
 
