@@ -347,3 +347,28 @@ TEST_CASE("writers: every format by extension, atomically", "[mesher][io]") {
   CHECK_THROWS_WITH(AFSM::write_mesh("x.unknown", o.mesh, o.patch), Catch::Contains("unknown mesh format"));
   CHECK_THROWS_WITH(AFSM::write_mesh("/nonexistent-dir/x.off", o.mesh, o.patch), Catch::Contains("cannot write"));
 }
+
+TEST_CASE("a point source grades the mesh and the mesh stays valid", "[mesher][sizing]") {
+  const AFSM::Brep_3 b = AFSM::make_box(Vec3(0, 0, 0), Vec3(2, 1, 0.5));
+  const Traits t(b);
+  const K::Point_3 source(0, 0, 0.5);
+  const AFSM::Point_source_mesh_size_3<K> size(0.2, source, 0.02, 0.05, 0.25);
+  Mesh m;
+  const auto r = CGAL::advancing_front_surface_mesh(t, size, m);
+  REQUIRE(r.is_success());
+  CHECK(CGAL::is_closed(m));
+  CHECK(PMP::is_outward_oriented(m));
+  CHECK_FALSE(PMP::does_self_intersect(m));
+  // Edge lengths follow the local target: most within [0.707, 1.414] of the size at their midpoint.
+  std::size_t in = 0, near_source = 0;
+  for (auto e : m.edges()) {
+    const K::Point_3 p = m.point(m.vertex(e, 0)), q = m.point(m.vertex(e, 1));
+    const double l = std::sqrt(CGAL::squared_distance(p, q));
+    const double target = size.spacing(CGAL::midpoint(p, q));
+    in += l >= target / std::sqrt(2.0) && l <= target * std::sqrt(2.0);
+    near_source += std::sqrt(CGAL::squared_distance(CGAL::midpoint(p, q), source)) < 0.05 && l < 0.04;
+  }
+  CHECK(double(in) / m.number_of_edges() >= 0.85);
+  CHECK(near_source > 10);
+  CHECK_THROWS_WITH(AFSM::Point_source_mesh_size_3<K>(0.2, source, 0.02, 0.3, 0.1), Catch::Contains("r1 < r2"));
+}

@@ -18,6 +18,7 @@
 #include <CGAL/Advancing_front_surface_mesher/Geometry/Native_brep_traits_3.h>
 #include <CGAL/Advancing_front_surface_mesher/Mesher_result.h>
 #include <CGAL/Advancing_front_surface_mesher/Mesher_visitor.h>
+#include <CGAL/Advancing_front_surface_mesher/Sizing/Point_source_mesh_size_3.h>
 #include <CGAL/Advancing_front_surface_mesher/Sizing/Uniform_mesh_size_3.h>
 #include <CGAL/Advancing_front_surface_mesher/parameters.h>
 
