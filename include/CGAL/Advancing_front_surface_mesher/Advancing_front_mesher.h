@@ -33,11 +33,20 @@
 #include <stdexcept>
 #include <string>
 #include <unordered_map>
+#include <type_traits>
 #include <unordered_set>
+#include <limits>
 #include <vector>
 
 namespace CGAL {
 namespace Advancing_front_surface_mesher {
+
+namespace internal {
+template <class G, class = void>
+struct Has_reserve : std::false_type {};
+template <class G>
+struct Has_reserve<G, std::void_t<decltype(reserve(std::declval<G&>(), 0, 0, 0))>> : std::true_type {};
+} // namespace internal
 
 /// What a mesh vertex lies on: a B-rep vertex, an edge (at parameter `u`) or a face (at
 /// `(u, v)`).
@@ -52,8 +61,8 @@ struct Brep_entity {
 struct Merged_mesh {
   std::vector<Vec3> points;
   std::vector<Brep_entity> vertex_entity;
-  std::vector<std::array<std::size_t, 3>> triangles;
-  std::vector<std::size_t> triangle_face;
+  std::vector<std::array<std::uint32_t, 3>> triangles;
+  std::vector<std::uint32_t> triangle_face;
   std::unordered_set<std::uint64_t> brep_edges; // undirected vertex pairs lying on B-rep edges
   static std::uint64_t edge_key(std::size_t a, std::size_t b) {
     return a < b ? (std::uint64_t(a) << 32 | b) : (std::uint64_t(b) << 32 | a);
@@ -113,11 +122,14 @@ public:
     rep.boundary_nodes = mesh.boundary_nodes;
     const Geometry g(m_brep, f, m_sizing);
     m_visitor.on_face_started(f);
-    typename internal::Front_triangulator<Geometry, Priority, Visitor>::Options o;
-    o.method = m_opt.ideal_point;
-    internal::Front_triangulator<Geometry, Priority, Visitor> tri(g, m_priority, m_visitor, o, rep);
     auto t0 = std::chrono::steady_clock::now();
-    rep.status = tri.run(mesh, front);
+    {
+      // Scoped: the front's index and queues are gone before the enhancer allocates its own.
+      typename internal::Front_triangulator<Geometry, Priority, Visitor>::Options o;
+      o.method = m_opt.ideal_point;
+      internal::Front_triangulator<Geometry, Priority, Visitor> tri(g, m_priority, m_visitor, o, rep);
+      rep.status = tri.run(mesh, front);
+    }
     auto t1 = std::chrono::steady_clock::now();
     m_seconds_triangulate += std::chrono::duration<double>(t1 - t0).count();
     if (rep.status == Face_status::meshed && m_opt.enhance)
@@ -159,6 +171,13 @@ public:
         out.vertex_entity.push_back({Brep_entity::edge, e.id(), d.t[k], 0});
       }
     }
+    if (m_num.total + [&] {
+          std::size_t n = 0;
+          for (const Face_mesh& fm : meshes)
+            n += fm.nodes.size();
+          return n;
+        }() >= std::numeric_limits<std::uint32_t>::max())
+      throw std::length_error("merge: more than 4 billion mesh vertices");
     for (std::size_t i = 0; i < faces.size(); ++i) {
       const Face_mesh& m = meshes[i];
       std::vector<std::size_t> id(m.nodes.size());
@@ -174,7 +193,7 @@ public:
       // Consecutive boundary nodes that are not both on a pole are B-rep edge pieces.
       const bool rev = m_brep.is_reversed(faces[i]);
       for (const internal::Triangle& t : m.triangles) {
-        std::array<std::size_t, 3> g{id[t[0]], id[t[1]], id[t[2]]};
+        std::array<std::uint32_t, 3> g{std::uint32_t(id[t[0]]), std::uint32_t(id[t[1]]), std::uint32_t(id[t[2]])};
         if (g[0] == g[1] || g[1] == g[2] || g[2] == g[0]) {
           ++result.degenerate_triangles_removed;
           continue;
@@ -182,7 +201,7 @@ public:
         if (rev)
           std::swap(g[1], g[2]);
         out.triangles.push_back(g);
-        out.triangle_face.push_back(faces[i].id());
+        out.triangle_face.push_back(std::uint32_t(faces[i].id()));
       }
     }
     mark_brep_edges(out);
@@ -196,6 +215,10 @@ public:
              EntityMap vem, Mesher_result& result) const {
     using GT = boost::graph_traits<FaceGraph>;
     using P = typename boost::property_traits<VPM>::value_type;
+    if constexpr (internal::Has_reserve<FaceGraph>::value) // no growth by doubling
+      reserve(g, typename GT::vertices_size_type(num_vertices(g) + m.points.size()),
+              typename GT::edges_size_type(num_edges(g) + 3 * m.triangles.size() / 2 + m.triangles.size() / 64 + 16),
+              typename GT::faces_size_type(num_faces(g) + m.triangles.size()));
     std::vector<typename GT::vertex_descriptor> vd(m.points.size());
     for (std::size_t i = 0; i < m.points.size(); ++i) {
       vd[i] = add_vertex(g);

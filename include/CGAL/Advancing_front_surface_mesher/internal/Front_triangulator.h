@@ -124,6 +124,8 @@ public:
         deferred.clear();
         continue;
       }
+      if (m_heap.size() > 4 * m_alive_sides + 1024)
+        compact_heap();
       const auto [key, sid] = m_heap.top();
       m_heap.pop();
       if (!m_sides[sid].alive)
@@ -185,6 +187,19 @@ private:
       len += (node(s[0]).point - node(s[1]).point).norm();
     const double h = std::max(len / sides.size(), 1e-300);
     m_grid = Uv_grid(b, h / su, h / sv, 4 * sides.size() * sides.size() + 4096);
+  }
+
+  // Sides closed by a neighbour's triangle stay queued until popped (lazy deletion); dropping
+  // them now and then keeps the queue near the front's size instead of the mesh's.
+  void compact_heap() {
+    std::vector<std::pair<Key, std::uint32_t>> live;
+    live.reserve(m_alive_sides);
+    while (!m_heap.empty()) {
+      if (m_sides[m_heap.top().second].alive)
+        live.push_back(m_heap.top());
+      m_heap.pop();
+    }
+    m_heap = decltype(m_heap)(std::greater<std::pair<Key, std::uint32_t>>(), std::move(live));
   }
 
   void push(std::uint32_t sid) {
