@@ -199,6 +199,8 @@ TEST_CASE("the improved ideal point meshes the 500:1 stretched patch; the standa
   REQUIRE(improved.result.is_success());
   CHECK(stats(improved.mesh, 0.1).median_gamma >= 0.9);
   CHECK(improved.result.ideal_point.failures * 100 <= improved.result.ideal_point.calls);
+  CHECK(improved.result.faces[0].checks_3d > 0); // the distortion is detected
+  CHECK_FALSE(PMP::does_self_intersect(improved.mesh));
   // The standard method's Newton diverges for most sides: the counters show it, and the mesh
   // it leaves (only the validity checks keep it valid) is far coarser than the size asks.
   CHECK(standard.result.ideal_point.failures * 2 > standard.result.ideal_point.calls);

@@ -151,8 +151,12 @@ double arc_length(const Curve& c, double t0, double t1) {
   for (std::size_t i = 1; i <= b.size() && a < t1; ++i) {
     const double end = i < b.size() ? std::min(b[i], t1) : t1;
     if (end > a) {
-      total +=
-          boost::math::quadrature::gauss_kronrod<double, 15>::integrate(speed, a, end, 12, 1e-11);
+      // Integrated over [0, 1]: Boost 1.74 compares an unscaled error estimate with a scaled
+      // tolerance, which on short intervals refines to the maximum depth for nothing.
+      const double w = end - a, a0 = a;
+      auto unit = [&](double x) { return w * speed(a0 + w * x); };
+      total += boost::math::quadrature::gauss_kronrod<double, 15>::integrate(unit, 0.0, 1.0, 12,
+                                                                           1e-11);
       a = end;
     }
   }

@@ -37,6 +37,7 @@ public:
   const Traits& traits() const { return m_t; }
   Face_index face() const { return m_f; }
   const Parameter_box& box() const { return m_box; }
+  double tolerance() const { return CGAL::to_double(m_t.tolerance(m_f)); }
 
   Surface_derivatives evaluate(const Vec2& uv, int order) const {
     const auto e = m_t.evaluate(m_f, Point_2(uv.x(), uv.y()), order);

@@ -71,6 +71,35 @@ inline double gamma_quality(const Vec3& a, const Vec3& b, const Vec3& c) {
   return den > 0 ? 16 * area2 / den : 0.0;
 }
 
+/// The distance between segments [p0, p1] and [q0, q1] in 3D.
+inline double segment_distance(const Vec3& p0, const Vec3& p1, const Vec3& q0, const Vec3& q1) {
+  const Vec3 d1 = p1 - p0, d2 = q1 - q0, r = p0 - q0;
+  const double a = d1.squaredNorm(), e = d2.squaredNorm(), f = d2.dot(r);
+  double s = 0, t = 0;
+  if (a <= 1e-300 && e <= 1e-300)
+    return r.norm();
+  if (a <= 1e-300) {
+    t = std::clamp(f / e, 0.0, 1.0);
+  } else {
+    const double c = d1.dot(r);
+    if (e <= 1e-300) {
+      s = std::clamp(-c / a, 0.0, 1.0);
+    } else {
+      const double b = d1.dot(d2), den = a * e - b * b;
+      s = den > 1e-300 ? std::clamp((b * f - c * e) / den, 0.0, 1.0) : 0.0;
+      t = (b * s + f) / e;
+      if (t < 0) {
+        t = 0;
+        s = std::clamp(-c / a, 0.0, 1.0);
+      } else if (t > 1) {
+        t = 1;
+        s = std::clamp((b - c) / a, 0.0, 1.0);
+      }
+    }
+  }
+  return (p0 + s * d1 - (q0 + t * d2)).norm();
+}
+
 template <class Geometry, class Priority, class Visitor>
 class Front_triangulator {
 public:
@@ -403,7 +432,44 @@ private:
       return false;
     if (!cb_closes && !edge_clear(c, b, m, h, r, lv))
       return false;
+    // Where the parametrization is distorted, 2D and 3D can disagree (paper section 3): the new
+    // edges must also keep a 3D distance from the nearby front sides.
+    if (distorted(m) && !clear_in_3d(a, b, c, ac_closes, cb_closes, lo, hi))
+      return false;
     return true;
+  }
+
+  // A stretch of more than 5:1 between the metric's principal directions.
+  static bool distorted(const Eigen::Matrix2d& m) {
+    const double tr = m.trace(), det = m.determinant();
+    const double disc = std::sqrt(std::max(tr * tr / 4 - det, 0.0));
+    const double lmax = tr / 2 + disc, lmin = tr / 2 - disc;
+    return !(lmin > 0) || lmax > 25 * lmin;
+  }
+
+  bool clear_in_3d(std::uint32_t a, std::uint32_t b, std::uint32_t c, bool ac_closes, bool cb_closes,
+                   const Vec2& lo, const Vec2& hi) {
+    const double tol = std::max(50 * m_g.tolerance(), 1e-12);
+    const Vec2 pad = 0.25 * (hi - lo);
+    bool ok = true;
+    ++m_report.checks_3d;
+    m_grid.for_sides(lo - pad, hi + pad, [&](std::uint32_t s) { return m_sides[s].alive; }, [&](std::uint32_t s) {
+      if (!ok)
+        return;
+      const std::uint32_t p = m_sides[s].a, q = m_sides[s].b;
+      auto too_close = [&](std::uint32_t i, std::uint32_t j) {
+        // Sides meeting the edge at a node, or at the same mesh vertex (a pole, a seam), touch it
+        // by construction.
+        auto meets = [&](std::uint32_t x, std::uint32_t y) { return x == y || same_vertex(x, y); };
+        if (meets(i, p) || meets(i, q) || meets(j, p) || meets(j, q) || same_vertex(p, q))
+          return false;
+        return segment_distance(node(i).point, node(j).point, node(p).point, node(q).point) < tol;
+      };
+      if ((!ac_closes && too_close(a, c)) || (!cb_closes && too_close(c, b)))
+        ok = false;
+    });
+    (void)b;
+    return ok;
   }
 
   bool edge_clear(std::uint32_t i, std::uint32_t j, const Eigen::Matrix2d& m, double h, double r,
