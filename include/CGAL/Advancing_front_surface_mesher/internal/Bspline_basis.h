@@ -73,13 +73,30 @@ public:
   /// The non-zero basis functions at t and their derivatives up to `order` (The NURBS Book, A2.3):
   /// ders[k * (p + 1) + j] is the k-th derivative of N_{span - p + j}. Returns the span.
   std::size_t evaluate(double t, int order, Basis_buffer& ders) const {
+    const int w = m_degree + 1;
+    ders.resize((order + 1) * w);
+    // Work space on the stack up to degree 7, the usual CAD range; on the heap beyond.
+    constexpr int max_w = 8;
+    if (w <= max_w) {
+      double ndu[max_w * max_w], left[max_w], right[max_w], a[2 * max_w];
+      return evaluate_into(t, order, ders.data(), ndu, left, right, a);
+    }
+    std::vector<double> ndu(w * w), left(w), right(w), a(2 * w);
+    return evaluate_into(t, order, ders.data(), ndu.data(), left.data(), right.data(), a.data());
+  }
+
+private:
+  int m_degree = 1;
+  std::vector<double> m_knots{0, 0, 1, 1};
+  std::size_t m_n = 2;
+
+  std::size_t evaluate_into(double t, int order, double* ders, double* ndu, double* left,
+                            double* right, double* a) const {
     const int p = m_degree;
     const int n = std::min(order, p);
     const std::size_t span = find_span(t);
     const std::vector<double>& U = m_knots;
     const int w = p + 1;
-    Basis_buffer ndu(w * w, 0.0), left(w, 0.0), right(w, 0.0), a(2 * w, 0.0);
-    ders.assign((order + 1) * w, 0.0);
     ndu[0] = 1.0;
     for (int j = 1; j <= p; ++j) {
       left[j] = t - U[span + 1 - j];
@@ -95,6 +112,11 @@ public:
     }
     for (int j = 0; j <= p; ++j)
       ders[j] = ndu[j * w + p];
+    for (int k = n + 1; k <= order; ++k) // derivatives above the degree vanish
+      for (int j = 0; j <= p; ++j)
+        ders[k * w + j] = 0.0;
+    if (n == 0)
+      return span;
     for (int r = 0; r <= p; ++r) {
       int s1 = 0, s2 = 1;
       a[0] = 1.0;
@@ -127,11 +149,6 @@ public:
     }
     return span;
   }
-
-private:
-  int m_degree = 1;
-  std::vector<double> m_knots{0, 0, 1, 1};
-  std::size_t m_n = 2;
 };
 
 /// Knots of a Bezier (single-span) basis of the given degree on [0, 1].
