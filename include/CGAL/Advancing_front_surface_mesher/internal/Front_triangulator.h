@@ -288,7 +288,9 @@ private:
     const bool on_pole = !(chord > 1e-9 * h);
     const Eigen::Matrix2d m =
         on_pole ? m_g.metric(m_g.at_distance(mid, inward, na.point, 0.5 * h), inward) : m_g.metric(mid, inward);
-    const double r = on_pole ? h : std::min(std::max(h, 0.55 * chord), 2.0 * chord);
+    // The apex distance: halfway between the target and the side's own length (an isosceles
+    // triangle closer to equilateral than one with legs h), kept within what the side allows.
+    const double r = on_pole ? h : std::min(std::max(0.5 * (h + chord), 0.55 * chord), 2.0 * chord);
     const Ideal_point ip = m_ideal({na.uv, nb.uv, na.point, nb.point, r, h}, m);
 
     // Candidates: front nodes near the ideal point, in metric distance (units of h).
