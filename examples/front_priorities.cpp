@@ -31,7 +31,8 @@ struct Front_history : AFSM::Default_mesher_visitor {
 };
 
 template <class Priority>
-Front_history run(const AFSM::Native_brep_traits_3<>& t, double size, const Priority& p, double& seconds) {
+Front_history run(const AFSM::Native_brep_traits_3<>& t, double size, const Priority& p,
+                  double& seconds) {
   Front_history h;
   Mesh m;
   const auto t0 = std::chrono::steady_clock::now();
@@ -56,15 +57,17 @@ int main(int argc, char** argv) {
     return p;
   };
   std::printf("plate 2 x 1 at size %g, face 0: %zu triangles\n", size, old_first.sides.size());
-  std::printf("  Old_sides_first:     peak front %zu sides, whole run %.3f s\n", peak(old_first), s_old);
-  std::printf("  Shortest_side_first: peak front %zu sides, whole run %.3f s\n", peak(shortest), s_short);
+  std::printf("  Old_sides_first:     peak front %zu sides, whole run %.3f s\n", peak(old_first),
+              s_old);
+  std::printf("  Shortest_side_first: peak front %zu sides, whole run %.3f s\n", peak(shortest),
+              s_short);
   std::printf("  run time ratio old/shortest: %.2f\n", s_old / s_short);
   std::ofstream os(csv);
   os << "step,old_sides_first,shortest_side_first\n";
   const std::size_t n = std::max(old_first.sides.size(), shortest.sides.size());
   for (std::size_t i = 0; i < n; ++i)
-    os << i + 1 << "," << (i < old_first.sides.size() ? std::to_string(old_first.sides[i]) : "") << ","
-       << (i < shortest.sides.size() ? std::to_string(shortest.sides[i]) : "") << "\n";
+    os << i + 1 << "," << (i < old_first.sides.size() ? std::to_string(old_first.sides[i]) : "")
+       << "," << (i < shortest.sides.size() ? std::to_string(shortest.sides[i]) : "") << "\n";
   std::printf("  front-size history written to %s\n", csv.c_str());
   return peak(old_first) < peak(shortest) ? 0 : 1;
 }

@@ -29,12 +29,13 @@ int main(int argc, char** argv) {
     const AFSM::Native_brep_traits_3<> traits(sphere);
     Mesh mesh;
     auto patch = mesh.add_property_map<Mesh::Face_index, std::size_t>("f:patch", 0).first;
-    const AFSM::Mesher_result r =
-        CGAL::advancing_front_surface_mesh(traits, size, mesh, CGAL::parameters::face_patch_map(patch));
+    const AFSM::Mesher_result r = CGAL::advancing_front_surface_mesh(
+        traits, size, mesh, CGAL::parameters::face_patch_map(patch));
     const bool closed = CGAL::is_closed(mesh);
     const bool outward = closed && PMP::is_outward_oriented(mesh);
     const bool self_intersecting = PMP::does_self_intersect(mesh);
-    std::printf("sphere of radius 1 at size %g: %zu triangles, %zu vertices\n", size, r.triangles, r.vertices);
+    std::printf("sphere of radius 1 at size %g: %zu triangles, %zu vertices\n", size, r.triangles,
+                r.vertices);
     std::printf("  closed %s, outward %s, self-intersections %s, poles collapsed %zu triangles\n",
                 closed ? "yes" : "NO", outward ? "yes" : "NO", self_intersecting ? "YES" : "none",
                 r.degenerate_triangles_removed);

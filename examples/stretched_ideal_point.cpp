@@ -32,10 +32,11 @@ int main(int argc, char** argv) {
     const auto r = CGAL::advancing_front_surface_mesh(
         t, size, m, AFSM::parameters::ideal_point_method(method).face_patch_map(fp));
     const auto& s = r.ideal_point;
-    std::printf("%-8s ideal point: %s, %zu triangles; %zu ideal points, %zu Newton steps, %zu restarts, "
-                "%zu 3D fallbacks, %zu not converged\n",
-                name, r.is_success() ? "meshed" : "FAILED", r.triangles, s.calls, s.newton_iterations,
-                s.restarts, s.fallbacks, s.failures);
+    std::printf(
+        "%-8s ideal point: %s, %zu triangles; %zu ideal points, %zu Newton steps, %zu restarts, "
+        "%zu 3D fallbacks, %zu not converged\n",
+        name, r.is_success() ? "meshed" : "FAILED", r.triangles, s.calls, s.newton_iterations,
+        s.restarts, s.fallbacks, s.failures);
     AFSM::write_mesh(prefix + "_" + name + ".vtk", m, fp);
     if (method == AFSM::Ideal_point_method::improved)
       improved_ok = r.is_success() && s.failures * 100 <= s.calls;

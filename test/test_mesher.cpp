@@ -65,10 +65,14 @@ void mesh_into(const Traits& t, double h, Output& o, const NamedParameters& np) 
   o.patch = o.mesh.add_property_map<Mesh::Face_index, std::size_t>("f:patch", 0).first;
   o.on_edge = o.mesh.add_property_map<Mesh::Edge_index, bool>("e:on_edge", false).first;
   o.entity = o.mesh.add_property_map<Mesh::Vertex_index, AFSM::Brep_entity>("v:entity").first;
-  o.result = CGAL::advancing_front_surface_mesh(
-      t, h, o.mesh, NP::vertex_brep_entity_map(o.entity, np).face_patch_map(o.patch).edge_is_constrained_map(o.on_edge));
+  o.result = CGAL::advancing_front_surface_mesh(t, h, o.mesh,
+                                                NP::vertex_brep_entity_map(o.entity, np)
+                                                    .face_patch_map(o.patch)
+                                                    .edge_is_constrained_map(o.on_edge));
 }
-void mesh_into(const Traits& t, double h, Output& o) { mesh_into(t, h, o, NP::Default()); }
+void mesh_into(const Traits& t, double h, Output& o) {
+  mesh_into(t, h, o, NP::Default());
+}
 
 struct Stats {
   double conformity, median_gamma, small_angle_share;
@@ -77,7 +81,8 @@ struct Stats {
 Stats stats(const Mesh& m, double h) {
   std::size_t in = 0, n = 0;
   for (auto e : m.edges()) {
-    const double l = std::sqrt(CGAL::squared_distance(m.point(m.vertex(e, 0)), m.point(m.vertex(e, 1))));
+    const double l =
+        std::sqrt(CGAL::squared_distance(m.point(m.vertex(e, 0)), m.point(m.vertex(e, 1))));
     in += l >= h / std::sqrt(2.0) && l <= h * std::sqrt(2.0);
     ++n;
   }
@@ -92,7 +97,9 @@ Stats stats(const Mesh& m, double h) {
     double min_angle = 180;
     for (int i = 0; i < 3; ++i) {
       const Vec3 a = p[(i + 1) % 3] - p[i], b = p[(i + 2) % 3] - p[i];
-      min_angle = std::min(min_angle, std::acos(std::clamp(a.dot(b) / (a.norm() * b.norm()), -1.0, 1.0)) * 180 / AFSM::internal::pi);
+      min_angle =
+          std::min(min_angle, std::acos(std::clamp(a.dot(b) / (a.norm() * b.norm()), -1.0, 1.0)) *
+                                  180 / AFSM::internal::pi);
     }
     small += min_angle < 20;
   }
@@ -220,7 +227,8 @@ TEST_CASE("both front priorities give valid meshes; old sides first keeps the fr
   CHECK_FALSE(PMP::does_self_intersect(shortest.mesh));
   // Face 0 is the largest planar face (2 x 1).
   INFO("peak front: old sides first " << old_first.result.faces[0].peak_front_size
-                                      << ", shortest side first " << shortest.result.faces[0].peak_front_size);
+                                      << ", shortest side first "
+                                      << shortest.result.faces[0].peak_front_size);
   CHECK(old_first.result.faces[0].peak_front_size < shortest.result.faces[0].peak_front_size);
 }
 
@@ -254,7 +262,8 @@ TEST_CASE("a face's mesh does not depend on the other faces", "[mesher][determin
   const Traits t(b);
   const AFSM::Uniform_mesh_size_3<K> size(0.12);
   AFSM::Default_mesher_visitor v;
-  AFSM::Advancing_front_mesher<Traits, AFSM::Uniform_mesh_size_3<K>> all(t, size, AFSM::Old_sides_first(), v, {});
+  AFSM::Advancing_front_mesher<Traits, AFSM::Uniform_mesh_size_3<K>> all(
+      t, size, AFSM::Old_sides_first(), v, {});
   all.discretize_curves();
   AFSM::internal::Face_mesh alone, among;
   all.mesh_face(Traits::Face_index(3), alone);
@@ -272,9 +281,13 @@ namespace {
 struct Counting_visitor : AFSM::Default_mesher_visitor {
   std::size_t triangles = 0, faces = 0, stop_after = 0;
   template <class F>
-  void on_triangle_created(F, std::size_t, std::size_t, std::size_t) { ++triangles; }
+  void on_triangle_created(F, std::size_t, std::size_t, std::size_t) {
+    ++triangles;
+  }
   template <class F>
-  void on_face_started(F) { ++faces; }
+  void on_face_started(F) {
+    ++faces;
+  }
   bool stop_requested() const { return stop_after && triangles >= stop_after; }
 };
 } // namespace
@@ -284,13 +297,15 @@ TEST_CASE("the visitor sees every triangle and can stop the mesher", "[mesher][v
   const Traits t(b);
   Counting_visitor v;
   Mesh m;
-  const auto r = CGAL::advancing_front_surface_mesh(t, 0.2, m, CGAL::parameters::visitor(std::ref(v)));
+  const auto r =
+      CGAL::advancing_front_surface_mesh(t, 0.2, m, CGAL::parameters::visitor(std::ref(v)));
   CHECK(v.faces == 6);
   CHECK(v.triangles == r.triangles);
   Counting_visitor stopper;
   stopper.stop_after = 10;
   Mesh m2;
-  const auto r2 = CGAL::advancing_front_surface_mesh(t, 0.2, m2, CGAL::parameters::visitor(std::ref(stopper)));
+  const auto r2 =
+      CGAL::advancing_front_surface_mesh(t, 0.2, m2, CGAL::parameters::visitor(std::ref(stopper)));
   CHECK_FALSE(r2.is_success());
   CHECK(r2.faces[0].status == AFSM::Face_status::stopped);
 }
@@ -298,7 +313,8 @@ TEST_CASE("the visitor sees every triangle and can stop the mesher", "[mesher][v
 TEST_CASE("bad input is refused with a clear error", "[mesher][errors]") {
   Mesh m;
   const AFSM::Brep_3 empty;
-  CHECK_THROWS_WITH(CGAL::advancing_front_surface_mesh(Traits(empty), 0.1, m), Catch::Contains("no face"));
+  CHECK_THROWS_WITH(CGAL::advancing_front_surface_mesh(Traits(empty), 0.1, m),
+                    Catch::Contains("no face"));
   AFSM::Brep_3 broken;
   broken.add_face(AFSM::Plane());
   CHECK_THROWS_AS(CGAL::advancing_front_surface_mesh(Traits(broken), 0.1, m), AFSM::Invalid_brep);
@@ -306,12 +322,16 @@ TEST_CASE("bad input is refused with a clear error", "[mesher][errors]") {
   const Traits t(box);
   CHECK_THROWS_WITH(CGAL::advancing_front_surface_mesh(t, 0.0, m), Catch::Contains("positive"));
   CHECK_THROWS_WITH(CGAL::advancing_front_surface_mesh(t, -1.0, m), Catch::Contains("positive"));
-  CHECK_THROWS_WITH(CGAL::advancing_front_surface_mesh(t, std::nan(""), m), Catch::Contains("positive"));
-  CHECK_THROWS_WITH(CGAL::advancing_front_surface_mesh(t, 1e-4, m), Catch::Contains("triangles, more than the limit"));
-  CHECK_THROWS_WITH(CGAL::advancing_front_surface_mesh(t, 0.1, m, NP::maximum_number_of_triangles(100)),
-                    Catch::Contains("more than the limit of 100"));
-  CHECK_THROWS_WITH(CGAL::advancing_front_surface_mesh(t, 0.1, m, NP::faces_to_mesh(std::vector<std::size_t>{9})),
-                    Catch::Contains("no face 9"));
+  CHECK_THROWS_WITH(CGAL::advancing_front_surface_mesh(t, std::nan(""), m),
+                    Catch::Contains("positive"));
+  CHECK_THROWS_WITH(CGAL::advancing_front_surface_mesh(t, 1e-4, m),
+                    Catch::Contains("triangles, more than the limit"));
+  CHECK_THROWS_WITH(
+      CGAL::advancing_front_surface_mesh(t, 0.1, m, NP::maximum_number_of_triangles(100)),
+      Catch::Contains("more than the limit of 100"));
+  CHECK_THROWS_WITH(
+      CGAL::advancing_front_surface_mesh(t, 0.1, m, NP::faces_to_mesh(std::vector<std::size_t>{9})),
+      Catch::Contains("no face 9"));
   CHECK(m.number_of_faces() == 0); // nothing written by a refused run
 }
 
@@ -337,7 +357,8 @@ TEST_CASE("writers: every format by extension, atomically", "[mesher][io]") {
       std::string all((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
       CHECK(all.find("$PhysicalNames\n3\n") != std::string::npos);
       CHECK(all.find("\"face_2\"") != std::string::npos);
-      CHECK(all.find("$Elements\n3 " + std::to_string(o.mesh.number_of_faces())) != std::string::npos);
+      CHECK(all.find("$Elements\n3 " + std::to_string(o.mesh.number_of_faces())) !=
+            std::string::npos);
     }
     if (std::string(ext) == "off") {
       Mesh back;
@@ -346,8 +367,10 @@ TEST_CASE("writers: every format by extension, atomically", "[mesher][io]") {
     }
     std::remove(path.c_str());
   }
-  CHECK_THROWS_WITH(AFSM::write_mesh("x.unknown", o.mesh, o.patch), Catch::Contains("unknown mesh format"));
-  CHECK_THROWS_WITH(AFSM::write_mesh("/nonexistent-dir/x.off", o.mesh, o.patch), Catch::Contains("cannot write"));
+  CHECK_THROWS_WITH(AFSM::write_mesh("x.unknown", o.mesh, o.patch),
+                    Catch::Contains("unknown mesh format"));
+  CHECK_THROWS_WITH(AFSM::write_mesh("/nonexistent-dir/x.off", o.mesh, o.patch),
+                    Catch::Contains("cannot write"));
 }
 
 TEST_CASE("a point source grades the mesh and the mesh stays valid", "[mesher][sizing]") {
@@ -368,9 +391,11 @@ TEST_CASE("a point source grades the mesh and the mesh stays valid", "[mesher][s
     const double l = std::sqrt(CGAL::squared_distance(p, q));
     const double target = size.spacing(CGAL::midpoint(p, q));
     in += l >= target / std::sqrt(2.0) && l <= target * std::sqrt(2.0);
-    near_source += std::sqrt(CGAL::squared_distance(CGAL::midpoint(p, q), source)) < 0.05 && l < 0.04;
+    near_source +=
+        std::sqrt(CGAL::squared_distance(CGAL::midpoint(p, q), source)) < 0.05 && l < 0.04;
   }
   CHECK(double(in) / m.number_of_edges() >= 0.85);
   CHECK(near_source > 10);
-  CHECK_THROWS_WITH(AFSM::Point_source_mesh_size_3<K>(0.2, source, 0.02, 0.3, 0.1), Catch::Contains("r1 < r2"));
+  CHECK_THROWS_WITH(AFSM::Point_source_mesh_size_3<K>(0.2, source, 0.02, 0.3, 0.1),
+                    Catch::Contains("r1 < r2"));
 }

@@ -48,10 +48,18 @@ void operator delete(void* p) noexcept {
     g_current -= malloc_usable_size(p);
   std::free(p);
 }
-void operator delete(void* p, std::size_t) noexcept { operator delete(p); }
-void* operator new[](std::size_t n) { return operator new(n); }
-void operator delete[](void* p) noexcept { operator delete(p); }
-void operator delete[](void* p, std::size_t) noexcept { operator delete(p); }
+void operator delete(void* p, std::size_t) noexcept {
+  operator delete(p);
+}
+void* operator new[](std::size_t n) {
+  return operator new(n);
+}
+void operator delete[](void* p) noexcept {
+  operator delete(p);
+}
+void operator delete[](void* p, std::size_t) noexcept {
+  operator delete(p);
+}
 
 namespace AFSM = CGAL::Advancing_front_surface_mesher;
 using K = CGAL::Exact_predicates_inexact_constructions_kernel;
@@ -96,16 +104,18 @@ int main(int argc, char** argv) {
   std::nth_element(g.begin(), g.begin() + g.size() / 2, g.end());
   std::size_t in = 0;
   for (auto e : m.edges()) {
-    const double l = std::sqrt(CGAL::squared_distance(m.point(m.vertex(e, 0)), m.point(m.vertex(e, 1))));
+    const double l =
+        std::sqrt(CGAL::squared_distance(m.point(m.vertex(e, 0)), m.point(m.vertex(e, 1))));
     in += l >= h / std::sqrt(2.0) && l <= h * std::sqrt(2.0);
   }
-  std::printf("{\"mesher\": \"afsm\", \"shape\": \"%s\", \"size\": %g, \"ok\": %s, \"triangles\": %zu, "
-              "\"seconds\": %.3f, \"triangles_per_second\": %.0f, \"peak_heap_bytes\": %.0f, "
-              "\"bytes_per_triangle\": %.1f, \"median_gamma\": %.4f, \"conformity\": %.4f, "
-              "\"seconds_triangulate\": %.3f, \"seconds_enhance\": %.3f, \"seconds_merge\": %.3f}\n",
-              shape.c_str(), h, r.is_success() ? "true" : "false", r.triangles, s, r.triangles / s, peak,
-              peak / r.triangles, g[g.size() / 2], double(in) / m.number_of_edges(),
-              r.seconds_triangulate, r.seconds_enhance, r.seconds_merge);
+  std::printf(
+      "{\"mesher\": \"afsm\", \"shape\": \"%s\", \"size\": %g, \"ok\": %s, \"triangles\": %zu, "
+      "\"seconds\": %.3f, \"triangles_per_second\": %.0f, \"peak_heap_bytes\": %.0f, "
+      "\"bytes_per_triangle\": %.1f, \"median_gamma\": %.4f, \"conformity\": %.4f, "
+      "\"seconds_triangulate\": %.3f, \"seconds_enhance\": %.3f, \"seconds_merge\": %.3f}\n",
+      shape.c_str(), h, r.is_success() ? "true" : "false", r.triangles, s, r.triangles / s, peak,
+      peak / r.triangles, g[g.size() / 2], double(in) / m.number_of_edges(), r.seconds_triangulate,
+      r.seconds_enhance, r.seconds_merge);
   if (argc > 3)
     AFSM::write_mesh(argv[3], m, patch);
   return r.is_success() ? 0 : 1;

@@ -55,7 +55,8 @@ double estimated_triangles(const BRepTraits& brep, const Sizing& sizing) {
     const double du = b.u.length() / k, dv = b.v.length() / k;
     for (int i = 0; i < k; ++i)
       for (int j = 0; j < k; ++j) {
-        const Surface_derivatives e = g.evaluate(Vec2(b.u.min + (i + 0.5) * du, b.v.min + (j + 0.5) * dv), 1);
+        const Surface_derivatives e =
+            g.evaluate(Vec2(b.u.min + (i + 0.5) * du, b.v.min + (j + 0.5) * dv), 1);
         const double h = g.spacing(e.point);
         n += e.du.cross(e.dv).norm() * du * dv / (0.4330127018922193 * h * h);
       }
@@ -129,7 +130,8 @@ Mesher_result advancing_front_surface_mesh(const BRepTraits& brep, const Sizing&
   internal::check_sizing(sizing);
   check_brep(brep);
 
-  const double limit = double(choose_parameter(get_parameter(np, internal_np::maximum_number_of_triangles), 5e7));
+  const double limit =
+      double(choose_parameter(get_parameter(np, internal_np::maximum_number_of_triangles), 5e7));
   const double estimate = internal::estimated_triangles(brep, sizing);
   if (!(estimate <= limit)) {
     std::ostringstream os;
@@ -139,27 +141,34 @@ Mesher_result advancing_front_surface_mesh(const BRepTraits& brep, const Sizing&
     throw std::length_error(os.str());
   }
 
-  using Priority_t = std::decay_t<decltype(choose_parameter(get_parameter(np, internal_np::front_priority), Old_sides_first()))>;
-  const Priority_t priority = choose_parameter(get_parameter(np, internal_np::front_priority), Old_sides_first());
+  using Priority_t = std::decay_t<decltype(choose_parameter(
+      get_parameter(np, internal_np::front_priority), Old_sides_first()))>;
+  const Priority_t priority =
+      choose_parameter(get_parameter(np, internal_np::front_priority), Old_sides_first());
   Default_mesher_visitor default_visitor;
-  decltype(auto) given = choose_parameter(get_parameter_reference(np, CGAL::internal_np::visitor), default_visitor);
+  decltype(auto) given =
+      choose_parameter(get_parameter_reference(np, CGAL::internal_np::visitor), default_visitor);
   using Visitor_t = std::remove_cv_t<std::remove_reference_t<decltype(given)>>;
   std::optional<Visitor_t> copy;
   Visitor_t& visitor = internal::mutable_visitor(given, copy);
   const bool verbose = choose_parameter(get_parameter(np, CGAL::internal_np::verbose), false);
 
   typename Advancing_front_mesher<BRepTraits, Sizing, Priority_t, Visitor_t>::Options opt;
-  opt.ideal_point = choose_parameter(get_parameter(np, internal_np::ideal_point_method), Ideal_point_method::improved);
+  opt.ideal_point = choose_parameter(get_parameter(np, internal_np::ideal_point_method),
+                                     Ideal_point_method::improved);
   opt.enhance = choose_parameter(get_parameter(np, internal_np::enhance), true);
-  Advancing_front_mesher<BRepTraits, Sizing, Priority_t, Visitor_t> mesher(brep, sizing, priority, visitor, opt);
+  Advancing_front_mesher<BRepTraits, Sizing, Priority_t, Visitor_t> mesher(brep, sizing, priority,
+                                                                           visitor, opt);
 
   // The faces in id order, whatever order they were asked in: the mesh does not depend on it.
   std::vector<typename BRepTraits::Face_index> faces;
-  if constexpr (!CGAL::parameters::is_default_parameter<NamedParameters, internal_np::faces_to_mesh_t>::value) {
+  if constexpr (!CGAL::parameters::is_default_parameter<NamedParameters,
+                                                        internal_np::faces_to_mesh_t>::value) {
     for (std::size_t id : get_parameter(np, internal_np::faces_to_mesh)) {
       if (id >= brep.number_of_faces())
-        throw std::invalid_argument("faces_to_mesh: no face " + std::to_string(id) + " (the B-rep has " +
-                                    std::to_string(brep.number_of_faces()) + ")");
+        throw std::invalid_argument("faces_to_mesh: no face " + std::to_string(id) +
+                                    " (the B-rep has " + std::to_string(brep.number_of_faces()) +
+                                    ")");
       faces.push_back(typename BRepTraits::Face_index(id));
     }
     std::sort(faces.begin(), faces.end());
@@ -203,14 +212,18 @@ Mesher_result advancing_front_surface_mesh(const BRepTraits& brep, const Sizing&
       meshes[i].triangles.clear();
   const Merged_mesh merged = mesher.merge(faces, meshes, result);
   std::vector<internal::Face_mesh>().swap(meshes); // the merged arrays hold it all now
-  auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point), get_property_map(CGAL::vertex_point, mesh));
+  auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
+                              get_property_map(CGAL::vertex_point, mesh));
   using GT = boost::graph_traits<FaceGraph>;
-  auto fpm = choose_parameter(get_parameter(np, CGAL::internal_np::face_patch),
-                              CGAL::Constant_property_map<typename GT::face_descriptor, std::size_t>(0));
-  auto ecm = choose_parameter(get_parameter(np, CGAL::internal_np::edge_is_constrained),
-                              CGAL::Constant_property_map<typename GT::edge_descriptor, bool>(false));
-  auto vem = choose_parameter(get_parameter(np, internal_np::vertex_brep_entity_map),
-                              CGAL::Constant_property_map<typename GT::vertex_descriptor, Brep_entity>(Brep_entity()));
+  auto fpm =
+      choose_parameter(get_parameter(np, CGAL::internal_np::face_patch),
+                       CGAL::Constant_property_map<typename GT::face_descriptor, std::size_t>(0));
+  auto ecm =
+      choose_parameter(get_parameter(np, CGAL::internal_np::edge_is_constrained),
+                       CGAL::Constant_property_map<typename GT::edge_descriptor, bool>(false));
+  auto vem = choose_parameter(
+      get_parameter(np, internal_np::vertex_brep_entity_map),
+      CGAL::Constant_property_map<typename GT::vertex_descriptor, Brep_entity>(Brep_entity()));
   mesher.write(merged, mesh, vpm, fpm, ecm, vem, result);
   result.seconds_merge = std::chrono::duration<double>(clock::now() - t2).count();
   visitor.on_stage_finished("merge", result.seconds_merge);

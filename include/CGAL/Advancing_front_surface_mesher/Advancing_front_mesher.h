@@ -45,7 +45,8 @@ namespace internal {
 template <class G, class = void>
 struct Has_reserve : std::false_type {};
 template <class G>
-struct Has_reserve<G, std::void_t<decltype(reserve(std::declval<G&>(), 0, 0, 0))>> : std::true_type {};
+struct Has_reserve<G, std::void_t<decltype(reserve(std::declval<G&>(), 0, 0, 0))>>
+    : std::true_type {};
 } // namespace internal
 
 /// What a mesh vertex lies on: a B-rep vertex, an edge (at parameter `u`) or a face (at
@@ -127,14 +128,16 @@ public:
       // Scoped: the front's index and queues are gone before the enhancer allocates its own.
       typename internal::Front_triangulator<Geometry, Priority, Visitor>::Options o;
       o.method = m_opt.ideal_point;
-      internal::Front_triangulator<Geometry, Priority, Visitor> tri(g, m_priority, m_visitor, o, rep);
+      internal::Front_triangulator<Geometry, Priority, Visitor> tri(g, m_priority, m_visitor, o,
+                                                                    rep);
       rep.status = tri.run(mesh, front);
     }
     auto t1 = std::chrono::steady_clock::now();
     m_seconds_triangulate += std::chrono::duration<double>(t1 - t0).count();
     if (rep.status == Face_status::meshed && m_opt.enhance)
       internal::Enhancer<Geometry>(g, mesh).run();
-    m_seconds_enhance += std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
+    m_seconds_enhance +=
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
     if (rep.status != Face_status::meshed && rep.reason.empty())
       rep.reason = to_string(rep.status);
     if (rep.status != Face_status::meshed)
@@ -171,12 +174,14 @@ public:
         out.vertex_entity.push_back({Brep_entity::edge, e.id(), d.t[k], 0});
       }
     }
-    if (m_num.total + [&] {
-          std::size_t n = 0;
-          for (const Face_mesh& fm : meshes)
-            n += fm.nodes.size();
-          return n;
-        }() >= std::numeric_limits<std::uint32_t>::max())
+    if (m_num.total +
+            [&] {
+              std::size_t n = 0;
+              for (const Face_mesh& fm : meshes)
+                n += fm.nodes.size();
+              return n;
+            }() >=
+        std::numeric_limits<std::uint32_t>::max())
       throw std::length_error("merge: more than 4 billion mesh vertices");
     for (std::size_t i = 0; i < faces.size(); ++i) {
       const Face_mesh& m = meshes[i];
@@ -188,12 +193,14 @@ public:
         }
         id[k] = out.points.size();
         out.points.push_back(m.nodes[k].point);
-        out.vertex_entity.push_back({Brep_entity::face, faces[i].id(), m.nodes[k].uv.x(), m.nodes[k].uv.y()});
+        out.vertex_entity.push_back(
+            {Brep_entity::face, faces[i].id(), m.nodes[k].uv.x(), m.nodes[k].uv.y()});
       }
       // Consecutive boundary nodes that are not both on a pole are B-rep edge pieces.
       const bool rev = m_brep.is_reversed(faces[i]);
       for (const internal::Triangle& t : m.triangles) {
-        std::array<std::uint32_t, 3> g{std::uint32_t(id[t[0]]), std::uint32_t(id[t[1]]), std::uint32_t(id[t[2]])};
+        std::array<std::uint32_t, 3> g{std::uint32_t(id[t[0]]), std::uint32_t(id[t[1]]),
+                                       std::uint32_t(id[t[2]])};
         if (g[0] == g[1] || g[1] == g[2] || g[2] == g[0]) {
           ++result.degenerate_triangles_removed;
           continue;
@@ -217,7 +224,8 @@ public:
     using P = typename boost::property_traits<VPM>::value_type;
     if constexpr (internal::Has_reserve<FaceGraph>::value) // no growth by doubling
       reserve(g, typename GT::vertices_size_type(num_vertices(g) + m.points.size()),
-              typename GT::edges_size_type(num_edges(g) + 3 * m.triangles.size() / 2 + m.triangles.size() / 64 + 16),
+              typename GT::edges_size_type(num_edges(g) + 3 * m.triangles.size() / 2 +
+                                           m.triangles.size() / 64 + 16),
               typename GT::faces_size_type(num_faces(g) + m.triangles.size()));
     std::vector<typename GT::vertex_descriptor> vd(m.points.size());
     for (std::size_t i = 0; i < m.points.size(); ++i) {

@@ -20,22 +20,28 @@ namespace Advancing_front_surface_mesher {
 
 /// How the meshing of one B-rep face ended.
 enum class Face_status {
-  not_meshed,     ///< not requested, or not reached because the run stopped
-  meshed,         ///< the front closed
-  front_stalled,  ///< no valid triangle could be formed for the remaining front sides
-  step_limit,     ///< the number of steps exceeded the limit derived from the face's area
-  invalid_front,  ///< the boundary discretization gives no closable front (too few sides)
-  stopped         ///< the visitor asked to stop
+  not_meshed,    ///< not requested, or not reached because the run stopped
+  meshed,        ///< the front closed
+  front_stalled, ///< no valid triangle could be formed for the remaining front sides
+  step_limit,    ///< the number of steps exceeded the limit derived from the face's area
+  invalid_front, ///< the boundary discretization gives no closable front (too few sides)
+  stopped        ///< the visitor asked to stop
 };
 
 inline const char* to_string(Face_status s) {
   switch (s) {
-  case Face_status::not_meshed: return "not meshed";
-  case Face_status::meshed: return "meshed";
-  case Face_status::front_stalled: return "front stalled";
-  case Face_status::step_limit: return "step limit reached";
-  case Face_status::invalid_front: return "invalid initial front";
-  case Face_status::stopped: return "stopped";
+  case Face_status::not_meshed:
+    return "not meshed";
+  case Face_status::meshed:
+    return "meshed";
+  case Face_status::front_stalled:
+    return "front stalled";
+  case Face_status::step_limit:
+    return "step limit reached";
+  case Face_status::invalid_front:
+    return "invalid initial front";
+  case Face_status::stopped:
+    return "stopped";
   }
   return "unknown";
 }
@@ -68,7 +74,7 @@ struct Ideal_point_statistics {
 struct Face_report {
   std::size_t face = 0;
   Face_status status = Face_status::not_meshed;
-  std::string reason;                  ///< where and why, when the face failed
+  std::string reason; ///< where and why, when the face failed
   std::string surface_type;
   std::size_t triangles = 0;
   std::size_t interior_nodes = 0;
@@ -76,7 +82,7 @@ struct Face_report {
   std::size_t peak_front_size = 0;     ///< the largest number of front sides during the run
   std::size_t rejected_candidates = 0; ///< candidate triangles found invalid
   std::size_t relaxations = 0;         ///< sides that needed relaxed criteria
-  std::size_t checks_3d = 0;           ///< candidates also checked in 3D (distorted parametrization)
+  std::size_t checks_3d = 0; ///< candidates also checked in 3D (distorted parametrization)
   Ideal_point_statistics ideal_point;
 };
 
@@ -85,8 +91,8 @@ struct Mesher_result {
   std::vector<Face_report> faces;
   std::size_t vertices = 0;
   std::size_t triangles = 0;
-  std::size_t boundary_edges = 0;     ///< mesh edges with one triangle
-  std::size_t nonmanifold_edges = 0;  ///< mesh edges with more than two triangles
+  std::size_t boundary_edges = 0;               ///< mesh edges with one triangle
+  std::size_t nonmanifold_edges = 0;            ///< mesh edges with more than two triangles
   std::size_t degenerate_triangles_removed = 0; ///< collapsed at poles, by design
   double seconds_discretize = 0, seconds_triangulate = 0, seconds_enhance = 0, seconds_merge = 0;
   Ideal_point_statistics ideal_point;

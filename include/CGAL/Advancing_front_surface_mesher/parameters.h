@@ -30,11 +30,11 @@ namespace parameters {
 
 using Default = CGAL::parameters::Default_named_parameters;
 
-#define CGAL_AFSM_NAMED_PARAMETER(NAME)                                                           \
-  template <class T, class Base = Default>                                                       \
-  CGAL::Named_function_parameters<T, internal_np::NAME##_t, Base> NAME(const T& value,           \
-                                                                       const Base& base = Base()) { \
-    return CGAL::Named_function_parameters<T, internal_np::NAME##_t, Base>(value, base);          \
+#define CGAL_AFSM_NAMED_PARAMETER(NAME)                                                            \
+  template <class T, class Base = Default>                                                         \
+  CGAL::Named_function_parameters<T, internal_np::NAME##_t, Base> NAME(                            \
+      const T& value, const Base& base = Base()) {                                                 \
+    return CGAL::Named_function_parameters<T, internal_np::NAME##_t, Base>(value, base);           \
   }
 
 /// The front priority object (a model of `FrontPriority`); its type is the compile-time policy.

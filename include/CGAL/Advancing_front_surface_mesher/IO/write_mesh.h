@@ -35,7 +35,8 @@ namespace internal {
 inline std::string extension_of(const std::string& path) {
   const auto dot = path.find_last_of('.');
   std::string ext = dot == std::string::npos ? "" : path.substr(dot + 1);
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return char(std::tolower(c)); });
   return ext;
 }
 
@@ -95,7 +96,8 @@ void write_msh41(std::ostream& os, const IM& m) {
     os << "2 " << p + 1 << " \"face_" << p << "\"\n";
   os << "$EndPhysicalNames\n$Entities\n0 0 " << by_patch.size() << " 0\n";
   for (const auto& [p, ts] : by_patch) {
-    std::array<double, 3> lo{std::numeric_limits<double>::max(), std::numeric_limits<double>::max(), std::numeric_limits<double>::max()};
+    std::array<double, 3> lo{std::numeric_limits<double>::max(), std::numeric_limits<double>::max(),
+                             std::numeric_limits<double>::max()};
     std::array<double, 3> hi{-lo[0], -lo[1], -lo[2]};
     for (std::size_t t : ts)
       for (std::size_t v : m.triangles[t])
@@ -114,8 +116,8 @@ void write_msh41(std::ostream& os, const IM& m) {
     os << i + 1 << "\n";
   for (const auto& p : m.points)
     os << p[0] << " " << p[1] << " " << p[2] << "\n";
-  os << "$EndNodes\n$Elements\n" << by_patch.size() << " " << m.triangles.size() << " 1 "
-     << m.triangles.size() << "\n";
+  os << "$EndNodes\n$Elements\n"
+     << by_patch.size() << " " << m.triangles.size() << " 1 " << m.triangles.size() << "\n";
   std::size_t tag = 1;
   for (const auto& [p, ts] : by_patch) {
     os << "2 " << p + 1 << " 2 " << ts.size() << "\n";

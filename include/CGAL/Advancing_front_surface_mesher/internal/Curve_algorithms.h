@@ -155,8 +155,8 @@ double arc_length(const Curve& c, double t0, double t1) {
       // tolerance, which on short intervals refines to the maximum depth for nothing.
       const double w = end - a, a0 = a;
       auto unit = [&](double x) { return w * speed(a0 + w * x); };
-      total += boost::math::quadrature::gauss_kronrod<double, 15>::integrate(unit, 0.0, 1.0, 12,
-                                                                           1e-11);
+      total +=
+          boost::math::quadrature::gauss_kronrod<double, 15>::integrate(unit, 0.0, 1.0, 12, 1e-11);
       a = end;
     }
   }

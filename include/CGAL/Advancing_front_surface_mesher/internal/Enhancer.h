@@ -94,7 +94,8 @@ private:
       // Rotate so that t1 = (a, b, c) and t2 = (b, a, d).
       const std::uint32_t ea = std::uint32_t(k >> 32), eb = std::uint32_t(k & 0xffffffffu);
       int i1 = 0;
-      while (!((t1[i1] == ea && t1[(i1 + 1) % 3] == eb) || (t1[i1] == eb && t1[(i1 + 1) % 3] == ea)))
+      while (
+          !((t1[i1] == ea && t1[(i1 + 1) % 3] == eb) || (t1[i1] == eb && t1[(i1 + 1) % 3] == ea)))
         ++i1;
       const std::uint32_t a = t1[i1], b = t1[(i1 + 1) % 3], c = t1[(i1 + 2) % 3];
       std::uint32_t d = no_id;

@@ -186,11 +186,12 @@ private:
   struct Level {
     double search, quality, cos_normal, clearance, node_clearance;
   };
-  static constexpr Level levels[3] = {{1.6, 0.30, 0.30, 0.45, 0.72},
-                                      {2.5, 0.08, 0.10, 0.30, 0.45},
-                                      {4.0, 0.005, 0.0, 0.12, 0.15}};
+  static constexpr Level levels[3] = {
+      {1.6, 0.30, 0.30, 0.45, 0.72}, {2.5, 0.08, 0.10, 0.30, 0.45}, {4.0, 0.005, 0.0, 0.12, 0.15}};
 
-  static std::uint64_t key_of(std::uint32_t a, std::uint32_t b) { return (std::uint64_t(a) << 32) | b; }
+  static std::uint64_t key_of(std::uint32_t a, std::uint32_t b) {
+    return (std::uint64_t(a) << 32) | b;
+  }
   const Face_node& node(std::uint32_t i) const { return m_mesh->nodes[i]; }
   static K::Point_2 kp(const Vec2& p) { return K::Point_2(p.x(), p.y()); }
   static bool left_turn(const Vec2& a, const Vec2& b, const Vec2& c) {
@@ -203,7 +204,8 @@ private:
     int n = 0;
     for (int i = 0; i < 5; ++i)
       for (int j = 0; j < 5; ++j) {
-        const Vec2 uv(b.u.min + b.u.length() * (i + 0.5) / 5, b.v.min + b.v.length() * (j + 0.5) / 5);
+        const Vec2 uv(b.u.min + b.u.length() * (i + 0.5) / 5,
+                      b.v.min + b.v.length() * (j + 0.5) / 5);
         const Surface_derivatives e = m_g.evaluate(uv, 1);
         su += e.du.norm();
         sv += e.dv.norm();
@@ -287,7 +289,8 @@ private:
     // face, where the triangle will be, and its apex is one target length away.
     const bool on_pole = !(chord > 1e-9 * h);
     const Eigen::Matrix2d m =
-        on_pole ? m_g.metric(m_g.at_distance(mid, inward, na.point, 0.5 * h), inward) : m_g.metric(mid, inward);
+        on_pole ? m_g.metric(m_g.at_distance(mid, inward, na.point, 0.5 * h), inward)
+                : m_g.metric(mid, inward);
     // The apex distance: halfway between the target and the side's own length (an isosceles
     // triangle closer to equilateral than one with legs h), kept within what the side allows.
     const double r = on_pole ? h : std::min(std::max(0.5 * (h + chord), 0.55 * chord), 2.0 * chord);
@@ -296,7 +299,8 @@ private:
     // Candidates: front nodes near the ideal point, in metric distance (units of h).
     const Eigen::Matrix2d mi = m.inverse();
     const double reach = lv.search * r / h;
-    const Vec2 ext(reach * std::sqrt(std::max(mi(0, 0), 0.0)), reach * std::sqrt(std::max(mi(1, 1), 0.0)));
+    const Vec2 ext(reach * std::sqrt(std::max(mi(0, 0), 0.0)),
+                   reach * std::sqrt(std::max(mi(1, 1), 0.0)));
     std::vector<std::pair<double, std::uint32_t>>& cand = m_cand;
     cand.clear();
     auto metric_dist = [&](const Vec2& p, const Vec2& q) {
@@ -305,11 +309,12 @@ private:
     };
     const bool ideal_ok = ip.uv.allFinite();
     const Vec2 centre = ideal_ok ? ip.uv : mid;
-    m_grid.for_nodes(centre - ext, centre + ext, [&](std::uint32_t i) { return m_degree[i] > 0; },
-                     [&](std::uint32_t i) {
-                       if (i != a && i != b)
-                         cand.push_back({metric_dist(node(i).uv, centre), i});
-                     });
+    m_grid.for_nodes(
+        centre - ext, centre + ext, [&](std::uint32_t i) { return m_degree[i] > 0; },
+        [&](std::uint32_t i) {
+          if (i != a && i != b)
+            cand.push_back({metric_dist(node(i).uv, centre), i});
+        });
     // The side's neighbours along the front close corners: always candidates, whatever their
     // distance.
     const std::uint32_t prev = m_in[a] != no_id ? m_sides[m_in[a]].a : no_id;
@@ -402,28 +407,32 @@ private:
     const Vec2 lo = A.cwiseMin(B).cwiseMin(C), hi = A.cwiseMax(B).cwiseMax(C);
     // No front node inside or on the triangle.
     bool clear = true;
-    m_grid.for_nodes(lo, hi, [&](std::uint32_t i) { return m_degree[i] > 0; }, [&](std::uint32_t i) {
-      if (!clear || i == a || i == b || i == c)
-        return;
-      const Vec2& P = node(i).uv;
-      if (P.x() < lo.x() || P.y() < lo.y() || P.x() > hi.x() || P.y() > hi.y())
-        return;
-      if (CGAL::orientation(kp(A), kp(B), kp(P)) != CGAL::RIGHT_TURN &&
-          CGAL::orientation(kp(B), kp(C), kp(P)) != CGAL::RIGHT_TURN &&
-          CGAL::orientation(kp(C), kp(A), kp(P)) != CGAL::RIGHT_TURN)
-        clear = false;
-    });
+    m_grid.for_nodes(
+        lo, hi, [&](std::uint32_t i) { return m_degree[i] > 0; },
+        [&](std::uint32_t i) {
+          if (!clear || i == a || i == b || i == c)
+            return;
+          const Vec2& P = node(i).uv;
+          if (P.x() < lo.x() || P.y() < lo.y() || P.x() > hi.x() || P.y() > hi.y())
+            return;
+          if (CGAL::orientation(kp(A), kp(B), kp(P)) != CGAL::RIGHT_TURN &&
+              CGAL::orientation(kp(B), kp(C), kp(P)) != CGAL::RIGHT_TURN &&
+              CGAL::orientation(kp(C), kp(A), kp(P)) != CGAL::RIGHT_TURN)
+            clear = false;
+        });
     if (!clear)
       return false;
     // The new edges cross no front side.
     const bool ac_closes = find_side(c, a) != no_id, cb_closes = find_side(b, c) != no_id;
-    m_grid.for_sides(lo, hi, [&](std::uint32_t s) { return m_sides[s].alive; }, [&](std::uint32_t s) {
-      if (!clear)
-        return;
-      const std::uint32_t p = m_sides[s].a, q = m_sides[s].b;
-      if ((!ac_closes && crosses(a, c, p, q)) || (!cb_closes && crosses(c, b, p, q)))
-        clear = false;
-    });
+    m_grid.for_sides(
+        lo, hi, [&](std::uint32_t s) { return m_sides[s].alive; },
+        [&](std::uint32_t s) {
+          if (!clear)
+            return;
+          const std::uint32_t p = m_sides[s].a, q = m_sides[s].b;
+          if ((!ac_closes && crosses(a, c, p, q)) || (!cb_closes && crosses(c, b, p, q)))
+            clear = false;
+        });
     if (!clear)
       return false;
     if (is_new && !clearance_ok(c, m, h, r, lv))
@@ -449,27 +458,32 @@ private:
     return !(lmin > 0) || lmax > 25 * lmin;
   }
 
-  bool clear_in_3d(std::uint32_t a, std::uint32_t b, std::uint32_t c, bool ac_closes, bool cb_closes,
-                   const Vec2& lo, const Vec2& hi) {
+  bool clear_in_3d(std::uint32_t a, std::uint32_t b, std::uint32_t c, bool ac_closes,
+                   bool cb_closes, const Vec2& lo, const Vec2& hi) {
     const double tol = std::max(50 * m_g.tolerance(), 1e-12);
     const Vec2 pad = 0.25 * (hi - lo);
     bool ok = true;
     ++m_report.checks_3d;
-    m_grid.for_sides(lo - pad, hi + pad, [&](std::uint32_t s) { return m_sides[s].alive; }, [&](std::uint32_t s) {
-      if (!ok)
-        return;
-      const std::uint32_t p = m_sides[s].a, q = m_sides[s].b;
-      auto too_close = [&](std::uint32_t i, std::uint32_t j) {
-        // Sides meeting the edge at a node, or at the same mesh vertex (a pole, a seam), touch it
-        // by construction.
-        auto meets = [&](std::uint32_t x, std::uint32_t y) { return x == y || same_vertex(x, y); };
-        if (meets(i, p) || meets(i, q) || meets(j, p) || meets(j, q) || same_vertex(p, q))
-          return false;
-        return segment_distance(node(i).point, node(j).point, node(p).point, node(q).point) < tol;
-      };
-      if ((!ac_closes && too_close(a, c)) || (!cb_closes && too_close(c, b)))
-        ok = false;
-    });
+    m_grid.for_sides(
+        lo - pad, hi + pad, [&](std::uint32_t s) { return m_sides[s].alive; },
+        [&](std::uint32_t s) {
+          if (!ok)
+            return;
+          const std::uint32_t p = m_sides[s].a, q = m_sides[s].b;
+          auto too_close = [&](std::uint32_t i, std::uint32_t j) {
+            // Sides meeting the edge at a node, or at the same mesh vertex (a pole, a seam), touch
+            // it by construction.
+            auto meets = [&](std::uint32_t x, std::uint32_t y) {
+              return x == y || same_vertex(x, y);
+            };
+            if (meets(i, p) || meets(i, q) || meets(j, p) || meets(j, q) || same_vertex(p, q))
+              return false;
+            return segment_distance(node(i).point, node(j).point, node(p).point, node(q).point) <
+                   tol;
+          };
+          if ((!ac_closes && too_close(a, c)) || (!cb_closes && too_close(c, b)))
+            ok = false;
+        });
     (void)b;
     return ok;
   }
@@ -478,20 +492,24 @@ private:
                   const Level& lv) {
     const double need = 0.5 * lv.clearance * r / h;
     const Eigen::Matrix2d mi = m.inverse();
-    const Vec2 ext(need * std::sqrt(std::max(mi(0, 0), 0.0)), need * std::sqrt(std::max(mi(1, 1), 0.0)));
+    const Vec2 ext(need * std::sqrt(std::max(mi(0, 0), 0.0)),
+                   need * std::sqrt(std::max(mi(1, 1), 0.0)));
     const Vec2 &I = node(i).uv, &J = node(j).uv;
-    const Eigen::Matrix2d lt = Eigen::Matrix2d(Eigen::LLT<Eigen::Matrix2d>(m).matrixL()).transpose();
+    const Eigen::Matrix2d lt =
+        Eigen::Matrix2d(Eigen::LLT<Eigen::Matrix2d>(m).matrixL()).transpose();
     const Vec2 P = lt * I, Q = lt * J, pq = Q - P;
     bool ok = true;
-    m_grid.for_nodes(I.cwiseMin(J) - ext, I.cwiseMax(J) + ext, [&](std::uint32_t k) { return m_degree[k] > 0; },
-                     [&](std::uint32_t k) {
-                       if (!ok || k == i || k == j)
-                         return;
-                       const Vec2 X = lt * node(k).uv;
-                       const double t = std::clamp((X - P).dot(pq) / std::max(pq.squaredNorm(), 1e-300), 0.0, 1.0);
-                       if ((P + t * pq - X).norm() < need)
-                         ok = false;
-                     });
+    m_grid.for_nodes(
+        I.cwiseMin(J) - ext, I.cwiseMax(J) + ext, [&](std::uint32_t k) { return m_degree[k] > 0; },
+        [&](std::uint32_t k) {
+          if (!ok || k == i || k == j)
+            return;
+          const Vec2 X = lt * node(k).uv;
+          const double t =
+              std::clamp((X - P).dot(pq) / std::max(pq.squaredNorm(), 1e-300), 0.0, 1.0);
+          if ((P + t * pq - X).norm() < need)
+            ok = false;
+        });
     return ok;
   }
 
@@ -504,32 +522,39 @@ private:
   }
 
   // A new node keeps a distance from the front: from its nodes and sides, in the metric.
-  bool clearance_ok(std::uint32_t c, const Eigen::Matrix2d& m, double h, double r, const Level& lv) {
+  bool clearance_ok(std::uint32_t c, const Eigen::Matrix2d& m, double h, double r,
+                    const Level& lv) {
     const double need = lv.clearance * r / h; // metric units
     const double need_node = lv.node_clearance * r / h;
     const double far = std::max(need, need_node);
     const Eigen::Matrix2d mi = m.inverse();
-    const Vec2 ext(far * std::sqrt(std::max(mi(0, 0), 0.0)), far * std::sqrt(std::max(mi(1, 1), 0.0)));
+    const Vec2 ext(far * std::sqrt(std::max(mi(0, 0), 0.0)),
+                   far * std::sqrt(std::max(mi(1, 1), 0.0)));
     const Vec2 C = node(c).uv;
     const Eigen::LLT<Eigen::Matrix2d> llt(m);
     const Eigen::Matrix2d lt = Eigen::Matrix2d(llt.matrixL()).transpose();
     const Vec2 Cn = lt * C;
     bool ok = true;
-    m_grid.for_nodes(C - ext, C + ext, [&](std::uint32_t i) { return m_degree[i] > 0; }, [&](std::uint32_t i) {
-      if (ok && i != c && (lt * node(i).uv - Cn).norm() < need_node)
-        ok = false;
-    });
+    m_grid.for_nodes(
+        C - ext, C + ext, [&](std::uint32_t i) { return m_degree[i] > 0; },
+        [&](std::uint32_t i) {
+          if (ok && i != c && (lt * node(i).uv - Cn).norm() < need_node)
+            ok = false;
+        });
     if (!ok)
       return false;
-    m_grid.for_sides(C - ext, C + ext, [&](std::uint32_t s) { return m_sides[s].alive; }, [&](std::uint32_t s) {
-      if (!ok)
-        return;
-      const Vec2 P = lt * node(m_sides[s].a).uv, Q = lt * node(m_sides[s].b).uv;
-      const Vec2 pq = Q - P;
-      const double t = std::clamp((Cn - P).dot(pq) / std::max(pq.squaredNorm(), 1e-300), 0.0, 1.0);
-      if ((P + t * pq - Cn).norm() < need)
-        ok = false;
-    });
+    m_grid.for_sides(
+        C - ext, C + ext, [&](std::uint32_t s) { return m_sides[s].alive; },
+        [&](std::uint32_t s) {
+          if (!ok)
+            return;
+          const Vec2 P = lt * node(m_sides[s].a).uv, Q = lt * node(m_sides[s].b).uv;
+          const Vec2 pq = Q - P;
+          const double t =
+              std::clamp((Cn - P).dot(pq) / std::max(pq.squaredNorm(), 1e-300), 0.0, 1.0);
+          if ((P + t * pq - Cn).norm() < need)
+            ok = false;
+        });
     return ok;
   }
 
@@ -569,7 +594,9 @@ private:
     for (std::uint32_t s : deferred)
       if (m_sides[s].alive) {
         const auto& sd = m_sides[s];
-        std::fprintf(stderr, "side %u: %u (%.17g %.17g) -> %u (%.17g %.17g) in %u out %u\n", s, sd.a, node(sd.a).uv.x(), node(sd.a).uv.y(), sd.b, node(sd.b).uv.x(), node(sd.b).uv.y(), m_in[sd.a], m_out[sd.b]);
+        std::fprintf(stderr, "side %u: %u (%.17g %.17g) -> %u (%.17g %.17g) in %u out %u\n", s,
+                     sd.a, node(sd.a).uv.x(), node(sd.a).uv.y(), sd.b, node(sd.b).uv.x(),
+                     node(sd.b).uv.y(), m_in[sd.a], m_out[sd.b]);
         for (std::size_t t = 0; t < m_mesh->triangles.size(); ++t) {
           const auto& tr = m_mesh->triangles[t];
           if (tr[0] == sd.a || tr[1] == sd.a || tr[2] == sd.a)

@@ -77,7 +77,8 @@ private:
   Ideal_point improved(const Side_geometry& s, const Eigen::Matrix2d& metric) {
     // Stage 1: the parameters of the 3D midpoint, projected on the surface.
     Vec2 mid = 0.5 * (s.uv_a + s.uv_b);
-    if (const auto q = m_g.project(0.5 * (s.a + s.b), mid); q && (*q - mid).norm() < (s.uv_b - s.uv_a).norm())
+    if (const auto q = m_g.project(0.5 * (s.a + s.b), mid);
+        q && (*q - mid).norm() < (s.uv_b - s.uv_a).norm())
       mid = *q;
     const Vec2 n = metric_normal(s.uv_b - s.uv_a, metric);
     const double half = 0.5 * (s.b - s.a).norm();
@@ -126,7 +127,9 @@ private:
 
   double residual(const Side_geometry& s, const Vec3& x) const {
     const double r2 = s.r * s.r;
-    return std::max(std::abs((x - s.a).squaredNorm() - r2), std::abs((x - s.b).squaredNorm() - r2)) / r2;
+    return std::max(std::abs((x - s.a).squaredNorm() - r2),
+                    std::abs((x - s.b).squaredNorm() - r2)) /
+           r2;
   }
 
   // Newton on F(x) = (|S(x) - A|^2 - r^2, |S(x) - B|^2 - r^2); for a side whose ends coincide in
@@ -169,7 +172,9 @@ private:
     const Surface_derivatives e = m_g.evaluate(x, 0);
     out.uv = x;
     out.point = e.point;
-    res = std::max(std::abs((e.point - s.a).squaredNorm() - r2), std::abs((e.point - s.b).squaredNorm() - r2)) / r2;
+    res = std::max(std::abs((e.point - s.a).squaredNorm() - r2),
+                   std::abs((e.point - s.b).squaredNorm() - r2)) /
+          r2;
     return res < 1e-6;
   }
 

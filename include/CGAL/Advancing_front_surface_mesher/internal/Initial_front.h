@@ -118,7 +118,8 @@ private:
       return 3;
     inward.normalize();
     const Parameter_box& box = m_g.box();
-    const double span = std::abs(inward.x()) * box.u.length() + std::abs(inward.y()) * box.v.length();
+    const double span =
+        std::abs(inward.x()) * box.u.length() + std::abs(inward.y()) * box.v.length();
     const Vec2 m = uv(c, 0.5 * (t0 + t1));
     double lo = 0, hi = span;
     if ((m_g.point(m + hi * inward) - pole).norm() < h)

@@ -30,7 +30,8 @@ public:
     m_u0 = box.u.min;
     m_v0 = box.v.min;
     const double lu = std::max(box.u.length(), 1e-300), lv = std::max(box.v.length(), 1e-300);
-    double nu = std::ceil(lu / std::max(cell_u, 1e-300)), nv = std::ceil(lv / std::max(cell_v, 1e-300));
+    double nu = std::ceil(lu / std::max(cell_u, 1e-300)),
+           nv = std::ceil(lv / std::max(cell_v, 1e-300));
     nu = std::clamp(nu, 1.0, 4096.0);
     nv = std::clamp(nv, 1.0, 4096.0);
     while (nu * nv > double(max_cells)) {
@@ -45,7 +46,9 @@ public:
     m_sides.assign(std::size_t(m_nu) * m_nv, {});
   }
 
-  void insert_node(std::uint32_t id, const Vec2& p) { m_nodes[cell(iu(p.x()), iv(p.y()))].push_back(id); }
+  void insert_node(std::uint32_t id, const Vec2& p) {
+    m_nodes[cell(iu(p.x()), iv(p.y()))].push_back(id);
+  }
   void insert_side(std::uint32_t id, const Vec2& lo, const Vec2& hi) {
     for (int i = iu(lo.x()); i <= iu(hi.x()); ++i)
       for (int j = iv(lo.y()); j <= iv(hi.y()); ++j)
