@@ -59,6 +59,10 @@ if(AFSM_WITH_OCCT)
   if(NOT OpenCASCADE_FOUND)
     message(WARNING "AFSM_WITH_OCCT is ON but OpenCASCADE was not found: the OpenCASCADE parts are skipped")
     set(AFSM_WITH_OCCT OFF)
+  else()
+    # What the adapter and the readers need: geometry, topology, healing, STEP and IGES.
+    set(AFSM_OCCT_LIBRARIES TKernel TKMath TKG2d TKG3d TKGeomBase TKBRep TKGeomAlgo TKTopAlgo
+                            TKShHealing TKXSBase TKSTEP TKIGES)
   endif()
 endif()
 if(AFSM_WITH_MPI)

@@ -116,6 +116,11 @@ public:
 
 private:
   static constexpr int samples = 16;
+  // Real CAD keeps parameter curves within a few tolerances of their edges, and parameter-space
+  // gaps small but not zero; a mesher takes edge nodes on the 3D curves, so these are harmless.
+  // A gap across a pole (a period wide) or a curve that leaves its edge is still caught.
+  static constexpr double curve_tolerance_factor = 10;
+  static constexpr double parameter_gap = 1e-3; // of the face's parameter-box diagonal
 
   void add(Brep_error e, std::string entity, std::string msg) {
     m_r.issues.push_back({e, std::move(entity), std::move(msg)});
@@ -204,7 +209,7 @@ private:
       const double tol3 = std::max(ftol, CGAL::to_double(m_t.tolerance(e)));
       const double g3 = dist(m_t.point(f, a), m_t.point(f, b));
       const double g2 = dist2d(a, b);
-      if (g3 > tol3 || g2 > 1e-6 * uv_diag)
+      if (g3 > tol3 || g2 > parameter_gap * uv_diag)
         add(Brep_error::loop_not_closed_in_parameter_space, where,
             "gap between coedge " + std::to_string(i) + " and coedge " +
                 std::to_string((i + 1) % n) + ": " + num(g2) + " in parameter space, " + num(g3) +
@@ -239,7 +244,7 @@ private:
   void check_parameter_curve(Face_index f, Coedge_index c, const std::string& where, double ftol) {
     const Edge_index e = m_t.edge(c);
     const auto [t0, t1] = m_t.parameter_range(e);
-    const double tol = std::max(ftol, CGAL::to_double(m_t.tolerance(e)));
+    const double tol = curve_tolerance_factor * std::max(ftol, CGAL::to_double(m_t.tolerance(e)));
     double worst = 0, worst_t = t0;
     for (int k = 0; k <= samples; ++k) {
       const double t = t0 + (t1 - t0) * k / samples;

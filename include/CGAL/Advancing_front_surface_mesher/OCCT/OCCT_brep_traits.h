@@ -1,0 +1,465 @@
+// Copyright (c) 2026 The Advancing_front_surface_mesher authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Author(s): The Advancing_front_surface_mesher authors
+
+#ifndef CGAL_ADVANCING_FRONT_SURFACE_MESHER_OCCT_OCCT_BREP_TRAITS_H
+#define CGAL_ADVANCING_FRONT_SURFACE_MESHER_OCCT_OCCT_BREP_TRAITS_H
+
+// The model of BRepMeshingTraits_3 over an OpenCASCADE shape: faces, edges and vertices indexed
+// once (TopTools_IndexedMapOfShape), loops read from the FORWARD-oriented face so that the face
+// lies on the left of every parameter curve (OpenCASCADE's convention, and ours), the original
+// orientation kept as `is_reversed(f)`. Evaluations go to the Geom curves and surfaces;
+// projection, arc length and its inverse reuse the package's generic algorithms.
+
+#include <CGAL/Advancing_front_surface_mesher/Geometry/Brep_3.h>
+#include <CGAL/Advancing_front_surface_mesher/internal/Curve_algorithms.h>
+#include <CGAL/Advancing_front_surface_mesher/internal/Index_range.h>
+#include <CGAL/Advancing_front_surface_mesher/internal/Surface_algorithms.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+
+#include <BRepTools.hxx>
+#include <BRepTools_WireExplorer.hxx>
+#include <BRep_Tool.hxx>
+#include <Geom2d_Curve.hxx>
+#include <GeomAdaptor_Curve.hxx>
+#include <GeomAdaptor_Surface.hxx>
+#include <Geom_Curve.hxx>
+#include <Geom_Surface.hxx>
+#include <TopExp.hxx>
+#include <TopExp_Explorer.hxx>
+#include <TopTools_IndexedMapOfShape.hxx>
+#include <TopoDS.hxx>
+#include <TopoDS_Edge.hxx>
+#include <TopoDS_Face.hxx>
+#include <TopoDS_Shape.hxx>
+#include <TopoDS_Vertex.hxx>
+#include <TopoDS_Wire.hxx>
+#include <gp_Pnt.hxx>
+#include <gp_Pnt2d.hxx>
+#include <gp_Vec.hxx>
+#include <gp_Vec2d.hxx>
+
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Advancing_front_surface_mesher {
+namespace internal {
+
+inline Vec3 to_vec(const gp_Pnt& p) {
+  return Vec3(p.X(), p.Y(), p.Z());
+}
+inline Vec3 to_vec(const gp_Vec& p) {
+  return Vec3(p.X(), p.Y(), p.Z());
+}
+
+/// A Geom surface seen through the native surface interface, over a face's parameter box.
+struct Occt_surface_view {
+  Handle(Geom_Surface) s;
+  Parameter_box box;
+  bool u_periodic = false, v_periodic = false;
+
+  Parameter_box bounds() const { return box; }
+  bool is_u_periodic() const { return u_periodic; }
+  bool is_v_periodic() const { return v_periodic; }
+  static std::vector<double> ticks(const Interval& i) {
+    std::vector<double> t;
+    for (int k = 0; k <= 8; ++k)
+      t.push_back(i.min + i.length() * k / 8);
+    return t;
+  }
+  std::vector<double> u_breakpoints() const { return ticks(box.u); }
+  std::vector<double> v_breakpoints() const { return ticks(box.v); }
+  Surface_derivatives evaluate(const Vec2& uv, int order) const {
+    Surface_derivatives r;
+    gp_Pnt p;
+    if (order <= 0) {
+      s->D0(uv.x(), uv.y(), p);
+    } else if (order == 1) {
+      gp_Vec du, dv;
+      s->D1(uv.x(), uv.y(), p, du, dv);
+      r.du = to_vec(du);
+      r.dv = to_vec(dv);
+    } else {
+      gp_Vec du, dv, duu, dvv, duv;
+      s->D2(uv.x(), uv.y(), p, du, dv, duu, dvv, duv);
+      r.du = to_vec(du);
+      r.dv = to_vec(dv);
+      r.duu = to_vec(duu);
+      r.duv = to_vec(duv);
+      r.dvv = to_vec(dvv);
+    }
+    r.point = to_vec(p);
+    return r;
+  }
+};
+
+/// A Geom curve on the parameter range of an edge.
+struct Occt_curve_view {
+  Handle(Geom_Curve) c;
+  Interval range;
+  Interval domain() const { return range; }
+  std::vector<double> breakpoints() const { return {range.min, range.max}; }
+  Curve_derivatives<3> evaluate(double t, int order) const {
+    Curve_derivatives<3> r;
+    gp_Pnt p;
+    if (order <= 0) {
+      c->D0(t, p);
+    } else if (order == 1) {
+      gp_Vec d1;
+      c->D1(t, p, d1);
+      r.d1 = to_vec(d1);
+    } else {
+      gp_Vec d1, d2;
+      c->D2(t, p, d1, d2);
+      r.d1 = to_vec(d1);
+      r.d2 = to_vec(d2);
+    }
+    r.point = to_vec(p);
+    return r;
+  }
+};
+
+inline const char* occt_surface_type(const Handle(Geom_Surface) & s) {
+  switch (GeomAdaptor_Surface(s).GetType()) {
+  case GeomAbs_Plane:
+    return "plane";
+  case GeomAbs_Cylinder:
+    return "cylinder";
+  case GeomAbs_Cone:
+    return "cone";
+  case GeomAbs_Sphere:
+    return "sphere";
+  case GeomAbs_Torus:
+    return "torus";
+  case GeomAbs_BezierSurface:
+    return "bezier";
+  case GeomAbs_BSplineSurface:
+    return "bspline";
+  case GeomAbs_SurfaceOfRevolution:
+    return "revolution";
+  case GeomAbs_SurfaceOfExtrusion:
+    return "extrusion";
+  case GeomAbs_OffsetSurface:
+    return "offset";
+  default:
+    return "other";
+  }
+}
+
+inline const char* occt_curve_type(const Handle(Geom_Curve) & c) {
+  switch (GeomAdaptor_Curve(c).GetType()) {
+  case GeomAbs_Line:
+    return "line";
+  case GeomAbs_Circle:
+    return "circle";
+  case GeomAbs_Ellipse:
+    return "ellipse";
+  case GeomAbs_BezierCurve:
+    return "bezier";
+  case GeomAbs_BSplineCurve:
+    return "bspline";
+  default:
+    return "other";
+  }
+}
+
+} // namespace internal
+
+/// \ingroup PkgAdvancingFrontSurfaceMesherRef
+/// The model of `BRepMeshingTraits_3` over a `TopoDS_Shape`.
+/// \cgalModels{BRepMeshingTraits_3}
+template <class Kernel = CGAL::Exact_predicates_inexact_constructions_kernel>
+class OCCT_brep_traits {
+public:
+  using FT = typename Kernel::FT;
+  using Point_3 = typename Kernel::Point_3;
+  using Vector_3 = typename Kernel::Vector_3;
+  using Point_2 = typename Kernel::Point_2;
+  using Vector_2 = typename Kernel::Vector_2;
+  using Vertex_index = Brep_3::Vertex_index;
+  using Edge_index = Brep_3::Edge_index;
+  using Coedge_index = Brep_3::Coedge_index;
+  using Face_index = Brep_3::Face_index;
+  using Vertex_range = internal::Index_range<Vertex_index>;
+  using Edge_range = internal::Index_range<Edge_index>;
+  using Face_range = internal::Index_range<Face_index>;
+  using Coedge_range = std::vector<Coedge_index>;
+
+  struct Curve_evaluation {
+    Point_3 point;
+    Vector_3 d1, d2;
+  };
+  struct Surface_evaluation {
+    Point_3 point;
+    Vector_3 du, dv, duu, duv, dvv;
+  };
+  struct Curve_projection {
+    bool success;
+    FT parameter;
+    Point_3 point;
+    FT distance;
+  };
+  struct Surface_projection {
+    bool success;
+    Point_2 uv;
+    Point_3 point;
+    FT distance;
+  };
+
+  /// Indexes the faces, edges and vertices of `shape`. Throws `std::invalid_argument` naming
+  /// the face when one has no surface or no parameter curve for one of its edges.
+  explicit OCCT_brep_traits(const TopoDS_Shape& shape) {
+    TopExp::MapShapes(shape, TopAbs_VERTEX, m_vmap);
+    TopExp::MapShapes(shape, TopAbs_EDGE, m_emap);
+    TopExp::MapShapes(shape, TopAbs_FACE, m_fmap);
+    for (int i = 1; i <= m_vmap.Extent(); ++i)
+      m_vertices.push_back({internal::to_vec(BRep_Tool::Pnt(TopoDS::Vertex(m_vmap(i)))),
+                            BRep_Tool::Tolerance(TopoDS::Vertex(m_vmap(i)))});
+    for (int i = 1; i <= m_emap.Extent(); ++i)
+      add_edge(TopoDS::Edge(m_emap(i).Oriented(TopAbs_FORWARD)), i - 1);
+    for (int i = 1; i <= m_fmap.Extent(); ++i)
+      add_face(TopoDS::Face(m_fmap(i)), i - 1);
+  }
+
+  // Topology
+  Vertex_range vertices() const { return Vertex_range(m_vertices.size()); }
+  Edge_range edges() const { return Edge_range(m_edges.size()); }
+  Face_range faces() const { return Face_range(m_faces.size()); }
+  std::size_t number_of_vertices() const { return m_vertices.size(); }
+  std::size_t number_of_edges() const { return m_edges.size(); }
+  std::size_t number_of_faces() const { return m_faces.size(); }
+  std::size_t number_of_loops(Face_index f) const { return m_faces[f.id()].loops.size(); }
+  const Coedge_range& loop(Face_index f, std::size_t i) const {
+    return m_faces[f.id()].loops.at(i);
+  }
+  const Coedge_range& coedges(Edge_index e) const { return m_edges[e.id()].uses; }
+  Edge_index edge(Coedge_index c) const { return m_coedges[c.id()].edge; }
+  Face_index face(Coedge_index c) const { return m_coedges[c.id()].face; }
+  bool is_reversed(Coedge_index c) const { return m_coedges[c.id()].reversed; }
+  Vertex_index start_vertex(Coedge_index c) const {
+    const auto& ce = m_coedges[c.id()];
+    return ce.reversed ? m_edges[ce.edge.id()].target : m_edges[ce.edge.id()].source;
+  }
+  Vertex_index end_vertex(Coedge_index c) const {
+    const auto& ce = m_coedges[c.id()];
+    return ce.reversed ? m_edges[ce.edge.id()].source : m_edges[ce.edge.id()].target;
+  }
+  std::optional<Coedge_index> seam_mate(Coedge_index c) const {
+    const auto& ce = m_coedges[c.id()];
+    for (Coedge_index o : m_edges[ce.edge.id()].uses)
+      if (o != c && m_coedges[o.id()].face == ce.face)
+        return o;
+    return std::nullopt;
+  }
+  bool is_seam(Coedge_index c) const { return seam_mate(c).has_value(); }
+  bool is_seam(Edge_index e, Face_index f) const {
+    int n = 0;
+    for (Coedge_index o : m_edges[e.id()].uses)
+      n += m_coedges[o.id()].face == f;
+    return n >= 2;
+  }
+  bool is_degenerate(Edge_index e) const { return m_edges[e.id()].degenerate; }
+  Vertex_index source(Edge_index e) const { return m_edges[e.id()].source; }
+  Vertex_index target(Edge_index e) const { return m_edges[e.id()].target; }
+  bool is_reversed(Face_index f) const { return m_faces[f.id()].reversed; }
+
+  // Vertices
+  Point_3 point(Vertex_index v) const { return to_point(m_vertices[v.id()].point); }
+  FT tolerance(Vertex_index v) const { return m_vertices[v.id()].tolerance; }
+
+  // Edge curves
+  std::pair<FT, FT> parameter_range(Edge_index e) const {
+    return {m_edges[e.id()].view.range.min, m_edges[e.id()].view.range.max};
+  }
+  FT tolerance(Edge_index e) const { return m_edges[e.id()].tolerance; }
+  Curve_evaluation evaluate(Edge_index e, FT t, int order = 0) const {
+    const auto& ed = m_edges[e.id()];
+    if (ed.degenerate)
+      return {point(ed.source), Vector_3(0, 0, 0), Vector_3(0, 0, 0)};
+    const Curve_derivatives<3> d = ed.view.evaluate(t, order);
+    return {to_point(d.point), to_vector(d.d1), to_vector(d.d2)};
+  }
+  Point_3 point(Edge_index e, FT t) const { return evaluate(e, t, 0).point; }
+  Curve_projection project(Edge_index e, const Point_3& p,
+                           std::optional<FT> hint = std::nullopt) const {
+    const auto& ed = m_edges[e.id()];
+    if (ed.degenerate)
+      return {true, hint ? ed.view.range.clamp(*hint) : ed.view.range.min, point(ed.source),
+              (to_vec(p) - m_vertices[ed.source.id()].point).norm()};
+    const auto r = internal::project_on_curve<3>(ed.view, to_vec(p), hint);
+    return {r.success, r.parameter, to_point(r.point), r.distance};
+  }
+  FT arc_length(Edge_index e, FT t0, FT t1) const {
+    const auto& ed = m_edges[e.id()];
+    return ed.degenerate ? FT(0) : internal::arc_length(ed.view, t0, t1);
+  }
+  FT parameter_at_arc_length(Edge_index e, FT t0, FT s) const {
+    const auto& ed = m_edges[e.id()];
+    return ed.degenerate ? t0 : internal::parameter_at_arc_length(ed.view, t0, s);
+  }
+  std::string curve_type(Edge_index e) const {
+    const auto& ed = m_edges[e.id()];
+    return ed.degenerate ? "degenerate" : internal::occt_curve_type(ed.view.c);
+  }
+
+  // Parameter curves
+  Point_2 parameter_point(Coedge_index c, FT t) const {
+    const gp_Pnt2d p = m_coedges[c.id()].pcurve->Value(t);
+    return Point_2(p.X(), p.Y());
+  }
+  Vector_2 parameter_tangent(Coedge_index c, FT t) const {
+    gp_Pnt2d p;
+    gp_Vec2d v;
+    m_coedges[c.id()].pcurve->D1(t, p, v);
+    return Vector_2(v.X(), v.Y());
+  }
+
+  // Surfaces
+  Parameter_box parameter_bounds(Face_index f) const { return m_faces[f.id()].view.box; }
+  bool is_u_periodic(Face_index f) const { return m_faces[f.id()].view.u_periodic; }
+  bool is_v_periodic(Face_index f) const { return m_faces[f.id()].view.v_periodic; }
+  FT u_period(Face_index f) const { return m_faces[f.id()].u_period; }
+  FT v_period(Face_index f) const { return m_faces[f.id()].v_period; }
+  FT tolerance(Face_index f) const { return m_faces[f.id()].tolerance; }
+  std::string surface_type(Face_index f) const {
+    return internal::occt_surface_type(m_faces[f.id()].view.s);
+  }
+  Surface_evaluation evaluate(Face_index f, const Point_2& uv, int order = 0) const {
+    const Surface_derivatives d = m_faces[f.id()].view.evaluate(Vec2(uv.x(), uv.y()), order);
+    return {to_point(d.point), to_vector(d.du),  to_vector(d.dv),
+            to_vector(d.duu),  to_vector(d.duv), to_vector(d.dvv)};
+  }
+  Point_3 point(Face_index f, const Point_2& uv) const { return evaluate(f, uv, 0).point; }
+  Vector_3 normal(Face_index f, const Point_2& uv) const {
+    const Vec3 n = internal::natural_normal(m_faces[f.id()].view, Vec2(uv.x(), uv.y()));
+    return to_vector(m_faces[f.id()].reversed ? Vec3(-n) : n);
+  }
+  Surface_projection project(Face_index f, const Point_3& p,
+                             std::optional<Point_2> hint = std::nullopt) const {
+    std::optional<Vec2> h;
+    if (hint)
+      h = Vec2(hint->x(), hint->y());
+    const auto r = internal::project_on_surface(m_faces[f.id()].view, to_vec(p), h);
+    return {r.success, Point_2(r.uv.x(), r.uv.y()), to_point(r.point), r.distance};
+  }
+
+  /// The OpenCASCADE face of a face index (for messages and callers that need the shape).
+  const TopoDS_Face& occt_face(Face_index f) const { return m_faces[f.id()].face; }
+
+private:
+  struct Vertex {
+    Vec3 point;
+    double tolerance;
+  };
+  struct Edge {
+    internal::Occt_curve_view view;
+    Vertex_index source, target;
+    bool degenerate;
+    double tolerance;
+    std::vector<Coedge_index> uses;
+  };
+  struct Coedge {
+    Edge_index edge;
+    Face_index face;
+    bool reversed;
+    Handle(Geom2d_Curve) pcurve;
+  };
+  struct Face {
+    TopoDS_Face face;
+    internal::Occt_surface_view view;
+    bool reversed;
+    double tolerance, u_period, v_period;
+    std::vector<std::vector<Coedge_index>> loops;
+  };
+
+  void add_edge(const TopoDS_Edge& e, std::size_t id) {
+    Edge ed;
+    double t0 = 0, t1 = 0;
+    ed.degenerate = BRep_Tool::Degenerated(e);
+    BRep_Tool::Range(e, t0, t1);
+    if (!ed.degenerate) {
+      double f, l;
+      ed.view.c = BRep_Tool::Curve(e, f, l);
+      if (ed.view.c.IsNull())
+        ed.degenerate = true; // an edge without a 3D curve only exists on its faces
+    }
+    ed.view.range = {t0, t1};
+    TopoDS_Vertex v0, v1;
+    TopExp::Vertices(e, v0, v1);
+    if (v0.IsNull() || v1.IsNull())
+      throw std::invalid_argument("edge " + std::to_string(id) + ": no end vertex");
+    ed.source = Vertex_index(m_vmap.FindIndex(v0) - 1);
+    ed.target = Vertex_index(m_vmap.FindIndex(v1) - 1);
+    ed.tolerance = BRep_Tool::Tolerance(e);
+    m_edges.push_back(std::move(ed));
+  }
+
+  void add_face(const TopoDS_Face& original, std::size_t id) {
+    Face fc;
+    fc.face = original;
+    fc.reversed = original.Orientation() == TopAbs_REVERSED;
+    const TopoDS_Face f = TopoDS::Face(original.Oriented(TopAbs_FORWARD));
+    fc.view.s = BRep_Tool::Surface(f);
+    if (fc.view.s.IsNull())
+      throw std::invalid_argument("face " + std::to_string(id) + ": no surface");
+    double u0, u1, v0, v1;
+    BRepTools::UVBounds(f, u0, u1, v0, v1);
+    fc.view.box = {{u0, u1}, {v0, v1}};
+    fc.view.u_periodic = fc.view.s->IsUPeriodic();
+    fc.view.v_periodic = fc.view.s->IsVPeriodic();
+    fc.u_period = fc.view.u_periodic ? fc.view.s->UPeriod() : 0;
+    fc.v_period = fc.view.v_periodic ? fc.view.s->VPeriod() : 0;
+    fc.tolerance = BRep_Tool::Tolerance(f);
+    const Face_index fi(m_faces.size());
+    const TopoDS_Wire outer = BRepTools::OuterWire(f);
+    std::vector<TopoDS_Wire> wires;
+    if (!outer.IsNull())
+      wires.push_back(outer);
+    for (TopExp_Explorer w(f, TopAbs_WIRE); w.More(); w.Next())
+      if (!w.Current().IsSame(outer))
+        wires.push_back(TopoDS::Wire(w.Current()));
+    for (const TopoDS_Wire& w : wires) {
+      std::vector<Coedge_index> loop;
+      for (BRepTools_WireExplorer ex(w, f); ex.More(); ex.Next()) {
+        // Current() is oriented as the loop runs (Orientation() is not, in OCCT 7.6): on a seam
+        // it picks the parameter curve of that side.
+        const TopoDS_Edge& e = ex.Current();
+        double a, b;
+        Handle(Geom2d_Curve) pc = BRep_Tool::CurveOnSurface(e, f, a, b);
+        const int ei = m_emap.FindIndex(e) - 1;
+        if (pc.IsNull() || ei < 0)
+          throw std::invalid_argument("face " + std::to_string(id) + ": edge " +
+                                      std::to_string(ei) + " has no parameter curve on it");
+        const Coedge_index c(m_coedges.size());
+        m_coedges.push_back({Edge_index(ei), fi, e.Orientation() == TopAbs_REVERSED, pc});
+        m_edges[ei].uses.push_back(c);
+        loop.push_back(c);
+      }
+      if (!loop.empty())
+        fc.loops.push_back(std::move(loop));
+    }
+    m_faces.push_back(std::move(fc));
+  }
+
+  static Point_3 to_point(const Vec3& v) { return Point_3(v.x(), v.y(), v.z()); }
+  static Vector_3 to_vector(const Vec3& v) { return Vector_3(v.x(), v.y(), v.z()); }
+  static Vec3 to_vec(const Point_3& p) {
+    return Vec3(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
+  }
+
+  TopTools_IndexedMapOfShape m_vmap, m_emap, m_fmap;
+  std::vector<Vertex> m_vertices;
+  std::vector<Edge> m_edges;
+  std::vector<Coedge> m_coedges;
+  std::vector<Face> m_faces;
+};
+
+} // namespace Advancing_front_surface_mesher
+} // namespace CGAL
+
+#endif
