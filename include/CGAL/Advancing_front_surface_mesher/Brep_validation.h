@@ -13,6 +13,7 @@
 
 #include <CGAL/number_utils.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstddef>
@@ -206,7 +207,11 @@ private:
       // The gap must be small in 3D (tolerance) and in the parameter plane (a jump across a
       // pole costs nothing in 3D but leaves the parameter polygon open).
       const Point_2 a = uv_end(c), b = uv_start(next);
-      const double tol3 = std::max(ftol, CGAL::to_double(m_t.tolerance(e)));
+      // The junction is a vertex: its tolerance (which CAD systems enlarge to cover such gaps)
+      // counts as well as the face's and both edges'.
+      const double tol3 = std::max({ftol, CGAL::to_double(m_t.tolerance(e)),
+                                    CGAL::to_double(m_t.tolerance(m_t.edge(next))),
+                                    CGAL::to_double(m_t.tolerance(m_t.end_vertex(c)))});
       const double g3 = dist(m_t.point(f, a), m_t.point(f, b));
       const double g2 = dist2d(a, b);
       if (g3 > tol3 || g2 > parameter_gap * uv_diag)
