@@ -6,6 +6,7 @@
 #define CGAL_ADVANCING_FRONT_SURFACE_MESHER_GEOMETRY_NATIVE_BREP_TRAITS_3_H
 
 #include <CGAL/Advancing_front_surface_mesher/Geometry/Brep_3.h>
+#include <CGAL/Advancing_front_surface_mesher/internal/Brep_traits_types.h>
 #include <CGAL/Advancing_front_surface_mesher/internal/Index_range.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -23,44 +24,27 @@ namespace Advancing_front_surface_mesher {
 /// outlive it, and converts between the native Eigen coordinates and the kernel's points.
 /// \cgalModels{BRepMeshingTraits_3}
 template <class Kernel = CGAL::Exact_predicates_inexact_constructions_kernel>
-class Native_brep_traits_3 {
+class Native_brep_traits_3 : public internal::Brep_traits_types<Kernel> {
+  using Base = internal::Brep_traits_types<Kernel>;
+
 public:
-  using Geom_traits = Kernel;
-  using FT = typename Kernel::FT;
-  using Point_3 = typename Kernel::Point_3;
-  using Vector_3 = typename Kernel::Vector_3;
-  using Point_2 = typename Kernel::Point_2;
-  using Vector_2 = typename Kernel::Vector_2;
-
-  using Vertex_index = Brep_3::Vertex_index;
-  using Edge_index = Brep_3::Edge_index;
-  using Coedge_index = Brep_3::Coedge_index;
-  using Face_index = Brep_3::Face_index;
-  using Vertex_range = internal::Index_range<Vertex_index>;
-  using Edge_range = internal::Index_range<Edge_index>;
-  using Face_range = internal::Index_range<Face_index>;
-  using Coedge_range = std::vector<Coedge_index>;
-
-  struct Curve_evaluation {
-    Point_3 point;
-    Vector_3 d1, d2;
-  };
-  struct Surface_evaluation {
-    Point_3 point;
-    Vector_3 du, dv, duu, duv, dvv;
-  };
-  struct Curve_projection {
-    bool success;
-    FT parameter;
-    Point_3 point;
-    FT distance;
-  };
-  struct Surface_projection {
-    bool success;
-    Point_2 uv;
-    Point_3 point;
-    FT distance;
-  };
+  using typename Base::Coedge_index;
+  using typename Base::Coedge_range;
+  using typename Base::Curve_evaluation;
+  using typename Base::Curve_projection;
+  using typename Base::Edge_index;
+  using typename Base::Edge_range;
+  using typename Base::Face_index;
+  using typename Base::Face_range;
+  using typename Base::FT;
+  using typename Base::Point_2;
+  using typename Base::Point_3;
+  using typename Base::Surface_evaluation;
+  using typename Base::Surface_projection;
+  using typename Base::Vector_2;
+  using typename Base::Vector_3;
+  using typename Base::Vertex_index;
+  using typename Base::Vertex_range;
 
   explicit Native_brep_traits_3(const Brep_3& brep) : m_b(&brep) {}
   const Brep_3& brep() const { return *m_b; }

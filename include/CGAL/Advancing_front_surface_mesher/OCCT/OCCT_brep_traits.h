@@ -12,6 +12,7 @@
 // projection, arc length and its inverse reuse the package's generic algorithms.
 
 #include <CGAL/Advancing_front_surface_mesher/Geometry/Brep_3.h>
+#include <CGAL/Advancing_front_surface_mesher/internal/Brep_traits_types.h>
 #include <CGAL/Advancing_front_surface_mesher/internal/Curve_algorithms.h>
 #include <CGAL/Advancing_front_surface_mesher/internal/Index_range.h>
 #include <CGAL/Advancing_front_surface_mesher/internal/Surface_algorithms.h>
@@ -174,42 +175,27 @@ inline const char* occt_curve_type(const Handle(Geom_Curve) & c) {
 /// The model of `BRepMeshingTraits_3` over a `TopoDS_Shape`.
 /// \cgalModels{BRepMeshingTraits_3}
 template <class Kernel = CGAL::Exact_predicates_inexact_constructions_kernel>
-class OCCT_brep_traits {
-public:
-  using FT = typename Kernel::FT;
-  using Point_3 = typename Kernel::Point_3;
-  using Vector_3 = typename Kernel::Vector_3;
-  using Point_2 = typename Kernel::Point_2;
-  using Vector_2 = typename Kernel::Vector_2;
-  using Vertex_index = Brep_3::Vertex_index;
-  using Edge_index = Brep_3::Edge_index;
-  using Coedge_index = Brep_3::Coedge_index;
-  using Face_index = Brep_3::Face_index;
-  using Vertex_range = internal::Index_range<Vertex_index>;
-  using Edge_range = internal::Index_range<Edge_index>;
-  using Face_range = internal::Index_range<Face_index>;
-  using Coedge_range = std::vector<Coedge_index>;
+class OCCT_brep_traits : public internal::Brep_traits_types<Kernel> {
+  using Base = internal::Brep_traits_types<Kernel>;
 
-  struct Curve_evaluation {
-    Point_3 point;
-    Vector_3 d1, d2;
-  };
-  struct Surface_evaluation {
-    Point_3 point;
-    Vector_3 du, dv, duu, duv, dvv;
-  };
-  struct Curve_projection {
-    bool success;
-    FT parameter;
-    Point_3 point;
-    FT distance;
-  };
-  struct Surface_projection {
-    bool success;
-    Point_2 uv;
-    Point_3 point;
-    FT distance;
-  };
+public:
+  using typename Base::Coedge_index;
+  using typename Base::Coedge_range;
+  using typename Base::Curve_evaluation;
+  using typename Base::Curve_projection;
+  using typename Base::Edge_index;
+  using typename Base::Edge_range;
+  using typename Base::Face_index;
+  using typename Base::Face_range;
+  using typename Base::FT;
+  using typename Base::Point_2;
+  using typename Base::Point_3;
+  using typename Base::Surface_evaluation;
+  using typename Base::Surface_projection;
+  using typename Base::Vector_2;
+  using typename Base::Vector_3;
+  using typename Base::Vertex_index;
+  using typename Base::Vertex_range;
 
   /// Indexes the faces, edges and vertices of `shape`. Throws `std::invalid_argument` naming
   /// the face when one has no surface or no parameter curve for one of its edges.

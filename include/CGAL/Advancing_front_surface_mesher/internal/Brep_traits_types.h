@@ -1,0 +1,64 @@
+// Copyright (c) 2026 The Advancing_front_surface_mesher authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Author(s): The Advancing_front_surface_mesher authors
+
+#ifndef CGAL_ADVANCING_FRONT_SURFACE_MESHER_INTERNAL_BREP_TRAITS_TYPES_H
+#define CGAL_ADVANCING_FRONT_SURFACE_MESHER_INTERNAL_BREP_TRAITS_TYPES_H
+
+// The types every model of BRepMeshingTraits_3 in this package shares: the kernel's points and
+// vectors, the typed entity indices, their ranges, and the evaluation and projection results.
+
+#include <CGAL/Advancing_front_surface_mesher/Geometry/Brep_3.h>
+#include <CGAL/Advancing_front_surface_mesher/internal/Index_range.h>
+
+#include <vector>
+
+namespace CGAL {
+namespace Advancing_front_surface_mesher {
+namespace internal {
+
+template <class Kernel>
+struct Brep_traits_types {
+  using Geom_traits = Kernel;
+  using FT = typename Kernel::FT;
+  using Point_3 = typename Kernel::Point_3;
+  using Vector_3 = typename Kernel::Vector_3;
+  using Point_2 = typename Kernel::Point_2;
+  using Vector_2 = typename Kernel::Vector_2;
+
+  using Vertex_index = Brep_3::Vertex_index;
+  using Edge_index = Brep_3::Edge_index;
+  using Coedge_index = Brep_3::Coedge_index;
+  using Face_index = Brep_3::Face_index;
+  using Vertex_range = Index_range<Vertex_index>;
+  using Edge_range = Index_range<Edge_index>;
+  using Face_range = Index_range<Face_index>;
+  using Coedge_range = std::vector<Coedge_index>;
+
+  struct Curve_evaluation {
+    Point_3 point;
+    Vector_3 d1, d2;
+  };
+  struct Surface_evaluation {
+    Point_3 point;
+    Vector_3 du, dv, duu, duv, dvv;
+  };
+  struct Curve_projection {
+    bool success;
+    FT parameter;
+    Point_3 point;
+    FT distance;
+  };
+  struct Surface_projection {
+    bool success;
+    Point_2 uv;
+    Point_3 point;
+    FT distance;
+  };
+};
+
+} // namespace internal
+} // namespace Advancing_front_surface_mesher
+} // namespace CGAL
+
+#endif
