@@ -28,6 +28,10 @@ class Native_brep_traits_3 : public internal::Brep_traits_types<Kernel> {
   using Base = internal::Brep_traits_types<Kernel>;
 
 public:
+  using Base::to_point;
+  using Base::to_point2;
+  using Base::to_vec;
+  using Base::to_vector;
   using typename Base::Coedge_index;
   using typename Base::Coedge_range;
   using typename Base::Curve_evaluation;
@@ -196,20 +200,9 @@ private:
 
   const Surface& surface(Face_index f) const { return *m_b->face(f).surface; }
 
-  static Point_3 to_point(const Vec3& v) { return Point_3(v.x(), v.y(), v.z()); }
-  static Vector_3 to_vector(const Vec3& v) { return Vector_3(v.x(), v.y(), v.z()); }
-  static Point_2 to_point2(const Vec2& v) { return Point_2(v.x(), v.y()); }
-  static Vec3 to_vec(const Point_3& p) {
-    return Vec3(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
-  }
-  static Vec2 to_vec(const Point_2& p) {
-    return Vec2(CGAL::to_double(p.x()), CGAL::to_double(p.y()));
-  }
-
   static Advancing_front_surface_mesher::Curve_projection<3>
   restricted_projection(const Brep_3::Edge& ed, const Vec3& p) {
     // Sample the edge's range and polish the best sample with Newton, clamped to the range.
-    Advancing_front_surface_mesher::Curve_projection<3> best;
     const int n = 64;
     double bt = ed.range.min, bd = std::numeric_limits<double>::infinity();
     for (int k = 0; k <= n; ++k) {
@@ -220,9 +213,7 @@ private:
         bt = t;
       }
     }
-    const Trimmed_curve view{&*ed.curve, ed.range};
-    best = internal::newton_project_on_curve<3>(view, p, bt);
-    return best;
+    return internal::newton_project_on_curve<3>(Trimmed_curve{&*ed.curve, ed.range}, p, bt);
   }
 
   // The edge's part of its curve, for the generic algorithms.

@@ -179,6 +179,10 @@ class OCCT_brep_traits : public internal::Brep_traits_types<Kernel> {
   using Base = internal::Brep_traits_types<Kernel>;
 
 public:
+  using Base::to_point;
+  using Base::to_point2;
+  using Base::to_vec;
+  using Base::to_vector;
   using typename Base::Coedge_index;
   using typename Base::Coedge_range;
   using typename Base::Curve_evaluation;
@@ -430,12 +434,6 @@ private:
         fc.loops.push_back(std::move(loop));
     }
     m_faces.push_back(std::move(fc));
-  }
-
-  static Point_3 to_point(const Vec3& v) { return Point_3(v.x(), v.y(), v.z()); }
-  static Vector_3 to_vector(const Vec3& v) { return Vector_3(v.x(), v.y(), v.z()); }
-  static Vec3 to_vec(const Point_3& p) {
-    return Vec3(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
   }
 
   TopTools_IndexedMapOfShape m_vmap, m_emap, m_fmap;

@@ -11,6 +11,8 @@
 #include <CGAL/Advancing_front_surface_mesher/Geometry/Brep_3.h>
 #include <CGAL/Advancing_front_surface_mesher/internal/Index_range.h>
 
+#include <CGAL/number_utils.h>
+
 #include <vector>
 
 namespace CGAL {
@@ -55,6 +57,17 @@ struct Brep_traits_types {
     Point_3 point;
     FT distance;
   };
+
+  // Between the kernel's types and the native coordinates.
+  static Point_3 to_point(const Vec3& v) { return Point_3(v.x(), v.y(), v.z()); }
+  static Vector_3 to_vector(const Vec3& v) { return Vector_3(v.x(), v.y(), v.z()); }
+  static Point_2 to_point2(const Vec2& v) { return Point_2(v.x(), v.y()); }
+  static Vec3 to_vec(const Point_3& p) {
+    return Vec3(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
+  }
+  static Vec2 to_vec(const Point_2& p) {
+    return Vec2(CGAL::to_double(p.x()), CGAL::to_double(p.y()));
+  }
 };
 
 } // namespace internal
