@@ -73,6 +73,10 @@ if(AFSM_WITH_MPI)
   endif()
 endif()
 
+if(AFSM_WITH_OCCT)
+  # The afsm tool: the command line through Boost.Program_options, the report through nlohmann::json.
+  add_subdirectory(src)
+endif()
 if(AFSM_BUILD_TESTS)
   enable_testing()
   add_subdirectory(test)

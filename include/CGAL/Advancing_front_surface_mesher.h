@@ -76,6 +76,49 @@ V& mutable_visitor(const V& v, std::optional<V>& copy) {
   return *copy;
 }
 
+// The issues of the B-rep that concern the faces to mesh.
+// Defects of the CAD smaller than this fraction of the smallest mesh size are accepted.
+constexpr double defect_acceptance = 0.01;
+
+template <class BRepTraits, class FaceIndex>
+Brep_validation_report validate_faces(const BRepTraits& brep, const std::vector<FaceIndex>& faces,
+                                      double acceptance) {
+  Brep_validation_report all = validate_brep(brep, acceptance), r;
+  std::vector<bool> wanted(brep.number_of_faces(), false);
+  for (FaceIndex f : faces)
+    wanted[f.id()] = true;
+  for (Brep_issue& i : all.issues)
+    if (std::any_of(i.faces.begin(), i.faces.end(), [&](std::size_t f) { return wanted[f]; })) {
+      i.faces.erase(
+          std::remove_if(i.faces.begin(), i.faces.end(), [&](std::size_t f) { return !wanted[f]; }),
+          i.faces.end());
+      r.issues.push_back(std::move(i));
+    }
+  return r;
+}
+
+// Faces named by a validation issue get its reason and leave the list of faces to mesh.
+template <class FaceIndex>
+void exclude_invalid_faces(const Brep_validation_report& validation, std::vector<FaceIndex>& faces,
+                           Mesher_result& result) {
+  for (const Brep_issue& i : validation.issues)
+    for (std::size_t f : i.faces) {
+      Face_report& r = result.faces[f];
+      if (r.status != Face_status::invalid_brep) {
+        r.status = Face_status::invalid_brep;
+        r.reason = "face " + std::to_string(f) + " (" + r.surface_type + "): ";
+      } else {
+        r.reason += "; ";
+      }
+      r.reason += i.entity + ": " + to_string(i.error) + ": " + i.message;
+    }
+  faces.erase(std::remove_if(faces.begin(), faces.end(),
+                             [&](FaceIndex f) {
+                               return result.faces[f.id()].status == Face_status::invalid_brep;
+                             }),
+              faces.end());
+}
+
 template <class Sizing>
 void check_sizing(const Sizing& sizing) {
   const double h = CGAL::to_double(sizing.min_spacing());
@@ -110,6 +153,9 @@ void check_sizing(const Sizing& sizing) {
 ///   \cgalParamNBegin{edge_is_constrained_map} written: whether a mesh edge lies on a B-rep edge.
 ///     \cgalParamNEnd
 ///   \cgalParamNBegin{vertex_brep_entity_map} written: mesh vertex to `Brep_entity`. \cgalParamNEnd
+///   \cgalParamNBegin{skip_invalid_faces} report faces that validation finds unfit as
+///     `Face_status::invalid_brep` and mesh the others, instead of throwing (default `false`).
+///     \cgalParamNEnd
 ///   \cgalParamNBegin{visitor} a model of `AdvancingFrontMesherVisitor`. \cgalParamNEnd
 ///   \cgalParamNBegin{verbose} print a summary to `std::cerr` (default `false`). \cgalParamNEnd
 /// \cgalNamedParamsEnd
@@ -127,8 +173,31 @@ Mesher_result advancing_front_surface_mesh(const BRepTraits& brep, const Sizing&
 
   if (brep.number_of_faces() == 0)
     throw std::invalid_argument("the B-rep has no face to mesh");
+  // The faces in id order, whatever order they were asked in: the mesh does not depend on it.
+  std::vector<typename BRepTraits::Face_index> faces;
+  if constexpr (!CGAL::parameters::is_default_parameter<NamedParameters,
+                                                        internal_np::faces_to_mesh_t>::value) {
+    for (std::size_t id : get_parameter(np, internal_np::faces_to_mesh)) {
+      if (id >= brep.number_of_faces())
+        throw std::invalid_argument("faces_to_mesh: no face " + std::to_string(id) +
+                                    " (the B-rep has " + std::to_string(brep.number_of_faces()) +
+                                    ")");
+      faces.push_back(typename BRepTraits::Face_index(id));
+    }
+    std::sort(faces.begin(), faces.end());
+    faces.erase(std::unique(faces.begin(), faces.end()), faces.end());
+  } else {
+    for (auto f : brep.faces())
+      faces.push_back(f);
+  }
+
   internal::check_sizing(sizing);
-  check_brep(brep);
+  Brep_validation_report validation = internal::validate_faces(
+      brep, faces, internal::defect_acceptance * CGAL::to_double(sizing.min_spacing()));
+  const bool skip_invalid =
+      choose_parameter(get_parameter(np, internal_np::skip_invalid_faces), false);
+  if (!validation.is_valid() && !skip_invalid)
+    throw Invalid_brep(std::move(validation));
 
   const double limit =
       double(choose_parameter(get_parameter(np, internal_np::maximum_number_of_triangles), 5e7));
@@ -160,24 +229,6 @@ Mesher_result advancing_front_surface_mesh(const BRepTraits& brep, const Sizing&
   Advancing_front_mesher<BRepTraits, Sizing, Priority_t, Visitor_t> mesher(brep, sizing, priority,
                                                                            visitor, opt);
 
-  // The faces in id order, whatever order they were asked in: the mesh does not depend on it.
-  std::vector<typename BRepTraits::Face_index> faces;
-  if constexpr (!CGAL::parameters::is_default_parameter<NamedParameters,
-                                                        internal_np::faces_to_mesh_t>::value) {
-    for (std::size_t id : get_parameter(np, internal_np::faces_to_mesh)) {
-      if (id >= brep.number_of_faces())
-        throw std::invalid_argument("faces_to_mesh: no face " + std::to_string(id) +
-                                    " (the B-rep has " + std::to_string(brep.number_of_faces()) +
-                                    ")");
-      faces.push_back(typename BRepTraits::Face_index(id));
-    }
-    std::sort(faces.begin(), faces.end());
-    faces.erase(std::unique(faces.begin(), faces.end()), faces.end());
-  } else {
-    for (auto f : brep.faces())
-      faces.push_back(f);
-  }
-
   Mesher_result result;
   for (auto f : brep.faces()) {
     Face_report r;
@@ -185,6 +236,7 @@ Mesher_result advancing_front_surface_mesh(const BRepTraits& brep, const Sizing&
     r.surface_type = brep.surface_type(f);
     result.faces.push_back(r);
   }
+  internal::exclude_invalid_faces(validation, faces, result);
   const auto t0 = clock::now();
   mesher.discretize_curves();
   const auto t1 = clock::now();
@@ -210,6 +262,7 @@ Mesher_result advancing_front_surface_mesh(const BRepTraits& brep, const Sizing&
   for (std::size_t i = 0; i < faces.size(); ++i)
     if (result.faces[faces[i].id()].status != Face_status::meshed)
       meshes[i].triangles.clear();
+  mesher.split_shared_chords(faces, meshes);
   const Merged_mesh merged = mesher.merge(faces, meshes, result);
   std::vector<internal::Face_mesh>().swap(meshes); // the merged arrays hold it all now
   auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),

@@ -154,6 +154,23 @@ public:
     return triangulate(f, mesh, front);
   }
 
+  /// Step 4b: two faces that share two boundary nodes may each join them by an interior edge
+  /// (a chord); merged, that edge would carry four triangles. Each chord that another face (or a
+  /// B-rep edge) already has is split at its parameter midpoint in the later face, in the
+  /// order of `faces`. Returns the number of chords split.
+  std::size_t split_shared_chords(const std::vector<Face_index>& faces,
+                                  std::vector<Face_mesh>& meshes) const {
+    require_discretized();
+    std::unordered_set<std::uint64_t> taken;
+    for (auto e : m_brep.edges())
+      for_each_segment(
+          e, [&](std::size_t a, std::size_t b) { taken.insert(Merged_mesh::edge_key(a, b)); });
+    std::size_t split = 0;
+    for (std::size_t i = 0; i < faces.size(); ++i)
+      split += split_chords(faces[i], meshes[i], taken);
+    return split;
+  }
+
   /// Step 5: the face meshes merged by their shared boundary nodes (exactly: by index), the
   /// triangles oriented along the faces' outward normals, the ones collapsed at poles removed.
   /// `meshes[i]` belongs to `faces[i]`; interior nodes are numbered in the order of `faces`.
@@ -266,18 +283,76 @@ private:
       throw std::logic_error("Advancing_front_mesher: discretize_curves() must come first");
   }
 
+  // Calls f(a, b) with the global node ids of each segment of B-rep edge e.
+  template <class F>
+  void for_each_segment(typename BRepTraits::Edge_index e, F f) const {
+    if (m_brep.is_degenerate(e))
+      return;
+    const auto& d = m_num.edges[e.id()];
+    const std::size_t n = d.t.size();
+    auto gid = [&](std::size_t k) {
+      return k == 0 ? m_brep.source(e).id()
+                    : (k == n - 1 ? m_brep.target(e).id() : m_num.edge_offset[e.id()] + k - 1);
+    };
+    for (std::size_t k = 0; k + 1 < n; ++k)
+      f(gid(k), gid(k + 1));
+  }
+
   void mark_brep_edges(Merged_mesh& out) const {
-    for (auto e : m_brep.edges()) {
-      if (m_brep.is_degenerate(e))
+    for (auto e : m_brep.edges())
+      for_each_segment(e, [&](std::size_t a, std::size_t b) {
+        out.brep_edges.insert(Merged_mesh::edge_key(a, b));
+      });
+  }
+
+  // The chords of one face: local edges with two triangles whose ends are both boundary nodes.
+  std::size_t split_chords(Face_index f, Face_mesh& m,
+                           std::unordered_set<std::uint64_t>& taken) const {
+    std::unordered_map<std::uint64_t, int> uses;
+    for (const internal::Triangle& t : m.triangles)
+      for (int k = 0; k < 3; ++k)
+        if (t[k] < m.boundary_nodes && t[(k + 1) % 3] < m.boundary_nodes)
+          ++uses[Merged_mesh::edge_key(t[k], t[(k + 1) % 3])];
+    std::vector<std::uint64_t> chords;
+    for (const auto& [key, n] : uses)
+      if (n == 2)
+        chords.push_back(key);
+    std::sort(chords.begin(), chords.end()); // the same splits whatever the hash order
+    std::unordered_map<std::size_t, int> copies;
+    for (std::size_t k = 0; k < m.boundary_nodes; ++k)
+      ++copies[m.nodes[k].vertex];
+    std::size_t split = 0;
+    for (std::uint64_t key : chords) {
+      const std::uint32_t a = std::uint32_t(key >> 32), b = std::uint32_t(key & 0xffffffffu);
+      // Poles and seams repeat a vertex along the boundary: the triangles there collapse or
+      // pair up at the merge, which counts their edges itself.
+      if (copies[m.nodes[a].vertex] > 1 || copies[m.nodes[b].vertex] > 1)
         continue;
-      const auto& d = m_num.edges[e.id()];
-      const std::size_t n = d.t.size();
-      auto gid = [&](std::size_t k) {
-        return k == 0 ? m_brep.source(e).id()
-                      : (k == n - 1 ? m_brep.target(e).id() : m_num.edge_offset[e.id()] + k - 1);
-      };
-      for (std::size_t k = 0; k + 1 < n; ++k)
-        out.brep_edges.insert(Merged_mesh::edge_key(gid(k), gid(k + 1)));
+      if (taken.insert(Merged_mesh::edge_key(m.nodes[a].vertex, m.nodes[b].vertex)).second)
+        continue;
+      split_edge(f, m, a, b);
+      ++split;
+    }
+    return split;
+  }
+
+  // Each triangle (a, b, c) on edge ab becomes (a, mid, c) and (mid, b, c).
+  void split_edge(Face_index f, Face_mesh& m, std::uint32_t a, std::uint32_t b) const {
+    const Vec2 uv = 0.5 * (m.nodes[a].uv + m.nodes[b].uv);
+    const auto p = m_brep.point(f, typename BRepTraits::Point_2(uv.x(), uv.y()));
+    const std::uint32_t mid = std::uint32_t(m.nodes.size());
+    m.nodes.push_back({uv, internal::to_vec3(p), internal::no_vertex, Vec3(0, 0, 0)});
+    const std::size_t n = m.triangles.size();
+    for (std::size_t i = 0; i < n; ++i) {
+      internal::Triangle& t = m.triangles[i];
+      for (int k = 0; k < 3; ++k) {
+        const std::uint32_t x = t[k], y = t[(k + 1) % 3], z = t[(k + 2) % 3];
+        if ((x == a && y == b) || (x == b && y == a)) {
+          t = {x, mid, z};
+          m.triangles.push_back({mid, y, z});
+          break;
+        }
+      }
     }
   }
 

@@ -63,6 +63,7 @@ struct Brep_issue {
   Brep_error error;
   std::string entity;
   std::string message;
+  std::vector<std::size_t> faces; ///< the ids of the faces it makes unfit to mesh
 };
 
 struct Brep_validation_report {
@@ -105,7 +106,7 @@ public:
   using Coedge_index = typename Traits::Coedge_index;
   using Point_2 = typename Traits::Point_2;
 
-  explicit Brep_validator(const Traits& t) : m_t(t) {}
+  Brep_validator(const Traits& t, double acceptance) : m_t(t), m_accept(acceptance) {}
 
   Brep_validation_report run() {
     for (Edge_index e : m_t.edges())
@@ -123,8 +124,16 @@ private:
   static constexpr double curve_tolerance_factor = 10;
   static constexpr double parameter_gap = 1e-3; // of the face's parameter-box diagonal
 
-  void add(Brep_error e, std::string entity, std::string msg) {
-    m_r.issues.push_back({e, std::move(entity), std::move(msg)});
+  void add(Brep_error e, std::string entity, std::string msg, std::vector<std::size_t> faces) {
+    m_r.issues.push_back({e, std::move(entity), std::move(msg), std::move(faces)});
+  }
+  std::vector<std::size_t> faces_of(Edge_index e) const {
+    std::vector<std::size_t> fs;
+    for (Coedge_index c : m_t.coedges(e))
+      fs.push_back(m_t.face(c).id());
+    std::sort(fs.begin(), fs.end());
+    fs.erase(std::unique(fs.begin(), fs.end()), fs.end());
+    return fs;
   }
   static std::string num(double x) {
     char buf[32];
@@ -147,29 +156,31 @@ private:
     const std::size_t uses = m_t.coedges(e).size();
     if (uses > 2)
       add(Brep_error::edge_used_by_more_than_two_faces, name("edge", e.id()),
-          "used " + std::to_string(uses) + " times");
+          "used " + std::to_string(uses) + " times", faces_of(e));
     if (m_t.is_degenerate(e))
       return;
     const auto [t0, t1] = m_t.parameter_range(e);
     const double tol = CGAL::to_double(m_t.tolerance(e));
     const double d0 = dist(m_t.point(e, t0), m_t.point(m_t.source(e)));
     const double d1 = dist(m_t.point(e, t1), m_t.point(m_t.target(e)));
-    const double tv0 = std::max(tol, CGAL::to_double(m_t.tolerance(m_t.source(e))));
-    const double tv1 = std::max(tol, CGAL::to_double(m_t.tolerance(m_t.target(e))));
+    const double tv0 = std::max({tol, CGAL::to_double(m_t.tolerance(m_t.source(e))), m_accept});
+    const double tv1 = std::max({tol, CGAL::to_double(m_t.tolerance(m_t.target(e))), m_accept});
     if (d0 > tv0)
       add(Brep_error::vertex_off_curve, name("edge", e.id()),
           "starts " + num(d0) + " from its source vertex " + std::to_string(m_t.source(e).id()) +
-              " (tolerance " + num(tv0) + ")");
+              " (tolerance " + num(tv0) + ")",
+          faces_of(e));
     if (d1 > tv1)
       add(Brep_error::vertex_off_curve, name("edge", e.id()),
           "ends " + num(d1) + " from its target vertex " + std::to_string(m_t.target(e).id()) +
-              " (tolerance " + num(tv1) + ")");
+              " (tolerance " + num(tv1) + ")",
+          faces_of(e));
   }
 
   void check_face(Face_index f) {
     const std::size_t nl = m_t.number_of_loops(f);
     if (nl == 0) {
-      add(Brep_error::face_without_loop, name("face", f.id()), "no boundary loop");
+      add(Brep_error::face_without_loop, name("face", f.id()), "no boundary loop", {f.id()});
       return;
     }
     for (std::size_t l = 0; l < nl; ++l)
@@ -203,7 +214,8 @@ private:
             "coedge " + std::to_string(i) + " (edge " + std::to_string(e.id()) +
                 ") ends at vertex " + std::to_string(m_t.end_vertex(c).id()) + " but coedge " +
                 std::to_string((i + 1) % n) + " (edge " + std::to_string(m_t.edge(next).id()) +
-                ") starts at vertex " + std::to_string(m_t.start_vertex(next).id()));
+                ") starts at vertex " + std::to_string(m_t.start_vertex(next).id()),
+            {f.id()});
       // The gap must be small in 3D (tolerance) and in the parameter plane (a jump across a
       // pole costs nothing in 3D but leaves the parameter polygon open).
       const Point_2 a = uv_end(c), b = uv_start(next);
@@ -211,14 +223,15 @@ private:
       // counts as well as the face's and both edges'.
       const double tol3 = std::max({ftol, CGAL::to_double(m_t.tolerance(e)),
                                     CGAL::to_double(m_t.tolerance(m_t.edge(next))),
-                                    CGAL::to_double(m_t.tolerance(m_t.end_vertex(c)))});
+                                    CGAL::to_double(m_t.tolerance(m_t.end_vertex(c))), m_accept});
       const double g3 = dist(m_t.point(f, a), m_t.point(f, b));
       const double g2 = dist2d(a, b);
       if (g3 > tol3 || g2 > parameter_gap * uv_diag)
         add(Brep_error::loop_not_closed_in_parameter_space, where,
             "gap between coedge " + std::to_string(i) + " and coedge " +
                 std::to_string((i + 1) % n) + ": " + num(g2) + " in parameter space, " + num(g3) +
-                " in 3D (tolerance " + num(tol3) + ")");
+                " in 3D (tolerance " + num(tol3) + ")",
+            {f.id()});
       area += signed_area(c);
     }
     const bool outer = l == 0;
@@ -227,7 +240,8 @@ private:
       add(Brep_error::inverted_loop, where,
           std::string(outer ? "outer" : "inner") + " loop has signed parameter area " + num(area) +
               "; outer loops must run counter-clockwise and inner loops "
-              "clockwise in the parameter plane");
+              "clockwise in the parameter plane",
+          {f.id()});
   }
 
   // The shoelace sum over the coedge's parameter curve, traversed in loop direction.
@@ -249,7 +263,8 @@ private:
   void check_parameter_curve(Face_index f, Coedge_index c, const std::string& where, double ftol) {
     const Edge_index e = m_t.edge(c);
     const auto [t0, t1] = m_t.parameter_range(e);
-    const double tol = curve_tolerance_factor * std::max(ftol, CGAL::to_double(m_t.tolerance(e)));
+    const double tol = std::max(
+        curve_tolerance_factor * std::max(ftol, CGAL::to_double(m_t.tolerance(e))), m_accept);
     double worst = 0, worst_t = t0;
     for (int k = 0; k <= samples; ++k) {
       const double t = t0 + (t1 - t0) * k / samples;
@@ -262,20 +277,24 @@ private:
     if (worst > tol)
       add(Brep_error::parameter_curve_off_edge, where,
           "parameter curve of edge " + std::to_string(e.id()) + " lies " + num(worst) +
-              " from the edge at t = " + num(worst_t) + " (tolerance " + num(tol) + ")");
+              " from the edge at t = " + num(worst_t) + " (tolerance " + num(tol) + ")",
+          {f.id()});
   }
 
   const Traits& m_t;
+  double m_accept; // a 3D deviation below this cannot be seen in the mesh
   Brep_validation_report m_r;
 };
 
 } // namespace internal
 
 /// Every problem of the B-rep, each with the entity and the reason; an empty report when the
-/// B-rep is fit to be meshed.
+/// B-rep is fit to be meshed. Gaps and deviations below `acceptance` (a length, 0 by default)
+/// pass whatever the entities' tolerances say: the mesher passes a small fraction of the
+/// smallest mesh size, below which a defect of the CAD cannot show in the mesh.
 template <class BRepTraits>
-Brep_validation_report validate_brep(const BRepTraits& traits) {
-  return internal::Brep_validator<BRepTraits>(traits).run();
+Brep_validation_report validate_brep(const BRepTraits& traits, double acceptance = 0) {
+  return internal::Brep_validator<BRepTraits>(traits, acceptance).run();
 }
 
 /// Throws `Invalid_brep` with the whole report when validate_brep() finds a problem.

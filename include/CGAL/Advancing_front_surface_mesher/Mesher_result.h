@@ -25,7 +25,8 @@ enum class Face_status {
   front_stalled, ///< no valid triangle could be formed for the remaining front sides
   step_limit,    ///< the number of steps exceeded the limit derived from the face's area
   invalid_front, ///< the boundary discretization gives no closable front (too few sides)
-  stopped        ///< the visitor asked to stop
+  stopped,       ///< the visitor asked to stop
+  invalid_brep   ///< validation found the face unfit to mesh (see the reason)
 };
 
 inline const char* to_string(Face_status s) {
@@ -42,6 +43,8 @@ inline const char* to_string(Face_status s) {
     return "invalid initial front";
   case Face_status::stopped:
     return "stopped";
+  case Face_status::invalid_brep:
+    return "invalid B-rep face";
   }
   return "unknown";
 }

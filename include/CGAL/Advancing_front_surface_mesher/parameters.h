@@ -24,6 +24,7 @@ enum enhance_t { enhance };
 enum faces_to_mesh_t { faces_to_mesh };
 enum maximum_number_of_triangles_t { maximum_number_of_triangles };
 enum vertex_brep_entity_map_t { vertex_brep_entity_map };
+enum skip_invalid_faces_t { skip_invalid_faces };
 } // namespace internal_np
 
 namespace parameters {
@@ -49,6 +50,9 @@ CGAL_AFSM_NAMED_PARAMETER(faces_to_mesh)
 CGAL_AFSM_NAMED_PARAMETER(maximum_number_of_triangles)
 /// A writable property map from the output mesh's vertices to `Brep_entity`.
 CGAL_AFSM_NAMED_PARAMETER(vertex_brep_entity_map)
+/// `true`: a face that validation finds unfit is reported as `Face_status::invalid_brep` and the
+/// others are meshed; `false` (default): `Invalid_brep` is thrown.
+CGAL_AFSM_NAMED_PARAMETER(skip_invalid_faces)
 
 #undef CGAL_AFSM_NAMED_PARAMETER
 

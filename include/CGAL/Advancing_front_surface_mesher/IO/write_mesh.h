@@ -6,10 +6,10 @@
 #define CGAL_ADVANCING_FRONT_SURFACE_MESHER_IO_WRITE_MESH_H
 
 // Writes a triangle mesh by file extension: OFF, STL, PLY and OBJ through CGAL's writers; legacy
-// VTK with the B-rep face of every triangle as cell data; Gmsh .msh 4.1 with one surface entity
-// and one physical group per B-rep face (no library writes that format). The file is written
-// beside its target under a temporary name and renamed, so that a failed or interrupted write
-// never leaves a partial mesh behind.
+// VTK, VTK XML (.vtu) and Medit (.mesh) with the B-rep face of every triangle; Gmsh .msh 4.1 with
+// one surface entity and one physical group per B-rep face (no library writes that format). The
+// file is written beside its target under a temporary name and renamed, so that a failed or
+// interrupted write never leaves a partial mesh behind.
 
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 #include <CGAL/boost/graph/helpers.h>
@@ -128,12 +128,58 @@ void write_msh41(std::ostream& os, const IM& m) {
   os << "$EndElements\n";
 }
 
+// Medit: B-rep face k is reference k + 1 of its triangles.
+template <class IM>
+void write_medit(std::ostream& os, const IM& m) {
+  os.precision(17);
+  os << "MeshVersionFormatted 2\nDimension 3\nVertices\n" << m.points.size() << "\n";
+  for (const auto& p : m.points)
+    os << p[0] << " " << p[1] << " " << p[2] << " 0\n";
+  os << "Triangles\n" << m.triangles.size() << "\n";
+  for (std::size_t t = 0; t < m.triangles.size(); ++t)
+    os << m.triangles[t][0] + 1 << " " << m.triangles[t][1] + 1 << " " << m.triangles[t][2] + 1
+       << " " << m.patch[t] + 1 << "\n";
+  os << "End\n";
+}
+
+// VTK XML unstructured grid (ASCII), the B-rep face as cell data.
+template <class IM>
+void write_vtu(std::ostream& os, const IM& m) {
+  os.precision(17);
+  const std::size_t n = m.triangles.size();
+  os << "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"0.1\">\n"
+     << "<UnstructuredGrid>\n<Piece NumberOfPoints=\"" << m.points.size() << "\" NumberOfCells=\""
+     << n << "\">\n<Points>\n<DataArray type=\"Float64\" NumberOfComponents=\"3\" "
+     << "format=\"ascii\">\n";
+  for (const auto& p : m.points)
+    os << p[0] << " " << p[1] << " " << p[2] << "\n";
+  os << "</DataArray>\n</Points>\n<Cells>\n"
+     << "<DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n";
+  for (const auto& t : m.triangles)
+    os << t[0] << " " << t[1] << " " << t[2] << "\n";
+  os << "</DataArray>\n<DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n";
+  for (std::size_t i = 1; i <= n; ++i)
+    os << 3 * i << "\n";
+  os << "</DataArray>\n<DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">\n";
+  for (std::size_t i = 0; i < n; ++i)
+    os << "5\n";
+  os << "</DataArray>\n</Cells>\n<CellData Scalars=\"brep_face\">\n"
+     << "<DataArray type=\"Int64\" Name=\"brep_face\" format=\"ascii\">\n";
+  for (std::size_t p : m.patch)
+    os << p << "\n";
+  os << "</DataArray>\n</CellData>\n</Piece>\n</UnstructuredGrid>\n</VTKFile>\n";
+}
+
+inline bool is_own_format(const std::string& ext) {
+  return ext == "vtk" || ext == "vtu" || ext == "msh" || ext == "mesh";
+}
+
 } // namespace internal
 
 /// The formats `write_mesh()` knows, by extension.
 inline bool is_supported_mesh_format(const std::string& path) {
   const std::string e = internal::extension_of(path);
-  return e == "off" || e == "stl" || e == "ply" || e == "obj" || e == "vtk" || e == "msh";
+  return e == "off" || e == "stl" || e == "ply" || e == "obj" || internal::is_own_format(e);
 }
 
 /// Writes `mesh` to `path` (format by extension). `face_patch_map` gives each triangle's B-rep
@@ -144,15 +190,19 @@ void write_mesh(const std::string& path, const Mesh& mesh, FacePatchMap face_pat
   const std::string ext = internal::extension_of(path);
   if (!is_supported_mesh_format(path))
     throw std::runtime_error(path + ": unknown mesh format '." + ext +
-                             "' (use .off, .stl, .ply, .obj, .vtk or .msh)");
+                             "' (use .msh, .vtk, .vtu, .mesh, .off, .stl, .obj or .ply)");
   const std::string tmp = path + ".part";
   bool ok = false;
-  if (ext == "vtk" || ext == "msh") {
+  if (internal::is_own_format(ext)) {
     std::ofstream os(tmp);
     if (os) {
       const internal::Indexed_mesh<Mesh, FacePatchMap> im(mesh, face_patch_map);
       if (ext == "vtk")
         internal::write_vtk(os, im);
+      else if (ext == "vtu")
+        internal::write_vtu(os, im);
+      else if (ext == "mesh")
+        internal::write_medit(os, im);
       else
         internal::write_msh41(os, im);
       os.close();

@@ -340,6 +340,13 @@ public:
 
   /// The OpenCASCADE face of a face index (for messages and callers that need the shape).
   const TopoDS_Face& occt_face(Face_index f) const { return m_faces[f.id()].face; }
+  /// The face index of an OpenCASCADE face of the shape (in any orientation), if it has one.
+  std::optional<Face_index> face_index(const TopoDS_Shape& face) const {
+    const int i = m_fmap.FindIndex(face);
+    if (i <= 0)
+      return std::nullopt;
+    return Face_index(std::size_t(i - 1));
+  }
 
 private:
   struct Vertex {

@@ -5,58 +5,259 @@
 #ifndef CGAL_ADVANCING_FRONT_SURFACE_MESHER_OCCT_READ_CAD_H
 #define CGAL_ADVANCING_FRONT_SURFACE_MESHER_OCCT_READ_CAD_H
 
-// Reads a STEP, IGES or OpenCASCADE BREP file by extension. Errors name the file and the reason.
+// Reads a STEP, IGES or OpenCASCADE BREP file (by extension, or by content when the extension
+// says nothing), then optionally heals, sews, scales and selects solids. Every error names the
+// file and the reason; OpenCASCADE exceptions never escape as such.
 
+#include <BRepBndLib.hxx>
+#include <BRepBuilderAPI_Sewing.hxx>
+#include <BRepBuilderAPI_Transform.hxx>
 #include <BRepTools.hxx>
 #include <BRep_Builder.hxx>
+#include <Bnd_Box.hxx>
 #include <IFSelect_ReturnStatus.hxx>
 #include <IGESControl_Reader.hxx>
+#include <IGESData_GlobalSection.hxx>
+#include <IGESData_IGESModel.hxx>
 #include <STEPControl_Reader.hxx>
+#include <ShapeFix_Shape.hxx>
+#include <Standard_Failure.hxx>
+#include <TColStd_SequenceOfAsciiString.hxx>
+#include <TCollection_HAsciiString.hxx>
+#include <TopExp.hxx>
 #include <TopExp_Explorer.hxx>
+#include <TopTools_IndexedDataMapOfShapeListOfShape.hxx>
+#include <TopTools_IndexedMapOfShape.hxx>
+#include <TopoDS.hxx>
+#include <TopoDS_Compound.hxx>
 #include <TopoDS_Shape.hxx>
+#include <gp_Trsf.hxx>
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <fstream>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace CGAL {
 namespace Advancing_front_surface_mesher {
 
-/// The shape in `path` (.step/.stp, .iges/.igs, .brep/.brp). Throws `std::runtime_error` when
-/// the file is missing, unreadable, of an unknown kind, or holds no face.
-inline TopoDS_Shape read_cad(const std::string& path) {
-  if (!std::ifstream(path).good())
-    throw std::runtime_error(path + ": cannot open the file");
-  std::string ext = path.substr(
-      path.find_last_of('.') == std::string::npos ? path.size() : path.find_last_of('.') + 1);
+/// How `read_cad_model()` prepares a shape.
+struct Cad_read_options {
+  /// When to sew faces into shells that share their edges.
+  enum class Sewing {
+    automatic, ///< when the model has free edges, i.e. edges on a single face (unsewn IGES)
+    always,
+    never
+  };
+  bool heal = false; ///< run OpenCASCADE's ShapeFix_Shape
+  Sewing sew = Sewing::automatic;
+  double sewing_tolerance = 0;     ///< 0: 1e-6 of the bounding-box diagonal, at least 1e-7
+  double scale = 1;                ///< applied to the coordinates after reading
+  std::vector<std::size_t> solids; ///< the solid ids to keep (0-based); empty: the whole shape
+};
+
+/// A shape read from a file, with what was done to it.
+struct Cad_model {
+  TopoDS_Shape shape;
+  std::string path;
+  std::string format;    ///< "STEP", "IGES" or "BREP"
+  std::string file_unit; ///< the length unit the file declares ("" for BREP, which has none)
+  /// The unit of `shape`'s coordinates in metres: STEP and IGES are converted to millimetres by
+  /// OpenCASCADE, BREP keeps its numbers; `scale` divides it.
+  double unit_in_metres = 1e-3;
+  std::size_t solids = 0, shells = 0, faces = 0;
+  std::size_t free_edges_read = 0, free_edges = 0; ///< edges on one face, before and after
+  bool healed = false, sewn = false;
+  double diagonal = 0; ///< of the bounding box, in the shape's units
+};
+
+namespace internal {
+
+inline std::string lower_extension(const std::string& path) {
+  const auto dot = path.find_last_of('.');
+  const auto slash = path.find_last_of('/');
+  if (dot == std::string::npos || (slash != std::string::npos && dot < slash))
+    return "";
+  std::string ext = path.substr(dot + 1);
   std::transform(ext.begin(), ext.end(), ext.begin(),
                  [](unsigned char c) { return char(std::tolower(c)); });
-  TopoDS_Shape shape;
-  if (ext == "step" || ext == "stp") {
-    STEPControl_Reader r;
-    if (r.ReadFile(path.c_str()) != IFSelect_RetDone)
-      throw std::runtime_error(path + ": not a readable STEP file");
-    r.TransferRoots();
-    shape = r.OneShape();
-  } else if (ext == "iges" || ext == "igs") {
-    IGESControl_Reader r;
-    if (r.ReadFile(path.c_str()) != IFSelect_RetDone)
-      throw std::runtime_error(path + ": not a readable IGES file");
-    r.TransferRoots();
-    shape = r.OneShape();
-  } else if (ext == "brep" || ext == "brp") {
-    BRep_Builder b;
-    if (!BRepTools::Read(shape, path.c_str(), b))
-      throw std::runtime_error(path + ": not a readable BREP file");
-  } else {
-    throw std::runtime_error(path + ": unknown CAD format '." + ext +
-                             "' (use .step, .iges or .brep)");
+  return ext;
+}
+
+// The format by extension, else by the first bytes: STEP opens with ISO-10303-21, BREP with
+// OpenCASCADE's header, IGES has an 'S' in column 73 of its first line.
+inline std::string cad_format(const std::string& path) {
+  const std::string ext = lower_extension(path);
+  if (ext == "step" || ext == "stp" || ext == "p21")
+    return "STEP";
+  if (ext == "iges" || ext == "igs")
+    return "IGES";
+  if (ext == "brep" || ext == "brp")
+    return "BREP";
+  std::ifstream in(path);
+  std::string line;
+  std::getline(in, line);
+  if (line.rfind("ISO-10303-21", 0) == 0)
+    return "STEP";
+  if (line.find("CASCADE Topology") != std::string::npos || line.find("DBRep_") == 0)
+    return "BREP";
+  if (line.size() >= 73 && line[72] == 'S')
+    return "IGES";
+  return "";
+}
+
+inline std::size_t count(const TopoDS_Shape& s, TopAbs_ShapeEnum type) {
+  TopTools_IndexedMapOfShape m;
+  TopExp::MapShapes(s, type, m);
+  return std::size_t(m.Extent());
+}
+
+// Edges used by exactly one face (seams count twice on their face, degenerated edges not at all).
+inline std::size_t free_edges(const TopoDS_Shape& s) {
+  TopTools_IndexedDataMapOfShapeListOfShape m;
+  TopExp::MapShapesAndAncestors(s, TopAbs_EDGE, TopAbs_FACE, m);
+  std::size_t n = 0;
+  for (int i = 1; i <= m.Extent(); ++i)
+    if (m(i).Extent() == 1 && !BRep_Tool::Degenerated(TopoDS::Edge(m.FindKey(i))) &&
+        !BRep_Tool::IsClosed(TopoDS::Edge(m.FindKey(i)), TopoDS::Face(m(i).First())))
+      ++n;
+  return n;
+}
+
+inline double diagonal(const TopoDS_Shape& s) {
+  Bnd_Box box;
+  BRepBndLib::Add(s, box);
+  if (box.IsVoid())
+    return 0;
+  double x0, y0, z0, x1, y1, z1;
+  box.Get(x0, y0, z0, x1, y1, z1);
+  return std::sqrt((x1 - x0) * (x1 - x0) + (y1 - y0) * (y1 - y0) + (z1 - z0) * (z1 - z0));
+}
+
+inline TopoDS_Shape read_step(const std::string& path, Cad_model& m) {
+  STEPControl_Reader r;
+  if (r.ReadFile(path.c_str()) != IFSelect_RetDone)
+    throw std::runtime_error(path + ": not a readable STEP file");
+  TColStd_SequenceOfAsciiString lengths, angles, solid_angles;
+  r.FileUnits(lengths, angles, solid_angles);
+  if (!lengths.IsEmpty())
+    m.file_unit = lengths.First().ToCString();
+  if (r.TransferRoots() == 0)
+    throw std::runtime_error(path + ": the STEP file holds no shape OpenCASCADE can transfer");
+  return r.OneShape();
+}
+
+inline TopoDS_Shape read_iges(const std::string& path, Cad_model& m) {
+  IGESControl_Reader r;
+  if (r.ReadFile(path.c_str()) != IFSelect_RetDone)
+    throw std::runtime_error(path + ": not a readable IGES file");
+  const Handle(TCollection_HAsciiString) unit = r.IGESModel()->GlobalSection().UnitName();
+  if (!unit.IsNull())
+    m.file_unit = unit->ToCString();
+  if (r.TransferRoots() == 0)
+    throw std::runtime_error(path + ": the IGES file holds no shape OpenCASCADE can transfer");
+  return r.OneShape();
+}
+
+inline TopoDS_Shape select_solids(const TopoDS_Shape& s, const std::vector<std::size_t>& ids,
+                                  const std::string& path) {
+  TopTools_IndexedMapOfShape solids;
+  TopExp::MapShapes(s, TopAbs_SOLID, solids);
+  BRep_Builder b;
+  TopoDS_Compound c;
+  b.MakeCompound(c);
+  for (std::size_t id : ids) {
+    if (id >= std::size_t(solids.Extent()))
+      throw std::invalid_argument(path + ": no solid " + std::to_string(id) + " (the model has " +
+                                  std::to_string(solids.Extent()) + ")");
+    b.Add(c, solids(int(id) + 1));
   }
-  if (shape.IsNull() || !TopExp_Explorer(shape, TopAbs_FACE).More())
-    throw std::runtime_error(path + ": the file holds no face");
-  return shape;
+  return c;
+}
+
+inline void prepare(Cad_model& m, const Cad_read_options& o) {
+  m.free_edges_read = free_edges(m.shape);
+  const double diag = diagonal(m.shape);
+  if (o.heal) {
+    ShapeFix_Shape fix(m.shape);
+    fix.SetPrecision(std::max(1e-7, 1e-7 * diag));
+    fix.SetMaxTolerance(std::max(1e-4, 1e-3 * diag));
+    fix.Perform();
+    m.shape = fix.Shape();
+    m.healed = true;
+  }
+  const bool sew = o.sew == Cad_read_options::Sewing::always ||
+                   (o.sew == Cad_read_options::Sewing::automatic && free_edges(m.shape) > 0 &&
+                    count(m.shape, TopAbs_FACE) > 1);
+  if (sew) {
+    const double tol = o.sewing_tolerance > 0 ? o.sewing_tolerance : std::max(1e-7, 1e-6 * diag);
+    BRepBuilderAPI_Sewing sewing(tol);
+    sewing.Add(m.shape);
+    sewing.Perform();
+    // Sewing only helps when it closes gaps; a shape it cannot improve is kept as read.
+    if (!sewing.SewedShape().IsNull() && free_edges(sewing.SewedShape()) < free_edges(m.shape)) {
+      m.shape = sewing.SewedShape();
+      m.sewn = true;
+    }
+  }
+  if (!o.solids.empty())
+    m.shape = select_solids(m.shape, o.solids, m.path);
+  if (o.scale != 1) {
+    if (!(o.scale > 0) || !std::isfinite(o.scale))
+      throw std::invalid_argument(m.path + ": the scale must be a positive number");
+    gp_Trsf t;
+    t.SetScale(gp_Pnt(0, 0, 0), o.scale);
+    m.shape = BRepBuilderAPI_Transform(m.shape, t, true).Shape();
+    m.unit_in_metres /= o.scale;
+  }
+}
+
+} // namespace internal
+
+/// Reads, heals, sews, selects and scales the shape in `path` as `options` say. Throws
+/// `std::runtime_error` (file missing, unreadable, of an unknown kind, holding no face) or
+/// `std::invalid_argument` (bad option), the message starting with the file name.
+inline Cad_model read_cad_model(const std::string& path, const Cad_read_options& options = {}) {
+  if (!std::ifstream(path).good())
+    throw std::runtime_error(path + ": cannot open the file");
+  Cad_model m;
+  m.path = path;
+  m.format = internal::cad_format(path);
+  try {
+    if (m.format == "STEP") {
+      m.shape = internal::read_step(path, m);
+    } else if (m.format == "IGES") {
+      m.shape = internal::read_iges(path, m);
+    } else if (m.format == "BREP") {
+      BRep_Builder b;
+      if (!BRepTools::Read(m.shape, path.c_str(), b))
+        throw std::runtime_error(path + ": not a readable BREP file");
+      m.unit_in_metres = 1; // BREP has no unit: its numbers are taken as they are
+    } else {
+      throw std::runtime_error(path + ": unknown CAD format (use .step, .iges or .brep)");
+    }
+    if (m.shape.IsNull() || !TopExp_Explorer(m.shape, TopAbs_FACE).More())
+      throw std::runtime_error(path + ": the file holds no face");
+    internal::prepare(m, options);
+  } catch (const Standard_Failure& e) {
+    throw std::runtime_error(path + ": OpenCASCADE failed: " + e.GetMessageString());
+  }
+  if (!TopExp_Explorer(m.shape, TopAbs_FACE).More())
+    throw std::runtime_error(path + ": no face left after selection");
+  m.solids = internal::count(m.shape, TopAbs_SOLID);
+  m.shells = internal::count(m.shape, TopAbs_SHELL);
+  m.faces = internal::count(m.shape, TopAbs_FACE);
+  m.free_edges = internal::free_edges(m.shape);
+  m.diagonal = internal::diagonal(m.shape);
+  return m;
+}
+
+/// The shape in `path` as it is read (no healing, sewing only of unsewn face sets).
+inline TopoDS_Shape read_cad(const std::string& path) {
+  return read_cad_model(path).shape;
 }
 
 } // namespace Advancing_front_surface_mesher

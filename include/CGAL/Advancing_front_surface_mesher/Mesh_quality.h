@@ -1,0 +1,195 @@
+// Copyright (c) 2026 The Advancing_front_surface_mesher authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Author(s): The Advancing_front_surface_mesher authors
+
+#ifndef CGAL_ADVANCING_FRONT_SURFACE_MESHER_MESH_QUALITY_H
+#define CGAL_ADVANCING_FRONT_SURFACE_MESHER_MESH_QUALITY_H
+
+// The figures a user grades a triangle mesh by, computed from an indexed triangle soup so that
+// the same code grades any mesher's output: angles, gamma quantiles, edge lengths and their
+// conformity to a target size, boundary and non-manifold edges, self-intersecting pairs. The
+// definitions are those of the independent meshstat tool (gamma = 16 A^2 / (a b c (a + b + c))).
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/self_intersections.h>
+#include <CGAL/Surface_mesh.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <map>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Advancing_front_surface_mesher {
+
+/// Quantiles of a sample.
+struct Quantiles {
+  double min = 0, p1 = 0, p5 = 0, median = 0, mean = 0, max = 0;
+};
+
+/// The grades of a triangle mesh.
+struct Mesh_quality {
+  std::size_t vertices = 0, triangles = 0, edges = 0;
+  std::size_t degenerate_triangles = 0;
+  std::size_t boundary_edges = 0, nonmanifold_edges = 0;
+  double min_angle = 0, max_angle = 0; ///< degrees, over all corners
+  Quantiles gamma;
+  double gamma_below_0_3 = 0; ///< share of triangles with gamma < 0.3
+  Quantiles edge_length;
+  /// Share of edges whose length over the local target lies in [1/sqrt 2, sqrt 2] (when a target
+  /// was given).
+  double size_conformity = -1;
+  long self_intersecting_pairs = -1; ///< -1 when not computed
+};
+
+namespace internal {
+
+inline Quantiles quantiles_of(std::vector<double> v) {
+  Quantiles q;
+  if (v.empty())
+    return q;
+  std::sort(v.begin(), v.end());
+  const auto at = [&](double f) { return v[std::min(v.size() - 1, std::size_t(f * v.size()))]; };
+  q.min = v.front();
+  q.max = v.back();
+  q.p1 = at(0.01);
+  q.p5 = at(0.05);
+  q.median = at(0.5);
+  double s = 0;
+  for (double x : v)
+    s += x;
+  q.mean = s / double(v.size());
+  return q;
+}
+
+inline double distance(const std::array<double, 3>& a, const std::array<double, 3>& b) {
+  return std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) +
+                   (a[2] - b[2]) * (a[2] - b[2]));
+}
+
+inline long count_self_intersections(const std::vector<std::array<double, 3>>& points,
+                                     const std::vector<std::array<std::size_t, 3>>& triangles) {
+  using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+  using Mesh = CGAL::Surface_mesh<K::Point_3>;
+  // Triangles are tested as a soup (each its own vertices) against an index of shared corners:
+  // a pair sharing a corner or an edge is a neighbourhood, not an intersection, unless it folds.
+  Mesh m;
+  std::vector<Mesh::Vertex_index> vi;
+  vi.reserve(points.size());
+  for (const auto& p : points)
+    vi.push_back(m.add_vertex(K::Point_3(p[0], p[1], p[2])));
+  // A triangle that would make the mesh non-manifold gets corners of its own; pairs of such
+  // triangles that share a vertex index are then contacts, not intersections, and are dropped.
+  std::vector<std::size_t> of_face;
+  std::vector<bool> detached;
+  for (std::size_t i = 0; i < triangles.size(); ++i) {
+    const auto& t = triangles[i];
+    Mesh::Face_index f = m.add_face(vi[t[0]], vi[t[1]], vi[t[2]]);
+    const bool own_corners = f == Mesh::null_face();
+    if (own_corners) {
+      std::array<Mesh::Vertex_index, 3> own;
+      for (int k = 0; k < 3; ++k)
+        own[k] = m.add_vertex(m.point(vi[t[k]]));
+      f = m.add_face(own[0], own[1], own[2]);
+    }
+    if (std::size_t(f) >= of_face.size()) {
+      of_face.resize(std::size_t(f) + 1, std::size_t(-1));
+      detached.resize(std::size_t(f) + 1, false);
+    }
+    of_face[std::size_t(f)] = i;
+    detached[std::size_t(f)] = own_corners;
+  }
+  std::vector<std::pair<Mesh::Face_index, Mesh::Face_index>> pairs;
+  CGAL::Polygon_mesh_processing::self_intersections(m, std::back_inserter(pairs));
+  long n = 0;
+  for (const auto& [f, g] : pairs) {
+    if (!detached[std::size_t(f)] && !detached[std::size_t(g)]) {
+      ++n;
+      continue;
+    }
+    const auto& a = triangles[of_face[std::size_t(f)]];
+    const auto& b = triangles[of_face[std::size_t(g)]];
+    bool shared = false;
+    for (std::size_t x : a)
+      shared = shared || std::find(b.begin(), b.end(), x) != b.end();
+    n += !shared;
+  }
+  return n;
+}
+
+} // namespace internal
+
+/// Grades the mesh (`points`, `triangles`). `target(p)` gives the wanted edge length at a point
+/// (return 0 for none); `self_intersections` runs the exact pairwise test (the costly part).
+template <class Target>
+Mesh_quality mesh_quality(const std::vector<std::array<double, 3>>& points,
+                          const std::vector<std::array<std::size_t, 3>>& triangles,
+                          const Target& target, bool self_intersections = true) {
+  constexpr double pi = 3.14159265358979323846;
+  Mesh_quality q;
+  q.vertices = points.size();
+  std::vector<double> gammas, lengths;
+  gammas.reserve(triangles.size());
+  q.min_angle = 180;
+  std::map<std::pair<std::size_t, std::size_t>, int> uses;
+  for (const auto& t : triangles) {
+    const double a = internal::distance(points[t[1]], points[t[2]]);
+    const double b = internal::distance(points[t[2]], points[t[0]]);
+    const double c = internal::distance(points[t[0]], points[t[1]]);
+    const double s = 0.5 * (a + b + c);
+    const double area2 = std::max(0.0, s * (s - a) * (s - b) * (s - c)); // Heron: A^2
+    if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2] || !(area2 > 0)) {
+      ++q.degenerate_triangles;
+      continue;
+    }
+    gammas.push_back(16 * area2 / (a * b * c * (a + b + c)));
+    const std::array<double, 3> l{a, b, c};
+    for (int k = 0; k < 3; ++k) {
+      const double x = l[k], y = l[(k + 1) % 3], z = l[(k + 2) % 3];
+      const double ang = std::acos(std::clamp((y * y + z * z - x * x) / (2 * y * z), -1.0, 1.0));
+      q.min_angle = std::min(q.min_angle, ang * 180 / pi);
+      q.max_angle = std::max(q.max_angle, ang * 180 / pi);
+    }
+    for (int k = 0; k < 3; ++k) {
+      const std::size_t u = t[k], v = t[(k + 1) % 3];
+      ++uses[{std::min(u, v), std::max(u, v)}];
+    }
+  }
+  q.triangles = gammas.size();
+  std::size_t within = 0, targeted = 0;
+  for (const auto& [e, n] : uses) {
+    q.boundary_edges += n == 1;
+    q.nonmanifold_edges += n > 2;
+    const double len = internal::distance(points[e.first], points[e.second]);
+    lengths.push_back(len);
+    std::array<double, 3> mid;
+    for (int c = 0; c < 3; ++c)
+      mid[c] = 0.5 * (points[e.first][c] + points[e.second][c]);
+    const double h = target(mid);
+    if (h > 0) {
+      ++targeted;
+      const double r = len / h;
+      within += r >= 1 / std::sqrt(2.0) && r <= std::sqrt(2.0);
+    }
+  }
+  q.edges = uses.size();
+  std::size_t low = 0;
+  for (double g : gammas)
+    low += g < 0.3;
+  q.gamma_below_0_3 = gammas.empty() ? 0 : double(low) / double(gammas.size());
+  q.gamma = internal::quantiles_of(std::move(gammas));
+  q.edge_length = internal::quantiles_of(std::move(lengths));
+  if (targeted > 0)
+    q.size_conformity = double(within) / double(targeted);
+  if (self_intersections)
+    q.self_intersecting_pairs = internal::count_self_intersections(points, triangles);
+  return q;
+}
+
+} // namespace Advancing_front_surface_mesher
+} // namespace CGAL
+
+#endif

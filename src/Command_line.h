@@ -1,0 +1,210 @@
+// Copyright (c) 2026 The Advancing_front_surface_mesher authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Author(s): The Advancing_front_surface_mesher authors
+
+#ifndef CGAL_AFSM_TOOL_COMMAND_LINE_H
+#define CGAL_AFSM_TOOL_COMMAND_LINE_H
+
+// The options of the `afsm` tool, parsed with Boost.Program_options. A bad option is a
+// Usage_error whose message says what is wrong and points to --help.
+
+#include <CGAL/Advancing_front_surface_mesher/OCCT/read_cad.h>
+
+#include <boost/program_options.hpp>
+
+#include <cstddef>
+#include <iostream>
+#include <optional>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace afsm_tool {
+
+namespace AFSM = CGAL::Advancing_front_surface_mesher;
+namespace po = boost::program_options;
+
+struct Usage_error : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+struct Mesh_options {
+  std::string input, output, report;
+  std::optional<double> size;      ///< absolute target edge length, in model units
+  double relative_size = 1.0 / 50; ///< of the bounding-box diagonal, when no --size is given
+  std::vector<std::size_t> faces;  ///< empty: all
+  std::string priority = "old-sides-first";
+  std::string ideal_point = "improved";
+  bool enhance = true;
+  bool allow_partial = false;
+  bool self_intersections = true;
+  bool quiet = false, verbose = false;
+  double max_triangles = 5e7;
+  AFSM::Cad_read_options read;
+};
+
+// "3,5,7-9" -> 3 5 7 8 9
+inline std::vector<std::size_t> parse_id_list(const std::string& text, const char* option) {
+  std::vector<std::size_t> ids;
+  std::stringstream ss(text);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    try {
+      std::size_t pos = 0;
+      const auto dash = item.find('-');
+      if (dash == std::string::npos) {
+        ids.push_back(std::stoul(item, &pos));
+        if (pos != item.size())
+          throw std::invalid_argument(item);
+      } else {
+        const std::size_t a = std::stoul(item.substr(0, dash)),
+                          b = std::stoul(item.substr(dash + 1));
+        if (b < a)
+          throw std::invalid_argument(item);
+        for (std::size_t i = a; i <= b; ++i)
+          ids.push_back(i);
+      }
+    } catch (const std::exception&) {
+      throw Usage_error(std::string("--") + option + ": '" + item +
+                        "' is not an id or a range like 4-9 (ids start at 0)");
+    }
+  }
+  return ids;
+}
+
+inline const char* mesh_usage() {
+  return R"(Usage: afsm mesh INPUT -o OUTPUT [options]
+
+Meshes the faces of a CAD model (STEP .step/.stp, IGES .iges/.igs, OpenCASCADE .brep)
+into a conforming triangle surface mesh by the advancing-front method.
+
+The output format follows the extension of OUTPUT:
+  .msh (Gmsh 4.1, one physical group per CAD face), .vtk, .vtu (cell data: CAD face),
+  .mesh (Medit, reference = CAD face + 1), .off, .stl, .obj, .ply
+The mesh is written to OUTPUT.part and renamed: an interrupted run leaves no partial file.
+
+Exit status: 0 every requested face meshed and the mesh passed its checks (each closed solid
+watertight, manifold, outward, free of self-intersections); 1 bad command line; 2 the input
+cannot be read or holds no usable face; 3 faces failed or checks failed (nothing written
+unless --allow-partial); 4 the output cannot be written; 130 interrupted.
+
+Examples:
+  afsm mesh part.step -o part.msh                     # size: bounding-box diagonal / 50
+  afsm mesh part.step -o part.vtk --size 2.5 --report part.json
+  afsm mesh wing.igs -o wing.stl --heal --faces 0-3,7
+)";
+}
+
+inline po::options_description mesh_option_descriptions(Mesh_options& o, std::string& faces,
+                                                        std::string& solids, std::string& sew) {
+  po::options_description d("Options");
+  d.add_options()("help,h", "print this help")("output,o", po::value(&o.output),
+                                               "the mesh file to write (format by extension)")(
+      "size,s", po::value<double>(),
+      "target edge length, in the model's units (millimetres for "
+      "STEP and IGES)")(
+      "relative-size", po::value(&o.relative_size)->default_value(o.relative_size, "0.02"),
+      "target edge length as a fraction of the bounding-box diagonal, when --size is not given")(
+      "faces", po::value(&faces), "mesh only these face ids, e.g. 0,4,7-9 (see `afsm info`)")(
+      "solids", po::value(&solids), "keep only these solid ids, e.g. 0,2")(
+      "priority", po::value(&o.priority)->default_value(o.priority),
+      "front priority: old-sides-first or shortest-side-first")(
+      "ideal-point", po::value(&o.ideal_point)->default_value(o.ideal_point),
+      "ideal-point method: improved or standard")("no-enhance", "skip edge swaps and smoothing")(
+      "heal", "repair the model with OpenCASCADE's ShapeFix before meshing")(
+      "sew", po::value(&sew)->default_value("auto"),
+      "sew faces into shells: auto (when the model has free edges), yes or no")(
+      "sewing-tolerance", po::value(&o.read.sewing_tolerance),
+      "sewing tolerance (default 1e-6 of the diagonal)")(
+      "scale", po::value(&o.read.scale)->default_value(1.0), "scale the model's coordinates")(
+      "report", po::value(&o.report), "write a JSON report (per face, stages, quality, checks)")(
+      "allow-partial", "write the mesh even when faces failed or checks failed")(
+      "no-self-intersection-check", "skip the (costly) self-intersection test")(
+      "max-triangles", po::value(&o.max_triangles)->default_value(5e7, "5e7"),
+      "refuse sizes that would give more triangles")("quiet,q", "print nothing but errors")(
+      "verbose,v", "print OpenCASCADE's messages too");
+  return d;
+}
+
+/// The options of `afsm mesh`, or nothing when --help was asked (and printed).
+inline std::optional<Mesh_options> parse_mesh_options(const std::vector<std::string>& args) {
+  Mesh_options o;
+  std::string faces, solids, sew;
+  po::options_description d = mesh_option_descriptions(o, faces, solids, sew);
+  po::options_description hidden;
+  hidden.add_options()("input", po::value(&o.input));
+  po::options_description all;
+  all.add(d).add(hidden);
+  po::positional_options_description pos;
+  pos.add("input", 1);
+  po::variables_map vm;
+  try {
+    po::store(po::command_line_parser(args).options(all).positional(pos).run(), vm);
+    po::notify(vm);
+  } catch (const po::error& e) {
+    throw Usage_error(e.what());
+  }
+  if (vm.count("help")) {
+    std::cout << mesh_usage() << "\n" << d << "\n";
+    return std::nullopt;
+  }
+  if (o.input.empty())
+    throw Usage_error("no INPUT file given");
+  if (o.output.empty())
+    throw Usage_error("no output file given (-o OUTPUT)");
+  if (!AFSM::is_supported_mesh_format(o.output))
+    throw Usage_error(o.output + ": unknown mesh format (use .msh, .vtk, .vtu, .mesh, .off, .stl, "
+                                 ".obj or .ply)");
+  if (vm.count("size")) {
+    o.size = vm["size"].as<double>();
+    if (!(*o.size > 0) || !std::isfinite(*o.size))
+      throw Usage_error("--size must be a positive number");
+  }
+  if (!(o.relative_size > 0) || !(o.relative_size < 10))
+    throw Usage_error("--relative-size must be a positive fraction of the diagonal");
+  if (o.priority != "old-sides-first" && o.priority != "shortest-side-first")
+    throw Usage_error("--priority must be old-sides-first or shortest-side-first, not '" +
+                      o.priority + "'");
+  if (o.ideal_point != "improved" && o.ideal_point != "standard")
+    throw Usage_error("--ideal-point must be improved or standard, not '" + o.ideal_point + "'");
+  if (sew == "auto")
+    o.read.sew = AFSM::Cad_read_options::Sewing::automatic;
+  else if (sew == "yes")
+    o.read.sew = AFSM::Cad_read_options::Sewing::always;
+  else if (sew == "no")
+    o.read.sew = AFSM::Cad_read_options::Sewing::never;
+  else
+    throw Usage_error("--sew must be auto, yes or no, not '" + sew + "'");
+  if (!(o.read.scale > 0) || !std::isfinite(o.read.scale))
+    throw Usage_error("--scale must be a positive number");
+  if (!(o.max_triangles > 0))
+    throw Usage_error("--max-triangles must be positive");
+  if (!faces.empty())
+    o.faces = parse_id_list(faces, "faces");
+  if (!solids.empty())
+    o.read.solids = parse_id_list(solids, "solids");
+  o.read.heal = vm.count("heal") > 0;
+  o.enhance = vm.count("no-enhance") == 0;
+  o.allow_partial = vm.count("allow-partial") > 0;
+  o.self_intersections = vm.count("no-self-intersection-check") == 0;
+  o.quiet = vm.count("quiet") > 0;
+  o.verbose = vm.count("verbose") > 0;
+  return o;
+}
+
+inline const char* general_usage() {
+  return R"(Usage: afsm COMMAND [options]
+
+Commands:
+  mesh INPUT -o OUTPUT [options]   mesh a CAD model (afsm mesh --help for the options)
+  info INPUT [--heal]              print the model: format, unit, solids, faces and their
+                                   surface types, and what validation finds
+  --help                           print this help
+  --version                        print the version
+)";
+}
+
+} // namespace afsm_tool
+
+#endif

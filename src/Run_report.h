@@ -1,0 +1,193 @@
+// Copyright (c) 2026 The Advancing_front_surface_mesher authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Author(s): The Advancing_front_surface_mesher authors
+
+#ifndef CGAL_AFSM_TOOL_RUN_REPORT_H
+#define CGAL_AFSM_TOOL_RUN_REPORT_H
+
+// What one `afsm mesh` run did, as the closing summary a user reads and as the JSON report a
+// script reads (nlohmann::ordered_json, written to a temporary file and renamed).
+
+#include "Solid_checks.h"
+
+#include <CGAL/Advancing_front_surface_mesher/Mesh_quality.h>
+#include <CGAL/Advancing_front_surface_mesher/Mesher_result.h>
+#include <CGAL/Advancing_front_surface_mesher/OCCT/read_cad.h>
+
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <ostream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace afsm_tool {
+
+namespace AFSM = CGAL::Advancing_front_surface_mesher;
+
+struct Run_report {
+  std::string input, output;
+  AFSM::Cad_model model;
+  double size = 0;
+  std::size_t requested_faces = 0;
+  AFSM::Mesher_result result;
+  AFSM::Mesh_quality quality;
+  std::vector<Solid_check> solids;
+  std::vector<std::pair<std::string, double>> seconds; ///< per stage, in order
+  bool written = false, success = false, interrupted = false, self_intersections_checked = true;
+  int exit_code = 0;
+
+  std::size_t meshed_faces() const {
+    std::size_t n = 0;
+    for (const auto& f : result.faces)
+      n += f.status == AFSM::Face_status::meshed;
+    return n;
+  }
+  bool checks_passed() const {
+    for (const Solid_check& s : solids)
+      if (!s.passed())
+        return false;
+    return true;
+  }
+};
+
+inline nlohmann::ordered_json quantiles_json(const AFSM::Quantiles& q) {
+  return {{"min", q.min},       {"p1", q.p1},     {"p5", q.p5},
+          {"median", q.median}, {"mean", q.mean}, {"max", q.max}};
+}
+
+inline nlohmann::ordered_json to_json(const Run_report& r) {
+  nlohmann::ordered_json j;
+  j["input"] = r.input;
+  j["output"] = r.output;
+  j["written"] = r.written;
+  j["success"] = r.success;
+  j["interrupted"] = r.interrupted;
+  j["exit_code"] = r.exit_code;
+  j["model"] = {{"format", r.model.format},
+                {"file_unit", r.model.file_unit},
+                {"unit_in_metres", r.model.unit_in_metres},
+                {"solids", r.model.solids},
+                {"shells", r.model.shells},
+                {"faces", r.model.faces},
+                {"free_edges_read", r.model.free_edges_read},
+                {"free_edges", r.model.free_edges},
+                {"healed", r.model.healed},
+                {"sewn", r.model.sewn},
+                {"diagonal", r.model.diagonal}};
+  j["size"] = r.size;
+  j["requested_faces"] = r.requested_faces;
+  j["meshed_faces"] = r.meshed_faces();
+  j["failed_faces"] = r.result.failed_faces();
+  j["vertices"] = r.result.vertices;
+  j["triangles"] = r.result.triangles;
+  j["boundary_edges"] = r.quality.boundary_edges;
+  j["nonmanifold_edges"] = r.quality.nonmanifold_edges;
+  const auto& q = r.quality;
+  j["quality"] = {{"min_angle", q.min_angle},
+                  {"max_angle", q.max_angle},
+                  {"gamma", quantiles_json(q.gamma)},
+                  {"gamma_below_0_3", q.gamma_below_0_3},
+                  {"edge_length", quantiles_json(q.edge_length)},
+                  {"size_conformity", q.size_conformity},
+                  {"degenerate_triangles", q.degenerate_triangles}};
+  for (const auto& [stage, t] : r.seconds)
+    j["seconds"][stage] = t;
+  nlohmann::ordered_json solids = nlohmann::ordered_json::array();
+  for (const Solid_check& s : r.solids)
+    solids.push_back({{"solid", s.solid},
+                      {"closed_expected", s.closed_expected},
+                      {"faces", s.faces},
+                      {"triangles", s.triangles},
+                      {"boundary_edges", s.boundary_edges},
+                      {"nonmanifold_edges", s.nonmanifold_edges},
+                      {"misoriented_edges", s.misoriented_edges},
+                      {"volume", s.volume},
+                      {"self_intersecting_pairs", s.self_intersecting_pairs},
+                      {"passed", s.passed()}});
+  j["solids"] = solids;
+  nlohmann::ordered_json faces = nlohmann::ordered_json::array();
+  for (const auto& f : r.result.faces) {
+    if (f.status == AFSM::Face_status::not_meshed)
+      continue;
+    nlohmann::ordered_json jf = {{"face", f.face},
+                                 {"surface", f.surface_type},
+                                 {"status", AFSM::to_string(f.status)},
+                                 {"triangles", f.triangles},
+                                 {"peak_front_size", f.peak_front_size}};
+    if (!f.reason.empty())
+      jf["reason"] = f.reason;
+    faces.push_back(jf);
+  }
+  j["faces"] = faces;
+  return j;
+}
+
+inline void write_json(const std::string& path, const nlohmann::ordered_json& j) {
+  const std::string tmp = path + ".part";
+  {
+    std::ofstream os(tmp);
+    os << j.dump(2) << "\n";
+    if (!os)
+      throw std::runtime_error(path + ": cannot write the report");
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    std::remove(tmp.c_str());
+    throw std::runtime_error(path + ": cannot write the report");
+  }
+}
+
+inline void print_summary(std::ostream& os, const Run_report& r) {
+  char line[512];
+  const auto& q = r.quality;
+  os << "afsm: " << r.input << " (" << r.model.format;
+  if (!r.model.file_unit.empty())
+    os << ", file unit " << r.model.file_unit;
+  os << "): " << r.model.solids << " solids, " << r.model.faces << " faces"
+     << (r.model.healed ? ", healed" : "") << (r.model.sewn ? ", sewn" : "") << "\n";
+  std::snprintf(line, sizeof line,
+                "  faces: %zu meshed, %zu failed of %zu requested; target size %.4g\n"
+                "  mesh: %zu vertices, %zu triangles, %zu boundary edges, %zu non-manifold edges\n"
+                "  quality: min angle %.1f deg, gamma min %.3f p1 %.3f median %.4f, "
+                "%.2f %% below 0.3, size conformity %.1f %%\n",
+                r.meshed_faces(), r.result.failed_faces(), r.requested_faces, r.size,
+                r.result.vertices, r.result.triangles, q.boundary_edges, q.nonmanifold_edges,
+                q.min_angle, q.gamma.min, q.gamma.p1, q.gamma.median, 100 * q.gamma_below_0_3,
+                100 * q.size_conformity);
+  os << line;
+  for (const auto& f : r.result.faces)
+    if (f.status != AFSM::Face_status::meshed && f.status != AFSM::Face_status::not_meshed)
+      os << "  FAILED face " << f.face << " (" << f.surface_type
+         << "): " << AFSM::to_string(f.status) << ": " << f.reason << "\n";
+  std::size_t closed = 0;
+  for (const Solid_check& s : r.solids) {
+    closed += s.closed_expected && s.passed();
+    if (!s.passed())
+      os << "  CHECK FAILED " << (s.closed_expected ? "solid " : "open faces ") << s.solid << ": "
+         << s.problems() << "\n";
+  }
+  os << "  checks: " << closed << " closed solids watertight, manifold, outward"
+     << (r.self_intersections_checked ? ", free of self-intersections" : "") << "\n";
+  os << "  time:";
+  double total = 0;
+  for (const auto& [stage, s] : r.seconds) {
+    std::snprintf(line, sizeof line, " %s %.2f s,", stage.c_str(), s);
+    os << line;
+    total += s;
+  }
+  std::snprintf(line, sizeof line, " total %.2f s\n", total);
+  os << line;
+  if (r.interrupted)
+    os << "  interrupted: nothing written\n";
+  else if (r.written)
+    os << "  written: " << r.output << (r.success ? "" : " (partial: --allow-partial)") << "\n";
+  else
+    os << "  not written: faces or checks failed (use --allow-partial to write it anyway)\n";
+}
+
+} // namespace afsm_tool
+
+#endif

@@ -1,0 +1,111 @@
+// Copyright (c) 2026 The Advancing_front_surface_mesher authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Author(s): The Advancing_front_surface_mesher authors
+
+#ifndef CGAL_AFSM_TOOL_SOLID_CHECKS_H
+#define CGAL_AFSM_TOOL_SOLID_CHECKS_H
+
+// What a volume mesher needs of the surface mesh of each closed solid: no boundary edge, no
+// non-manifold edge, consistent orientation with positive enclosed volume, and no
+// self-intersection. Solids of an assembly may touch; each is checked on its own triangles.
+
+#include <CGAL/Advancing_front_surface_mesher/Mesh_quality.h>
+
+#include <array>
+#include <cstddef>
+#include <map>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace afsm_tool {
+
+struct Indexed_triangles {
+  std::vector<std::array<double, 3>> points;
+  std::vector<std::array<std::size_t, 3>> triangles;
+  std::vector<std::size_t> face; ///< the CAD face of each triangle
+};
+
+struct Solid_check {
+  std::size_t solid = 0;
+  std::size_t faces = 0, triangles = 0;
+  /// A solid whose faces were all requested and meshed; else a set of open faces (open shells,
+  /// partial selections), of which only manifoldness and self-intersections are asked.
+  bool closed_expected = true;
+  std::size_t boundary_edges = 0, nonmanifold_edges = 0, misoriented_edges = 0;
+  double volume = 0;
+  long self_intersecting_pairs = -1;
+
+  bool passed() const {
+    if (!closed_expected)
+      return nonmanifold_edges == 0 && self_intersecting_pairs <= 0;
+    return boundary_edges == 0 && nonmanifold_edges == 0 && misoriented_edges == 0 && volume > 0 &&
+           self_intersecting_pairs <= 0;
+  }
+  std::string problems() const {
+    std::string s;
+    auto add = [&](std::size_t n, const char* what) {
+      if (n)
+        s += (s.empty() ? "" : ", ") + std::to_string(n) + " " + what;
+    };
+    if (closed_expected)
+      add(boundary_edges, "boundary edges");
+    add(nonmanifold_edges, "non-manifold edges");
+    add(misoriented_edges, "misoriented edges");
+    add(self_intersecting_pairs > 0 ? std::size_t(self_intersecting_pairs) : 0,
+        "self-intersecting triangle pairs");
+    if (closed_expected && !(volume > 0))
+      s += (s.empty() ? "" : ", ") + std::string("inward orientation (volume ") +
+           std::to_string(volume) + ")";
+    return s;
+  }
+};
+
+/// Checks the triangles of the CAD faces `solid_faces` (ids), as one closed surface when
+/// `closed_expected`.
+inline Solid_check check_solid(const Indexed_triangles& m, std::size_t solid,
+                               const std::vector<std::size_t>& solid_faces, bool closed_expected,
+                               bool self_intersections) {
+  Solid_check c;
+  c.solid = solid;
+  c.faces = solid_faces.size();
+  c.closed_expected = closed_expected;
+  std::vector<bool> in(1, false);
+  for (std::size_t f : solid_faces) {
+    if (f >= in.size())
+      in.resize(f + 1, false);
+    in[f] = true;
+  }
+  std::vector<std::array<std::size_t, 3>> tris;
+  for (std::size_t t = 0; t < m.triangles.size(); ++t)
+    if (m.face[t] < in.size() && in[m.face[t]])
+      tris.push_back(m.triangles[t]);
+  c.triangles = tris.size();
+  // Directed edge counts: a closed, consistently oriented surface uses each edge once each way.
+  std::map<std::pair<std::size_t, std::size_t>, std::array<int, 2>> uses;
+  for (const auto& t : tris) {
+    for (int k = 0; k < 3; ++k) {
+      const std::size_t a = t[k], b = t[(k + 1) % 3];
+      auto& u = uses[{std::min(a, b), std::max(a, b)}];
+      ++u[a < b ? 0 : 1];
+    }
+    const auto &p = m.points[t[0]], &q = m.points[t[1]], &r = m.points[t[2]];
+    c.volume += (p[0] * (q[1] * r[2] - q[2] * r[1]) - p[1] * (q[0] * r[2] - q[2] * r[0]) +
+                 p[2] * (q[0] * r[1] - q[1] * r[0])) /
+                6;
+  }
+  for (const auto& [e, u] : uses) {
+    const int n = u[0] + u[1];
+    c.boundary_edges += n == 1;
+    c.nonmanifold_edges += n > 2;
+    c.misoriented_edges += n == 2 && u[0] != 1;
+  }
+  if (self_intersections)
+    c.self_intersecting_pairs =
+        CGAL::Advancing_front_surface_mesher::internal::count_self_intersections(m.points, tris);
+  return c;
+}
+
+} // namespace afsm_tool
+
+#endif

@@ -1,0 +1,285 @@
+// Copyright (c) 2026 The Advancing_front_surface_mesher authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Author(s): The Advancing_front_surface_mesher authors
+
+// afsm: the command-line mesher. `afsm mesh INPUT -o OUTPUT` reads a CAD model through
+// OpenCASCADE, meshes every face by the advancing-front method, checks each closed solid and
+// writes the mesh only when everything passed (or with --allow-partial). `afsm info INPUT`
+// describes the model.
+
+// CGAL first: OpenCASCADE defines a `Handle` macro that breaks CGAL headers included after it.
+#include <CGAL/Advancing_front_surface_mesher.h>
+#include <CGAL/Advancing_front_surface_mesher/IO/write_mesh.h>
+#include <CGAL/Advancing_front_surface_mesher/Mesh_quality.h>
+#include <CGAL/Surface_mesh.h>
+
+#include <CGAL/Advancing_front_surface_mesher/OCCT/OCCT_brep_traits.h>
+#include <CGAL/Advancing_front_surface_mesher/OCCT/read_cad.h>
+
+#include "Command_line.h"
+#include "Progress_visitor.h"
+#include "Run_report.h"
+#include "Solid_checks.h"
+
+#include <Message.hxx>
+#include <Message_Messenger.hxx>
+#include <Message_PrinterOStream.hxx>
+#include <TopExp_Explorer.hxx>
+#include <TopoDS.hxx>
+
+#include <chrono>
+#include <csignal>
+#include <functional>
+#include <iostream>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace {
+
+namespace AFSM = CGAL::Advancing_front_surface_mesher;
+namespace AFSM_np = CGAL::Advancing_front_surface_mesher::parameters;
+using namespace afsm_tool;
+using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Mesh = CGAL::Surface_mesh<K::Point_3>;
+using Traits = AFSM::OCCT_brep_traits<K>;
+
+enum Exit { ok = 0, usage = 1, bad_input = 2, failed = 3, write_error = 4, interrupt = 130 };
+
+class Stopwatch {
+public:
+  double lap() {
+    const auto now = std::chrono::steady_clock::now();
+    const double s = std::chrono::duration<double>(now - m_last).count();
+    m_last = now;
+    return s;
+  }
+
+private:
+  std::chrono::steady_clock::time_point m_last = std::chrono::steady_clock::now();
+};
+
+// OpenCASCADE's readers talk on stdout; the tool's own output is the summary.
+void silence_opencascade() {
+  Message::DefaultMessenger()->RemovePrinters(STANDARD_TYPE(Message_PrinterOStream));
+}
+
+Indexed_triangles indexed(const Mesh& m,
+                          const Mesh::Property_map<Mesh::Face_index, std::size_t>& fp) {
+  Indexed_triangles r;
+  for (auto v : m.vertices()) {
+    const auto& p = m.point(v);
+    r.points.push_back({p.x(), p.y(), p.z()});
+  }
+  for (auto f : m.faces()) {
+    std::array<std::size_t, 3> t{};
+    int k = 0;
+    for (auto v : CGAL::vertices_around_face(m.halfedge(f), m))
+      t[k++ % 3] = std::size_t(v);
+    r.triangles.push_back(t);
+    r.face.push_back(fp[f]);
+  }
+  return r;
+}
+
+// The faces of each solid by id, and the requested faces in no solid (open shells).
+std::vector<Solid_check> check_solids(const Traits& brep, const TopoDS_Shape& shape,
+                                      const Indexed_triangles& m, const AFSM::Mesher_result& result,
+                                      bool self_intersections) {
+  std::vector<Solid_check> checks;
+  std::vector<bool> in_solid(brep.number_of_faces(), false);
+  const auto requested = [&](std::size_t f) {
+    return result.faces[f].status != AFSM::Face_status::not_meshed;
+  };
+  std::size_t solid = 0;
+  for (TopExp_Explorer s(shape, TopAbs_SOLID); s.More(); s.Next(), ++solid) {
+    std::vector<std::size_t> faces;
+    bool all_meshed = true, any = false;
+    for (TopExp_Explorer f(s.Current(), TopAbs_FACE); f.More(); f.Next())
+      if (auto id = brep.face_index(f.Current())) {
+        faces.push_back(id->id());
+        in_solid[id->id()] = true;
+        all_meshed = all_meshed && result.faces[id->id()].status == AFSM::Face_status::meshed;
+        any = any || requested(id->id());
+      }
+    if (any)
+      checks.push_back(check_solid(m, solid, faces, all_meshed, self_intersections));
+  }
+  std::vector<std::size_t> open;
+  for (std::size_t f = 0; f < in_solid.size(); ++f)
+    if (!in_solid[f] && requested(f))
+      open.push_back(f);
+  if (!open.empty())
+    checks.push_back(check_solid(m, solid, open, false, self_intersections));
+  return checks;
+}
+
+template <class Priority>
+AFSM::Mesher_result mesh_with(const Traits& brep, double size, Mesh& mesh, const Mesh_options& o,
+                              Progress_visitor& progress,
+                              Mesh::Property_map<Mesh::Face_index, std::size_t> fp) {
+  std::vector<std::size_t> faces = o.faces;
+  if (faces.empty())
+    for (auto f : brep.faces())
+      faces.push_back(f.id());
+  const auto method = o.ideal_point == "standard" ? AFSM::Ideal_point_method::standard
+                                                  : AFSM::Ideal_point_method::improved;
+  return AFSM::advancing_front_surface_mesh(
+      brep, size, mesh,
+      AFSM_np::skip_invalid_faces(
+          true, AFSM_np::faces_to_mesh(
+                    faces, AFSM_np::front_priority(
+                               Priority(),
+                               AFSM_np::ideal_point_method(
+                                   method,
+                                   AFSM_np::enhance(o.enhance, AFSM_np::maximum_number_of_triangles(
+                                                                   o.max_triangles))))))
+          .visitor(std::ref(progress))
+          .face_patch_map(fp));
+}
+
+int finish(Run_report& r, const Mesh_options& o, int code) {
+  r.exit_code = code;
+  if (!o.quiet)
+    print_summary(std::cout, r);
+  if (!o.report.empty()) {
+    try {
+      write_json(o.report, to_json(r));
+    } catch (const std::exception& e) {
+      std::cerr << "afsm: " << e.what() << "\n";
+      return write_error;
+    }
+  }
+  return code;
+}
+
+int run_mesh(const Mesh_options& o) {
+  if (!o.verbose)
+    silence_opencascade();
+  Run_report r;
+  r.input = o.input;
+  r.output = o.output;
+  r.self_intersections_checked = o.self_intersections;
+  Stopwatch clock;
+  std::optional<Traits> brep;
+  try {
+    r.model = AFSM::read_cad_model(o.input, o.read);
+    r.seconds.emplace_back("read", clock.lap());
+    brep.emplace(r.model.shape);
+  } catch (const std::exception& e) {
+    std::cerr << "afsm: " << e.what() << "\n";
+    return bad_input;
+  }
+  r.size = o.size ? *o.size : o.relative_size * r.model.diagonal;
+  r.requested_faces = o.faces.empty() ? brep->number_of_faces() : o.faces.size();
+  Progress_visitor progress(r.requested_faces, o.quiet);
+  std::signal(SIGINT, on_interrupt);
+  std::signal(SIGTERM, on_interrupt);
+  Mesh mesh;
+  auto fp = mesh.add_property_map<Mesh::Face_index, std::size_t>("f:brep_face", 0).first;
+  clock.lap();
+  try {
+    r.result = o.priority == "shortest-side-first"
+                   ? mesh_with<AFSM::Shortest_side_first>(*brep, r.size, mesh, o, progress, fp)
+                   : mesh_with<AFSM::Old_sides_first>(*brep, r.size, mesh, o, progress, fp);
+  } catch (const std::length_error& e) {
+    std::cerr << "afsm: " << o.input << ": " << e.what() << "\n";
+    return usage;
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "afsm: " << o.input << ": " << e.what() << "\n";
+    return usage;
+  }
+  const auto& res = r.result;
+  const double staged =
+      res.seconds_discretize + res.seconds_triangulate + res.seconds_enhance + res.seconds_merge;
+  r.seconds.emplace_back("validate", std::max(0.0, clock.lap() - staged));
+  r.seconds.emplace_back("discretize", r.result.seconds_discretize);
+  r.seconds.emplace_back("triangulate", r.result.seconds_triangulate);
+  r.seconds.emplace_back("enhance", r.result.seconds_enhance);
+  r.seconds.emplace_back("merge", r.result.seconds_merge);
+  r.interrupted = interrupted != 0;
+  if (r.interrupted)
+    return finish(r, o, interrupt);
+
+  const Indexed_triangles m = indexed(mesh, fp);
+  const double h = r.size;
+  r.quality = AFSM::mesh_quality(
+      m.points, m.triangles, [h](const std::array<double, 3>&) { return h; }, false);
+  r.solids = check_solids(*brep, r.model.shape, m, r.result, o.self_intersections);
+  r.seconds.emplace_back("check", clock.lap());
+  r.success = r.result.failed_faces() == 0 && r.checks_passed();
+  if (r.success || o.allow_partial) {
+    try {
+      AFSM::write_mesh(o.output, mesh, fp);
+      r.written = true;
+    } catch (const std::exception& e) {
+      std::cerr << "afsm: " << e.what() << "\n";
+      r.seconds.emplace_back("write", clock.lap());
+      return finish(r, o, write_error);
+    }
+    r.seconds.emplace_back("write", clock.lap());
+  }
+  return finish(r, o, r.success ? ok : failed);
+}
+
+int run_info(const std::vector<std::string>& args) {
+  if (args.empty() || args[0] == "--help" || args[0] == "-h") {
+    std::cout << "Usage: afsm info INPUT [--heal]\n";
+    return args.empty() ? usage : ok;
+  }
+  silence_opencascade();
+  AFSM::Cad_read_options ro;
+  ro.heal = args.size() > 1 && args[1] == "--heal";
+  try {
+    const AFSM::Cad_model m = AFSM::read_cad_model(args[0], ro);
+    const Traits brep(m.shape);
+    std::map<std::string, int> types;
+    for (auto f : brep.faces())
+      ++types[brep.surface_type(f)];
+    std::cout << args[0] << ": " << m.format
+              << (m.file_unit.empty() ? "" : ", file unit " + m.file_unit) << ", coordinates in "
+              << m.unit_in_metres << " m\n  " << m.solids << " solids, " << m.shells << " shells, "
+              << m.faces << " faces, " << brep.number_of_edges() << " edges, " << m.free_edges
+              << " free edges, bounding-box diagonal " << m.diagonal << "\n  surfaces:";
+    for (const auto& [t, n] : types)
+      std::cout << " " << t << " " << n;
+    const AFSM::Brep_validation_report v = AFSM::validate_brep(brep);
+    std::cout << "\n  validation: " << v.issues.size() << " issues\n";
+    for (std::size_t i = 0; i < v.issues.size() && i < 20; ++i)
+      std::cout << "    " << v.issues[i].entity << ": " << AFSM::to_string(v.issues[i].error)
+                << ": " << v.issues[i].message << "\n";
+    return v.is_valid() ? ok : failed;
+  } catch (const std::exception& e) {
+    std::cerr << "afsm: " << e.what() << "\n";
+    return bad_input;
+  }
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+  std::vector<std::string> args(argv + 1, argv + argc);
+  if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
+    std::cout << general_usage();
+    return args.empty() ? usage : ok;
+  }
+  if (args[0] == "--version") {
+    std::cout << "afsm " << AFSM_VERSION << "\n";
+    return ok;
+  }
+  const std::string command = args[0];
+  args.erase(args.begin());
+  try {
+    if (command == "mesh") {
+      const std::optional<Mesh_options> o = parse_mesh_options(args);
+      return o ? run_mesh(*o) : ok;
+    }
+    if (command == "info")
+      return run_info(args);
+    throw Usage_error("unknown command '" + command + "'");
+  } catch (const Usage_error& e) {
+    std::cerr << "afsm: " << e.what() << " (see afsm " << (command == "mesh" ? "mesh " : "")
+              << "--help)\n";
+    return usage;
+  }
+}
