@@ -22,9 +22,58 @@ if(AFSM_WITH_OCCT)
   add_executable(afsm_occt_tests test_main.cpp test_occt.cpp)
   target_include_directories(afsm_occt_tests SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
   target_link_libraries(afsm_occt_tests PRIVATE CGAL::Advancing_front_surface_mesher Catch2::Catch2
-                                                ${AFSM_OCCT_LIBRARIES})
+                                                ${AFSM_OCCT_LIBRARIES} TKPrim)
   target_compile_options(afsm_occt_tests PRIVATE ${AFSM_WARNING_FLAGS})
   target_compile_definitions(afsm_occt_tests PRIVATE
-                             AFSM_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
+                             AFSM_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data"
+                             AFSM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   catch_discover_tests(afsm_occt_tests)
+endif()
+
+if(AFSM_WITH_OCCT)
+  # The afsm tool end to end: bad input gives its exit code and a message naming the cause and
+  # leaves no file; good input gives a checked mesh.
+  set(case_script ${CMAKE_CURRENT_SOURCE_DIR}/run_afsm_case.cmake)
+  set(case_dir ${CMAKE_CURRENT_BINARY_DIR}/afsm_cases)
+  file(MAKE_DIRECTORY ${case_dir})
+  function(afsm_case name input)
+    cmake_parse_arguments(C "NEEDS_FILE;CHECK_REPORT" "EXIT;MESSAGE;OUTPUT" "ARGS" ${ARGN})
+    if(NOT C_EXIT)
+      set(C_EXIT 0)
+    endif()
+    if(NOT C_OUTPUT)
+      set(C_OUTPUT ${name}.msh)
+    endif()
+    string(REPLACE ";" " " args "${C_ARGS}")
+    add_test(NAME afsm_${name}
+             COMMAND ${CMAKE_COMMAND} -DAFSM=$<TARGET_FILE:afsm> -DINPUT=${input}
+                     -DOUTPUT=${case_dir}/${C_OUTPUT} -DREPORT=${case_dir}/${name}.json
+                     -DEXPECT_EXIT=${C_EXIT} -DEXPECT_MESSAGE=${C_MESSAGE} -DNEEDS_FILE=${C_NEEDS_FILE}
+                     -DCHECK_REPORT=${C_CHECK_REPORT} -DARGS=${args} -P ${case_script})
+    set_tests_properties(afsm_${name} PROPERTIES SKIP_RETURN_CODE 77)
+  endfunction()
+
+  set(data ${CMAKE_CURRENT_SOURCE_DIR}/data)
+  afsm_case(missing_file ${data}/no_such_file.step EXIT 2 MESSAGE "no_such_file.step: cannot open")
+  afsm_case(garbage_bytes ${data}/garbage.step EXIT 2 MESSAGE "garbage.step: not a readable STEP")
+  afsm_case(empty_step ${data}/empty.step EXIT 2 MESSAGE "empty.step: the STEP file holds no shape")
+  set(wing ${PROJECT_SOURCE_DIR}/examples/data/wing.step)
+  afsm_case(wrong_priority ${wing} EXIT 1 MESSAGE "--priority must be" ARGS --priority fastest)
+  afsm_case(wrong_size ${wing} EXIT 1 MESSAGE "--size must be a positive" ARGS --size -3)
+  afsm_case(wrong_format ${wing} EXIT 1 MESSAGE "unknown mesh format" OUTPUT wing.xyz)
+  afsm_case(wrong_face ${wing} EXIT 1 MESSAGE "no face 9" ARGS --faces 2,9)
+  afsm_case(too_many_triangles ${wing} EXIT 1 MESSAGE "more than the limit" ARGS --size 0.01)
+  # The bundled wing in every output format.
+  foreach(ext msh vtk vtu mesh off stl obj ply)
+    afsm_case(wing_${ext} ${wing} CHECK_REPORT OUTPUT wing.${ext} ARGS --size 40)
+  endforeach()
+  afsm_case(wing_shortest_side_first ${wing} CHECK_REPORT ARGS --size 40 --priority
+            shortest-side-first)
+
+  # A CI-sized subset of the shared corpus (about 5 k triangles each), skipped without it.
+  set(cad ${PROJECT_SOURCE_DIR}/../shared/data/cad)
+  foreach(model screw.step cone.brep torus.brep kurbelwelle.stp nist_ctc_01.stp pump_carter.stp
+                as1_oc_214.stp model1.igs sunglasses_lens.igs)
+    afsm_case(corpus_${model} ${cad}/${model} NEEDS_FILE CHECK_REPORT)
+  endforeach()
 endif()

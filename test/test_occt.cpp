@@ -13,6 +13,13 @@
 #include <CGAL/Surface_mesh.h>
 
 #include <BRepBndLib.hxx>
+#include <BRepPrimAPI_MakeBox.hxx>
+#include <BRep_Builder.hxx>
+#include <TopExp.hxx>
+#include <TopExp_Explorer.hxx>
+#include <TopTools_IndexedMapOfShape.hxx>
+#include <TopoDS_Compound.hxx>
+#include <TopoDS_Face.hxx>
 #include <BRep_Tool.hxx>
 #include <Bnd_Box.hxx>
 #include <TopoDS.hxx>
@@ -22,6 +29,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <sstream>
 #include <string>
 
 namespace AFSM = CGAL::Advancing_front_surface_mesher;
@@ -118,4 +126,85 @@ TEST_CASE("small corpus models mesh closed, valid and free of self-intersections
     CHECK(PMP::is_outward_oriented(m));
     CHECK_FALSE(PMP::does_self_intersect(m));
   }
+}
+
+namespace {
+std::string wing() {
+  return std::string(AFSM_SOURCE_DIR) + "/examples/data/wing.step";
+}
+} // namespace
+
+TEST_CASE("the bundled wing is read with its unit, scaled and meshed closed", "[occt]") {
+  const AFSM::Cad_model m = AFSM::read_cad_model(wing());
+  CHECK(m.format == "STEP");
+  CHECK(m.file_unit.find("illimetre") != std::string::npos);
+  CHECK(m.unit_in_metres == Approx(1e-3));
+  CHECK(m.solids == 1);
+  CHECK(m.faces == 4);
+  CHECK(m.free_edges == 0);
+  CHECK(m.diagonal == Approx(std::sqrt(1000.0 * 1000 + 3000.0 * 3000 + 120.0 * 120)).epsilon(0.01));
+  AFSM::Cad_read_options o;
+  o.scale = 0.001;
+  const AFSM::Cad_model metres = AFSM::read_cad_model(wing(), o);
+  CHECK(metres.diagonal == Approx(m.diagonal / 1000).epsilon(1e-6));
+  CHECK(metres.unit_in_metres == Approx(1.0));
+  Mesh mesh;
+  const auto r = CGAL::advancing_front_surface_mesh(Traits(metres.shape), 0.05, mesh);
+  CHECK(r.is_success());
+  CHECK(r.boundary_edges == 0);
+  CHECK(PMP::is_outward_oriented(mesh));
+}
+
+TEST_CASE("unsewn faces are sewn so that their meshes conform", "[occt]") {
+  // The six faces of a box, each with its own edges: an IGES-like face soup.
+  const TopoDS_Shape box = BRepPrimAPI_MakeBox(2, 3, 4).Shape();
+  BRep_Builder b;
+  // Each face written and read back on its own gets edges of its own.
+  TopoDS_Compound separate;
+  b.MakeCompound(separate);
+  for (TopExp_Explorer f(box, TopAbs_FACE); f.More(); f.Next()) {
+    std::stringstream ss;
+    BRepTools::Write(f.Current(), ss);
+    TopoDS_Shape copy;
+    BRepTools::Read(copy, ss, b);
+    b.Add(separate, copy);
+  }
+  const std::string path = "afsm_test_soup.brep";
+  BRepTools::Write(separate, path.c_str());
+  AFSM::Cad_read_options never;
+  never.sew = AFSM::Cad_read_options::Sewing::never;
+  const AFSM::Cad_model raw = AFSM::read_cad_model(path, never);
+  CHECK(raw.free_edges == 24);
+  const AFSM::Cad_model sewn = AFSM::read_cad_model(path);
+  std::remove(path.c_str());
+  CHECK(sewn.sewn);
+  CHECK(sewn.free_edges == 0);
+  Mesh mesh;
+  const auto r = CGAL::advancing_front_surface_mesh(Traits(sewn.shape), 0.5, mesh);
+  CHECK(r.is_success());
+  CHECK(r.boundary_edges == 0);
+}
+
+TEST_CASE("solids are selected by id; a missing one is named", "[occt]") {
+  if (!have_corpus()) {
+    WARN("skipped: " << corpus("") << " is absent");
+    return;
+  }
+  AFSM::Cad_read_options o;
+  o.solids = {0, 2};
+  const AFSM::Cad_model m = AFSM::read_cad_model(corpus("as1_oc_214.stp"), o);
+  CHECK(m.solids == 2);
+  o.solids = {99};
+  CHECK_THROWS_WITH(AFSM::read_cad_model(corpus("as1_oc_214.stp"), o),
+                    Catch::Contains("no solid 99"));
+}
+
+TEST_CASE("a face without a surface is named", "[occt][errors]") {
+  BRep_Builder b;
+  TopoDS_Face f;
+  b.MakeFace(f);
+  TopoDS_Compound c;
+  b.MakeCompound(c);
+  b.Add(c, f);
+  CHECK_THROWS_WITH(Traits(c), Catch::Contains("face 0: no surface"));
 }
