@@ -77,7 +77,8 @@ inline nlohmann::ordered_json to_json(const Run_report& r) {
                 {"free_edges", r.model.free_edges},
                 {"healed", r.model.healed},
                 {"sewn", r.model.sewn},
-                {"diagonal", r.model.diagonal}};
+                {"diagonal", r.model.diagonal},
+                {"area", r.model.area}};
   j["size"] = r.size;
   j["requested_faces"] = r.requested_faces;
   j["meshed_faces"] = r.meshed_faces();

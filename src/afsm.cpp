@@ -240,7 +240,8 @@ int run_info(const std::vector<std::string>& args) {
               << (m.file_unit.empty() ? "" : ", file unit " + m.file_unit) << ", coordinates in "
               << m.unit_in_metres << " m\n  " << m.solids << " solids, " << m.shells << " shells, "
               << m.faces << " faces, " << brep.number_of_edges() << " edges, " << m.free_edges
-              << " free edges, bounding-box diagonal " << m.diagonal << "\n  surfaces:";
+              << " free edges, bounding-box diagonal " << m.diagonal << ", area " << m.area
+              << "\n  surfaces:";
     for (const auto& [t, n] : types)
       std::cout << " " << t << " " << n;
     const AFSM::Brep_validation_report v = AFSM::validate_brep(brep);

@@ -10,6 +10,8 @@
 // file and the reason; OpenCASCADE exceptions never escape as such.
 
 #include <BRepBndLib.hxx>
+#include <BRepGProp.hxx>
+#include <GProp_GProps.hxx>
 #include <BRepBuilderAPI_Sewing.hxx>
 #include <BRepBuilderAPI_Transform.hxx>
 #include <BRepTools.hxx>
@@ -72,6 +74,7 @@ struct Cad_model {
   std::size_t free_edges_read = 0, free_edges = 0; ///< edges on one face, before and after
   bool healed = false, sewn = false;
   double diagonal = 0; ///< of the bounding box, in the shape's units
+  double area = 0;     ///< of all faces, in the shape's units squared
 };
 
 namespace internal {
@@ -252,6 +255,9 @@ inline Cad_model read_cad_model(const std::string& path, const Cad_read_options&
   m.faces = internal::count(m.shape, TopAbs_FACE);
   m.free_edges = internal::free_edges(m.shape);
   m.diagonal = internal::diagonal(m.shape);
+  GProp_GProps props;
+  BRepGProp::SurfaceProperties(m.shape, props);
+  m.area = props.Mass();
   return m;
 }
 

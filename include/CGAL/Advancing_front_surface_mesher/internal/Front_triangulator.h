@@ -169,6 +169,8 @@ public:
         if (!done && level == 0)
           ++m_report.relaxations;
       }
+      if (!done && (done = close_small_hole(sid)))
+        ++m_report.relaxations;
       if (!done)
         deferred.push_back(sid);
       m_visitor.on_front_size(m_g.face(), m_mesh->triangles.size(), m_alive_sides);
@@ -405,7 +407,29 @@ private:
         return false;
     }
     const Vec2 lo = A.cwiseMin(B).cwiseMin(C), hi = A.cwiseMax(B).cwiseMax(C);
-    // No front node inside or on the triangle.
+    const bool ac_closes = find_side(c, a) != no_id, cb_closes = find_side(b, c) != no_id;
+    if (!topologically_valid(a, b, c, ac_closes, cb_closes))
+      return false;
+    if (is_new && !clearance_ok(c, m, h, r, lv))
+      return false;
+    // No front node next to a new edge either: passing that close would leave a sliver pocket
+    // in the front (rows of nodes on symmetric surfaces are exactly collinear).
+    if (!ac_closes && !edge_clear(a, c, m, h, r, lv))
+      return false;
+    if (!cb_closes && !edge_clear(c, b, m, h, r, lv))
+      return false;
+    // Where the parametrization is distorted, 2D and 3D can disagree (paper section 3): the new
+    // edges must also keep a 3D distance from the nearby front sides.
+    if (distorted(m) && !clear_in_3d(a, b, c, ac_closes, cb_closes, lo, hi))
+      return false;
+    return true;
+  }
+
+  // No front node inside or on the triangle, and its new edges cross no front side.
+  bool topologically_valid(std::uint32_t a, std::uint32_t b, std::uint32_t c, bool ac_closes,
+                           bool cb_closes) {
+    const Vec2 &A = node(a).uv, &B = node(b).uv, &C = node(c).uv;
+    const Vec2 lo = A.cwiseMin(B).cwiseMin(C), hi = A.cwiseMax(B).cwiseMax(C);
     bool clear = true;
     m_grid.for_nodes(
         lo, hi, [&](std::uint32_t i) { return m_degree[i] > 0; },
@@ -422,8 +446,6 @@ private:
         });
     if (!clear)
       return false;
-    // The new edges cross no front side.
-    const bool ac_closes = find_side(c, a) != no_id, cb_closes = find_side(b, c) != no_id;
     m_grid.for_sides(
         lo, hi, [&](std::uint32_t s) { return m_sides[s].alive; },
         [&](std::uint32_t s) {
@@ -433,21 +455,41 @@ private:
           if ((!ac_closes && crosses(a, c, p, q)) || (!cb_closes && crosses(c, b, p, q)))
             clear = false;
         });
-    if (!clear)
+    return clear;
+  }
+
+  // The number of sides of the front loop through side `sid`, counted up to `limit`.
+  std::size_t loop_length(std::uint32_t sid, std::size_t limit) const {
+    std::size_t n = 1;
+    for (std::uint32_t s = m_out[m_sides[sid].b]; s != no_id && s != sid && n <= limit;
+         s = m_out[m_sides[s].b])
+      ++n;
+    return n;
+  }
+
+  // A hole of a few sides left when every level failed (the quality and clearance criteria
+  // cannot be met in it) is closed from its own corners under the topological checks only: a
+  // triangular hole by itself, a larger one by a corner that turns left in parameter space.
+  bool close_small_hole(std::uint32_t sid) {
+    constexpr std::size_t small = 6;
+    if (loop_length(sid, small) > small)
       return false;
-    if (is_new && !clearance_ok(c, m, h, r, lv))
-      return false;
-    // No front node next to a new edge either: passing that close would leave a sliver pocket
-    // in the front (rows of nodes on symmetric surfaces are exactly collinear).
-    if (!ac_closes && !edge_clear(a, c, m, h, r, lv))
-      return false;
-    if (!cb_closes && !edge_clear(c, b, m, h, r, lv))
-      return false;
-    // Where the parametrization is distorted, 2D and 3D can disagree (paper section 3): the new
-    // edges must also keep a 3D distance from the nearby front sides.
-    if (distorted(m) && !clear_in_3d(a, b, c, ac_closes, cb_closes, lo, hi))
-      return false;
-    return true;
+    const std::uint32_t a = m_sides[sid].a, b = m_sides[sid].b;
+    const std::uint32_t prev = m_in[a] != no_id ? m_sides[m_in[a]].a : no_id;
+    const std::uint32_t next = m_out[b] != no_id ? m_sides[m_out[b]].b : no_id;
+    if (next != no_id && next == prev) {
+      commit(sid, next);
+      return true;
+    }
+    for (std::uint32_t c : {next, prev}) {
+      if (c == no_id || c == a || c == b || !left_turn(node(a).uv, node(b).uv, node(c).uv))
+        continue;
+      if (topologically_valid(a, b, c, find_side(c, a) != no_id, find_side(b, c) != no_id)) {
+        commit(sid, c);
+        return true;
+      }
+    }
+    return false;
   }
 
   // A stretch of more than 5:1 between the metric's principal directions.
