@@ -1,17 +1,15 @@
-#!/ usr / bin / python3
-#SPDX - License - Identifier : GPL - 3.0 - or -later
-""
-    "Meshes every model of the shared CAD corpus with afsm and with Gmsh (front2d, del2d) at the
-    same uniform sizes,
-    grades every mesh with meshstat, asks TetGen to build a volume mesh inside it,
-    and prints the figures side by side(Markdown)
-with the time ratios; a CSV keeps every row.
+#!/usr/bin/python3
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""Meshes every model of the shared CAD corpus with afsm and with Gmsh (front2d, del2d) at the
+same uniform sizes, grades every mesh with meshstat, asks TetGen to build a volume mesh inside
+it, and prints the figures side by side (Markdown) with the time ratios; a CSV keeps every row.
 
 The size for a target triangle count N on a model of surface area A is
 h = sqrt(4 A / (sqrt(3) N)): an equilateral triangle of side h has area sqrt(3)/4 h^2.
+Times are whole processes (reading, meshing, writing), one thread, measured in the same run.
 
 Usage (from the project root, after building with -DAFSM_WITH_OCCT=ON):
-  /usr/bin/python3 benchmark/corpus.py --afsm build/src/afsm \
+  /usr/bin/python3 benchmark/corpus.py --afsm build/src/afsm \\
       --meshstat /tmp/meshstat-build/meshstat [--triangles 20000 200000] [--models a.step ...]
 """
 
@@ -36,41 +34,47 @@ def run(cmd, timeout):
     with tempfile.NamedTemporaryFile("r", suffix=".time") as t:
         start = time.perf_counter()
         try:
-            p
-  = subprocess.run([ "/usr/bin/time", "-f", "%M", "-o", t.name ] + cmd, stdout = subprocess.PIPE,
-                   stderr = subprocess.STDOUT, stdin = subprocess.DEVNULL, timeout = timeout,
-                   text = True, errors = "replace") rc,
-      out = p.returncode, p.stdout except subprocess.TimeoutExpired as e : rc, out = "timeout",
-      (e.stdout or b "")
-          .decode(errors = "replace") if isinstance (e.stdout, bytes) else(e.stdout or "") wall =
-          time.perf_counter() - start try : peak
-    = int(t.read().strip().splitlines()[-1]) / 1024 except(ValueError, IndexError)
-        : peak = float("nan") return rc,
-          wall, peak, out
+            p = subprocess.run(["/usr/bin/time", "-f", "%M", "-o", t.name] + cmd,
+                               stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                               stdin=subprocess.DEVNULL, timeout=timeout, text=True,
+                               errors="replace")
+            rc, out = p.returncode, p.stdout
+        except subprocess.TimeoutExpired as e:
+            rc = "timeout"
+            out = e.stdout.decode(errors="replace") if isinstance(e.stdout, bytes) else ""
+        wall = time.perf_counter() - start
+        try:
+            peak = int(t.read().strip().splitlines()[-1]) / 1024
+        except (ValueError, IndexError):
+            peak = float("nan")
+    return rc, wall, peak, out
 
-                          def
-                          area_of(afsm, model)
-        : out = subprocess
-                    .run([ afsm, "info", model ], stdout = subprocess.PIPE,
-                         stderr = subprocess.DEVNULL, text = True)
-                    .stdout m =
-              re.search(r "area ([0-9.e+-]+)", out) return float(m.group(1)) if m else None
 
-                  def
-                  grade(meshstat, mesh, h, model)
-        : if not os.path.exists(mesh) : return {}
-p = subprocess.run([ meshstat, "--size", str(h), "--cad", model, "--no-merge", mesh ],
-                   stdout = subprocess.PIPE, stderr = subprocess.DEVNULL, text = True,
-                   timeout = 900) try
-    :
-  return json.loads(p.stdout) except json.JSONDecodeError : return {}
+def area_of(afsm, model):
+    out = subprocess.run([afsm, "info", model], stdout=subprocess.PIPE,
+                         stderr=subprocess.DEVNULL, text=True).stdout
+    m = re.search(r"area ([0-9.e+-]+)", out)
+    return float(m.group(1)) if m else None
+
+
+def grade(meshstat, mesh, h, model):
+    if not os.path.exists(mesh):
+        return {}
+    p = subprocess.run([meshstat, "--size", repr(h), "--cad", model, "--no-merge", mesh],
+                       stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, text=True,
+                       timeout=1800)
+    try:
+        return json.loads(p.stdout)
+    except json.JSONDecodeError:
+        return {}
+
 
 def tetgen(mesh):
-    """Whether TetGen builds a volume mesh inside the surface mesh (-p: a piecewise linear complex,
-    -Y: keep the surface as it is)."""
+    """Whether TetGen builds a volume mesh inside the surface mesh (-p: the surface is a
+    piecewise linear complex, -Y: keep it as it is, -Q: quiet)."""
     if not os.path.exists(mesh):
         return "no mesh"
-    rc, _, _, out = run(["tetgen", "-pYQ", mesh], 600)
+    rc, _, _, out = run(["tetgen", "-pYQ", mesh], 900)
     base = mesh[:-len(".mesh")]
     ok = rc == 0 and os.path.exists(base + ".1.ele")
     for ext in (".1.ele", ".1.node", ".1.face", ".1.edge", ".1.smesh", ".1.mesh"):
@@ -83,33 +87,32 @@ def tetgen(mesh):
 
 
 def gmsh_failed_faces(log):
-    """Gmsh names a surface it could not mesh in its warnings and errors."""
+    """The surfaces Gmsh names in an error, or as left with invalid elements."""
     failed = set()
     for line in log.splitlines():
         if ("Error" in line or "invalid" in line or "fail" in line.lower()) and "surface" in line:
-            for s in re.findall(r"surface (\d+)", line):
-                failed.add(int(s))
+            failed.update(int(s) for s in re.findall(r"surface (\d+)", line))
     return len(failed)
 
 
 def figures(ms):
     g = ms.get("gamma", {})
-    si = ms.get("self_intersecting_pairs_within_component")
     return {
         "triangles": ms.get("triangles"),
         "min_angle": ms.get("angle_deg", {}).get("min"),
         "gamma_min": g.get("min"), "gamma_p1": g.get("p1"), "gamma_median": g.get("median"),
-        "conformity": ms.get("size", {}).get("conformity"),
+        "conformity": (ms.get("size") or {}).get("conformity"),
         "boundary_edges": ms.get("boundary_edges"),
         "nonmanifold_edges": ms.get("nonmanifold_edges"),
-        "self_intersections": si,
-        "max_distance_rel": ms.get("cad", {}).get("max_rel_diag"),
+        "self_intersections": ms.get("self_intersecting_pairs_within_component"),
+        "max_distance_rel": (ms.get("cad") or {}).get("max_rel_diag"),
     }
 
 
-def mesh_afsm(args, model, h, out, report):
-    rc, wall, peak, log = run([args.afsm, "mesh", model, "-o", out, "--size", repr(h), "--report",
-                               report, "-q", "--allow-partial"], args.timeout)
+def mesh_afsm(args, model, h, out):
+    report = out + ".json"
+    rc, wall, peak, _ = run([args.afsm, "mesh", model, "-o", out, "--size", repr(h),
+                             "--report", report, "-q", "--allow-partial"], args.timeout)
     failed = None
     try:
         with open(report) as f:
@@ -120,58 +123,15 @@ def mesh_afsm(args, model, h, out, report):
 
 
 def mesh_gmsh(args, model, h, out, algo):
-    rc, wall, peak, log = run(["gmsh", model, "-2", "-algo", algo, "-clmin", repr(h), "-clmax",
-                               repr(h), "-nt", "1", "-o", out], args.timeout)
+    rc, wall, peak, log = run(["gmsh", model, "-2", "-algo", algo, "-clmin", repr(h),
+                               "-clmax", repr(h), "-nt", "1", "-o", out], args.timeout)
     return rc, wall, peak, gmsh_failed_faces(log)
 
 
-def main():
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
-    ap.add_argument("--afsm", required=True)
-    ap.add_argument("--meshstat", required=True)
-    ap.add_argument("--triangles", type=int, nargs="+", default=[20000, 200000])
-    ap.add_argument("--models", nargs="*")
-    ap.add_argument("--meshers", nargs="+", default=["afsm", "front2d", "del2d"])
-    ap.add_argument("--timeout", type=float, default=900)
-    ap.add_argument("--csv", default="corpus_results.csv")
-    ap.add_argument("--work", default=tempfile.mkdtemp(prefix="afsm_corpus_"))
-    args = ap.parse_args()
-    if not os.path.isdir(CORPUS):
-        sys.exit(f"corpus.py: {CORPUS} is absent")
-    models = args.models or [l.split("\t")[0] for l in open(os.path.join(CORPUS, "MANIFEST.tsv"))
-                             .read().splitlines()[1:] if l.strip()]
-    rows = []
-    for n in args.triangles:
-        for name in models:
-            model = os.path.join(CORPUS, name)
-            area = area_of(args.afsm, model)
-            if not area:
-                print(f"{name}: afsm info cannot read it", file=sys.stderr)
-                continue
-            h = math.sqrt(4 * area / (math.sqrt(3) * n))
-            for mesher in args.meshers:
-                out = os.path.join(args.work, f"{name}.{n}.{mesher}.mesh")
-                if os.path.exists(out):
-                    os.remove(out)
-                if mesher == "afsm":
-                    rc, wall, peak, failed = mesh_afsm(args, model, h, out, out + ".json")
-                else:
-                    rc, wall, peak, failed = mesh_gmsh(args, model, h, out, mesher)
-                row = {"model": name, "target": n, "size": h, "mesher": mesher, "exit": rc,
-                       "seconds": wall, "peak_mib": peak, "failed_faces": failed}
-                row.update(figures(grade(args.meshstat, out, h, model)))
-                row["tetgen"] = tetgen(out)
-                rows.append(row)
-                print(json.dumps(row), file=sys.stderr, flush=True)
-    with open(args.csv, "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
-        w.writeheader()
-        w.writerows(rows)
-    print_tables(rows, args)
-
-
 def fmt(x, spec):
-    return "–" if x is None or (isinstance(x, float) and math.isnan(x)) else format(x, spec)
+    if x is None or (isinstance(x, float) and math.isnan(x)):
+        return "–"
+    return format(x, spec)
 
 
 def print_tables(rows, args):
@@ -193,20 +153,73 @@ def print_tables(rows, args):
                   f"| {fmt(r['nonmanifold_edges'], 'd')} | {fmt(r['self_intersections'], 'd')} "
                   f"| {fmt(r['max_distance_rel'], '.1e')} | {r['tetgen']} |")
         print()
+
+        def med(m, key):
+            vals = [r[key] for r in sel if r["mesher"] == m and r[key] is not None]
+            return statistics.median(vals) if vals else float("nan")
+
+        def fails(m):
+            return sum(r["failed_faces"] or 0 for r in sel if r["mesher"] == m)
+
+        ours = sum(r["seconds"] for r in sel if r["mesher"] == "afsm")
         for peer in [m for m in args.meshers if m != "afsm"]:
-            ours = sum(r["seconds"] for r in sel if r["mesher"] == "afsm")
             theirs = sum(r["seconds"] for r in sel if r["mesher"] == peer)
-            med = lambda m: statistics.median(
-                [r["gamma_median"] for r in sel if r["mesher"] == m and r["gamma_median"]] or [0])
-            conf = lambda m: statistics.median(
-                [r["conformity"] for r in sel if r["mesher"] == m and r["conformity"]] or [0])
-            fails = lambda m: sum(r["failed_faces"] or 0 for r in sel if r["mesher"] == m)
-            print(f"- afsm vs {peer}: total time {ours:.1f} s vs {theirs:.1f} s "
-                  f"(ratio {ours / theirs if theirs else float('nan'):.2f}); median over models of "
-                  f"median γ {med('afsm'):.4f} vs {med(peer):.4f}; of conformity "
-                  f"{conf('afsm'):.3f} vs {conf(peer):.3f}; failed faces {fails('afsm')} vs "
-                  f"{fails(peer)}")
+            ratio = ours / theirs if theirs else float("nan")
+            print(f"- afsm vs {peer}: total time {ours:.1f} s vs {theirs:.1f} s (ratio "
+                  f"{ratio:.2f}); median over the models of the median γ "
+                  f"{med('afsm', 'gamma_median'):.4f} vs {med(peer, 'gamma_median'):.4f}, of the "
+                  f"size conformity {med('afsm', 'conformity'):.3f} vs "
+                  f"{med(peer, 'conformity'):.3f}; failed faces {fails('afsm')} vs {fails(peer)}")
         print()
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__,
+                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--afsm", required=True, help="the afsm executable")
+    ap.add_argument("--meshstat", required=True, help="meshstat built with OpenCASCADE")
+    ap.add_argument("--triangles", type=int, nargs="+", default=[20000, 200000])
+    ap.add_argument("--models", nargs="*", help="file names in the corpus (default: all)")
+    ap.add_argument("--meshers", nargs="+", default=["afsm", "front2d", "del2d"])
+    ap.add_argument("--timeout", type=float, default=900, help="seconds per mesher run")
+    ap.add_argument("--csv", default="corpus_results.csv")
+    ap.add_argument("--work", default=None, help="where the meshes go (default: a temporary "
+                                                 "directory)")
+    args = ap.parse_args()
+    if not os.path.isdir(CORPUS):
+        sys.exit(f"corpus.py: {CORPUS} is absent")
+    work = args.work or tempfile.mkdtemp(prefix="afsm_corpus_")
+    os.makedirs(work, exist_ok=True)
+    manifest = open(os.path.join(CORPUS, "MANIFEST.tsv")).read().splitlines()[1:]
+    models = args.models or [l.split("\t")[0] for l in manifest if l.strip()]
+    rows = []
+    for n in args.triangles:
+        for name in models:
+            model = os.path.join(CORPUS, name)
+            area = area_of(args.afsm, model)
+            if not area:
+                print(f"{name}: afsm info cannot read it", file=sys.stderr)
+                continue
+            h = math.sqrt(4 * area / (math.sqrt(3) * n))
+            for mesher in args.meshers:
+                out = os.path.join(work, f"{name}.{n}.{mesher}.mesh")
+                if os.path.exists(out):
+                    os.remove(out)
+                if mesher == "afsm":
+                    rc, wall, peak, failed = mesh_afsm(args, model, h, out)
+                else:
+                    rc, wall, peak, failed = mesh_gmsh(args, model, h, out, mesher)
+                row = {"model": name, "target": n, "size": h, "mesher": mesher, "exit": rc,
+                       "seconds": wall, "peak_mib": peak, "failed_faces": failed}
+                row.update(figures(grade(args.meshstat, out, h, model)))
+                row["tetgen"] = tetgen(out)
+                rows.append(row)
+                print(json.dumps(row), file=sys.stderr, flush=True)
+    with open(args.csv, "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
+        w.writeheader()
+        w.writerows(rows)
+    print_tables(rows, args)
 
 
 if __name__ == "__main__":
