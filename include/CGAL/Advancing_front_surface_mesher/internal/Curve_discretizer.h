@@ -34,6 +34,9 @@ Vec3 to_vec3(const P& p) {
   return Vec3(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
 }
 
+/// The largest angle a boundary segment may turn through: ten segments on a full circle.
+constexpr double max_segment_angle = 2 * 3.14159265358979323846 / 10;
+
 /// Depends only on the edge and the size specification: the same nodes whichever face or
 /// process asks.
 template <class Traits, class Sizing>
@@ -52,7 +55,19 @@ Edge_discretization discretize_edge(const Traits& tr, typename Traits::Edge_inde
   auto spacing = [&](const Vec3& x) {
     return CGAL::to_double(sizing.spacing(Point_3(x.x(), x.y(), x.z())));
   };
-  auto density = [&](double t) { return 1.0 / spacing(to_vec3(tr.point(e, t))); };
+  // Nodes per unit length: the size specification's, and at least one per max_segment_angle of
+  // turning, so that a hole or fillet much smaller than the size is still a polygon that keeps
+  // its shape (and its distance to the loops around it).
+  auto density = [&](double t) {
+    const auto ev = tr.evaluate(e, t, 2);
+    const Vec3 d1(CGAL::to_double(ev.d1.x()), CGAL::to_double(ev.d1.y()),
+                  CGAL::to_double(ev.d1.z()));
+    const Vec3 d2(CGAL::to_double(ev.d2.x()), CGAL::to_double(ev.d2.y()),
+                  CGAL::to_double(ev.d2.z()));
+    const double speed = d1.norm();
+    const double curvature = speed > 0 ? d1.cross(d2).norm() / (speed * speed * speed) : 0.0;
+    return std::max(1.0 / spacing(to_vec3(ev.point)), curvature / max_segment_angle);
+  };
   // Samples dense enough that h varies little between them: a first coarse estimate of the
   // segment count sets the final sampling.
   auto integrate = [&](int n, std::vector<double>& ts, std::vector<double>& cum) {

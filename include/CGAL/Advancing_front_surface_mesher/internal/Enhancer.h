@@ -64,6 +64,15 @@ private:
     };
     return same(t[0], t[1]) || same(t[1], t[2]) || same(t[2], t[0]);
   }
+  // The triangle faces the surface's way at each corner: a swap across a thin cylinder can make
+  // a triangle good in shape that cuts through the inside.
+  bool facing(std::uint32_t a, std::uint32_t b, std::uint32_t c) const {
+    const Vec3 &pa = m_m.nodes[a].point, &pb = m_m.nodes[b].point, &pc = m_m.nodes[c].point;
+    const Vec3 nt = (pb - pa).cross(pc - pa);
+    const double need = 0.1 * nt.norm();
+    return nt.dot(m_m.nodes[a].normal) > need && nt.dot(m_m.nodes[b].normal) > need &&
+           nt.dot(m_m.nodes[c].normal) > need;
+  }
   static std::uint64_t edge_key(std::uint32_t a, std::uint32_t b) {
     return a < b ? (std::uint64_t(a) << 32 | b) : (std::uint64_t(b) << 32 | a);
   }
@@ -104,7 +113,7 @@ private:
           d = t2[j];
       if (d == no_id || c == d)
         continue;
-      if (!left_turn(c, a, d) || !left_turn(d, b, c))
+      if (!left_turn(c, a, d) || !left_turn(d, b, c) || !facing(c, a, d) || !facing(d, b, c))
         continue;
       const double before = std::min(quality(a, b, c), quality(b, a, d));
       const double after = std::min(quality(c, a, d), quality(d, b, c));
@@ -160,7 +169,7 @@ private:
       bool ok = true;
       for (const std::uint32_t* t = first; t != last && ok; ++t) {
         const Triangle& tr = m_m.triangles[*t];
-        ok = left_turn(tr[0], tr[1], tr[2]);
+        ok = left_turn(tr[0], tr[1], tr[2]) && facing(tr[0], tr[1], tr[2]);
         const double q = quality(tr[0], tr[1], tr[2]);
         new_q = std::min(new_q, q);
         new_sum += q;

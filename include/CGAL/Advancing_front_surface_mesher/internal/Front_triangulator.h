@@ -400,8 +400,11 @@ private:
       const double ntn = nt.norm();
       if (!(ntn > 0))
         return false;
-      const Vec3 ns = node(a).normal + node(b).normal + node(c).normal;
-      if (nt.dot(ns) < lv.cos_normal * ntn * ns.norm())
+      // Against each corner's normal, not their sum: a triangle across a thin cylinder has
+      // corners whose normals cancel out while it cuts through the inside.
+      const double need = std::max(lv.cos_normal, 1e-3) * ntn;
+      if (nt.dot(node(a).normal) < need || nt.dot(node(b).normal) < need ||
+          nt.dot(node(c).normal) < need)
         return false;
       if (gamma_quality(pa, pb, pc) < lv.quality)
         return false;
@@ -467,29 +470,41 @@ private:
     return n;
   }
 
-  // A hole of a few sides left when every level failed (the quality and clearance criteria
-  // cannot be met in it) is closed from its own corners under the topological checks only: a
-  // triangular hole by itself, a larger one by a corner that turns left in parameter space.
+  // A hole of a few sides left when every level failed (the size-relative clearances cannot be
+  // met in it) is closed from its own nodes under the topological checks, the best-shaped
+  // triangle first among those that face the surface's way at every corner.
   bool close_small_hole(std::uint32_t sid) {
     constexpr std::size_t small = 6;
     if (loop_length(sid, small) > small)
       return false;
     const std::uint32_t a = m_sides[sid].a, b = m_sides[sid].b;
-    const std::uint32_t prev = m_in[a] != no_id ? m_sides[m_in[a]].a : no_id;
-    const std::uint32_t next = m_out[b] != no_id ? m_sides[m_out[b]].b : no_id;
-    if (next != no_id && next == prev) {
-      commit(sid, next);
-      return true;
-    }
-    for (std::uint32_t c : {next, prev}) {
-      if (c == no_id || c == a || c == b || !left_turn(node(a).uv, node(b).uv, node(c).uv))
+    std::uint32_t best = no_id;
+    double best_score = -std::numeric_limits<double>::infinity();
+    for (std::uint32_t s = m_out[b]; s != no_id && s != sid; s = m_out[m_sides[s].b]) {
+      const std::uint32_t c = m_sides[s].b;
+      if (c == a || c == b || !left_turn(node(a).uv, node(b).uv, node(c).uv))
         continue;
-      if (topologically_valid(a, b, c, find_side(c, a) != no_id, find_side(b, c) != no_id)) {
-        commit(sid, c);
-        return true;
+      if (!topologically_valid(a, b, c, find_side(c, a) != no_id, find_side(b, c) != no_id))
+        continue;
+      const double score = corner_score(a, b, c);
+      if (score > best_score) {
+        best_score = score;
+        best = c;
       }
     }
-    return false;
+    if (best == no_id)
+      return false;
+    commit(sid, best);
+    return true;
+  }
+
+  // The triangle's shape, lowered by one when a corner's surface normal points away from it.
+  double corner_score(std::uint32_t a, std::uint32_t b, std::uint32_t c) const {
+    const Vec3 &pa = node(a).point, &pb = node(b).point, &pc = node(c).point;
+    const Vec3 nt = (pb - pa).cross(pc - pa);
+    const bool facing =
+        nt.dot(node(a).normal) > 0 && nt.dot(node(b).normal) > 0 && nt.dot(node(c).normal) > 0;
+    return gamma_quality(pa, pb, pc) - (facing ? 0.0 : 1.0);
   }
 
   // A stretch of more than 5:1 between the metric's principal directions.
