@@ -58,20 +58,24 @@ private:
       return -1;
     return gamma_quality(na.point, nb.point, nc.point);
   }
+  bool same_vertex(std::uint32_t i, std::uint32_t j) const {
+    return m_m.nodes[i].vertex != no_vertex && m_m.nodes[i].vertex == m_m.nodes[j].vertex;
+  }
   bool collapsed(const Triangle& t) const {
-    auto same = [&](std::uint32_t i, std::uint32_t j) {
-      return m_m.nodes[i].vertex != no_vertex && m_m.nodes[i].vertex == m_m.nodes[j].vertex;
-    };
-    return same(t[0], t[1]) || same(t[1], t[2]) || same(t[2], t[0]);
+    return same_vertex(t[0], t[1]) || same_vertex(t[1], t[2]) || same_vertex(t[2], t[0]);
   }
   // The triangle faces the surface's way at each corner: a swap across a thin cylinder can make
   // a triangle good in shape that cuts through the inside.
+  // A corner without a normal does not count, nor a triangle collapsed at a pole (by design).
   bool facing(std::uint32_t a, std::uint32_t b, std::uint32_t c) const {
     const Vec3 &pa = m_m.nodes[a].point, &pb = m_m.nodes[b].point, &pc = m_m.nodes[c].point;
     const Vec3 nt = (pb - pa).cross(pc - pa);
     const double need = 0.1 * nt.norm();
-    return nt.dot(m_m.nodes[a].normal) > need && nt.dot(m_m.nodes[b].normal) > need &&
-           nt.dot(m_m.nodes[c].normal) > need;
+    auto ok = [&](std::uint32_t i) {
+      const Vec3& n = m_m.nodes[i].normal;
+      return !(n.squaredNorm() > 0.25) || nt.dot(n) > need;
+    };
+    return same_vertex(a, b) || same_vertex(b, c) || same_vertex(c, a) || (ok(a) && ok(b) && ok(c));
   }
   static std::uint64_t edge_key(std::uint32_t a, std::uint32_t b) {
     return a < b ? (std::uint64_t(a) << 32 | b) : (std::uint64_t(b) << 32 | a);

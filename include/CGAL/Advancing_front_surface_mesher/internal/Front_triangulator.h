@@ -188,6 +188,7 @@ private:
   struct Level {
     double search, quality, cos_normal, clearance, node_clearance;
   };
+  static constexpr double corner_cos_normal = 0.05;
   static constexpr Level levels[3] = {
       {1.6, 0.30, 0.30, 0.45, 0.72}, {2.5, 0.08, 0.10, 0.30, 0.45}, {4.0, 0.005, 0.0, 0.12, 0.15}};
 
@@ -400,12 +401,16 @@ private:
       const double ntn = nt.norm();
       if (!(ntn > 0))
         return false;
-      // Against each corner's normal, not their sum: a triangle across a thin cylinder has
-      // corners whose normals cancel out while it cuts through the inside.
-      const double need = std::max(lv.cos_normal, 1e-3) * ntn;
-      if (nt.dot(node(a).normal) < need || nt.dot(node(b).normal) < need ||
-          nt.dot(node(c).normal) < need)
+      const Vec3 ns = node(a).normal + node(b).normal + node(c).normal;
+      if (nt.dot(ns) < lv.cos_normal * ntn * ns.norm())
         return false;
+      // And at each corner: a triangle across a thin cylinder has corners whose normals cancel
+      // out while it cuts through the inside. A corner without a normal (a pole) does not count.
+      for (std::uint32_t i : {a, b, c}) {
+        const Vec3& n = node(i).normal;
+        if (n.squaredNorm() > 0.25 && nt.dot(n) < corner_cos_normal * ntn)
+          return false;
+      }
       if (gamma_quality(pa, pb, pc) < lv.quality)
         return false;
     }
