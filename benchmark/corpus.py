@@ -7,6 +7,8 @@ it, and prints the figures side by side (Markdown) with the time ratios; a CSV k
 The size for a target triangle count N on a model of surface area A is
 h = sqrt(4 A / (sqrt(3) N)): an equilateral triangle of side h has area sqrt(3)/4 h^2.
 Times are whole processes (reading, meshing, writing), one thread, measured in the same run.
+TetGen runs on each closed solid of our meshes (the report says which faces make it) and on
+the whole mesh of the peers (their output does not say which surface belongs to which solid).
 
 Usage (from the project root, after building with -DAFSM_WITH_OCCT=ON):
   /usr/bin/python3 benchmark/corpus.py --afsm build/src/afsm \\
@@ -84,6 +86,60 @@ def tetgen(mesh):
         return "yes"
     reason = [l for l in out.splitlines() if "error" in l.lower() or "intersect" in l.lower()]
     return "no: " + (reason[0].strip()[:60] if reason else f"exit {rc}")
+
+
+def read_medit(path):
+    """The vertices and the (a, b, c, reference) triangles of a Medit .mesh file."""
+    words = open(path).read().split()
+    points, tris, i = [], [], 0
+    while i < len(words):
+        if words[i] == "Vertices":
+            n = int(words[i + 1])
+            points = words[i + 2:i + 2 + 4 * n]
+            i += 2 + 4 * n
+        elif words[i] == "Triangles":
+            n = int(words[i + 1])
+            tris = [words[i + 2 + 4 * k:i + 6 + 4 * k] for k in range(n)]
+            i += 2 + 4 * n
+        else:
+            i += 1
+    return points, tris
+
+
+def tetgen_per_solid(mesh, report):
+    """TetGen on each closed solid of an afsm mesh on its own (the report lists each solid's
+    faces; the Medit reference of a triangle is its face id + 1): solids of an assembly touch
+    or overlap in the CAD, which no volume mesher accepts as one domain."""
+    try:
+        solids = [s for s in json.load(open(report))["solids"] if s["closed_expected"]]
+    except (OSError, ValueError, KeyError):
+        return "no report"
+    if not solids:
+        return "no closed solid"
+    points, tris = read_medit(mesh)
+    ok = 0
+    first_failure = ""
+    for s in solids:
+        refs = {str(f + 1) for f in s["face_ids"]}
+        sub = [t for t in tris if t[3] in refs]
+        used = sorted({int(v) for t in sub for v in t[:3]})
+        renum = {v: k + 1 for k, v in enumerate(used)}
+        path = f"{mesh[:-len('.mesh')]}.solid{s['solid']}.mesh"
+        with open(path, "w") as f:
+            f.write(f"MeshVersionFormatted 2\nDimension 3\nVertices\n{len(used)}\n")
+            for v in used:
+                f.write(" ".join(points[4 * (v - 1):4 * v]) + "\n")
+            f.write(f"Triangles\n{len(sub)}\n")
+            f.write("".join(f"{renum[int(t[0])]} {renum[int(t[1])]} {renum[int(t[2])]} {t[3]}\n"
+                            for t in sub))
+            f.write("End\n")
+        verdict = tetgen(path)
+        os.remove(path)
+        if verdict == "yes":
+            ok += 1
+        elif not first_failure:
+            first_failure = f"; solid {s['solid']}: {verdict}"
+    return f"{'yes' if ok == len(solids) else 'no'} ({ok}/{len(solids)} solids{first_failure})"
 
 
 def gmsh_failed_faces(log):
@@ -212,7 +268,10 @@ def main():
                 row = {"model": name, "target": n, "size": h, "mesher": mesher, "exit": rc,
                        "seconds": wall, "peak_mib": peak, "failed_faces": failed}
                 row.update(figures(grade(args.meshstat, out, h, model)))
-                row["tetgen"] = tetgen(out)
+                if mesher == "afsm":
+                    row["tetgen"] = tetgen_per_solid(out, out + ".json")
+                else:
+                    row["tetgen"] = tetgen(out)
                 rows.append(row)
                 print(json.dumps(row), file=sys.stderr, flush=True)
     with open(args.csv, "w", newline="") as f:

@@ -102,6 +102,7 @@ inline nlohmann::ordered_json to_json(const Run_report& r) {
     solids.push_back({{"solid", s.solid},
                       {"closed_expected", s.closed_expected},
                       {"faces", s.faces},
+                      {"face_ids", s.face_ids},
                       {"triangles", s.triangles},
                       {"boundary_edges", s.boundary_edges},
                       {"nonmanifold_edges", s.nonmanifold_edges},

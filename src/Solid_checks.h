@@ -28,6 +28,7 @@ struct Indexed_triangles {
 
 struct Solid_check {
   std::size_t solid = 0;
+  std::vector<std::size_t> face_ids; ///< the CAD faces it is made of
   std::size_t faces = 0, triangles = 0;
   /// A solid whose faces were all requested and meshed; else a set of open faces (open shells,
   /// partial selections), of which only manifoldness and self-intersections are asked.
@@ -68,6 +69,7 @@ inline Solid_check check_solid(const Indexed_triangles& m, std::size_t solid,
                                bool self_intersections) {
   Solid_check c;
   c.solid = solid;
+  c.face_ids = solid_faces;
   c.faces = solid_faces.size();
   c.closed_expected = closed_expected;
   std::vector<bool> in(1, false);

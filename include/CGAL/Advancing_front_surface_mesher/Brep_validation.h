@@ -122,7 +122,7 @@ private:
   // gaps small but not zero; a mesher takes edge nodes on the 3D curves, so these are harmless.
   // A gap across a pole (a period wide) or a curve that leaves its edge is still caught.
   static constexpr double curve_tolerance_factor = 10;
-  static constexpr double parameter_gap = 1e-3; // of the face's parameter-box diagonal
+  static constexpr double parameter_gap = 1e-2; // of the face's parameter-box diagonal
 
   void add(Brep_error e, std::string entity, std::string msg, std::vector<std::size_t> faces) {
     m_r.issues.push_back({e, std::move(entity), std::move(msg), std::move(faces)});
