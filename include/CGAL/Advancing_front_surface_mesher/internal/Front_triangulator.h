@@ -143,8 +143,14 @@ public:
         if (deferred.empty())
           break;
         if (m_mesh->triangles.size() == progress_mark) {
-          describe_stall(deferred);
-          return Face_status::front_stalled;
+          // No side advanced in a whole pass: once, the loops of up to forced_hole sides are
+          // closed from their own nodes whatever the shape (a strip thinner than the size
+          // leaves no other way); a second stall is final.
+          if (m_hole_limit == forced_hole) {
+            describe_stall(deferred);
+            return Face_status::front_stalled;
+          }
+          m_hole_limit = forced_hole;
         }
         progress_mark = m_mesh->triangles.size();
         for (std::uint32_t s : deferred)
@@ -189,6 +195,9 @@ private:
     double search, quality, cos_normal, clearance, node_clearance;
   };
   static constexpr double corner_cos_normal = 0.05;
+  // The largest loop closed from its own nodes: always, and once the front has stalled.
+  static constexpr std::size_t small_hole = 6, forced_hole = 256;
+  std::size_t m_hole_limit = small_hole;
   static constexpr Level levels[3] = {
       {1.6, 0.30, 0.30, 0.45, 0.72}, {2.5, 0.08, 0.10, 0.30, 0.45}, {4.0, 0.005, 0.0, 0.12, 0.15}};
 
@@ -479,8 +488,7 @@ private:
   // met in it) is closed from its own nodes under the topological checks, the best-shaped
   // triangle first among those that face the surface's way at every corner.
   bool close_small_hole(std::uint32_t sid) {
-    constexpr std::size_t small = 6;
-    if (loop_length(sid, small) > small)
+    if (loop_length(sid, m_hole_limit) > m_hole_limit)
       return false;
     const std::uint32_t a = m_sides[sid].a, b = m_sides[sid].b;
     std::uint32_t best = no_id;
