@@ -25,8 +25,10 @@
 #include <Geom2d_Curve.hxx>
 #include <GeomAdaptor_Curve.hxx>
 #include <GeomAdaptor_Surface.hxx>
+#include <GeomProjLib.hxx>
 #include <Geom_Curve.hxx>
 #include <Geom_Surface.hxx>
+#include <Standard_Failure.hxx>
 #include <TopExp.hxx>
 #include <TopExp_Explorer.hxx>
 #include <TopTools_IndexedMapOfShape.hxx>
@@ -432,6 +434,8 @@ private:
         if (pc.IsNull() || ei < 0)
           throw std::invalid_argument("face " + std::to_string(id) + ": edge " +
                                       std::to_string(ei) + " has no parameter curve on it");
+        if (!BRep_Tool::IsClosed(e, f))
+          pc = better_parameter_curve(m_edges[ei], fc, pc);
         const Coedge_index c(m_coedges.size());
         m_coedges.push_back({Edge_index(ei), fi, e.Orientation() == TopAbs_REVERSED, pc});
         m_edges[ei].uses.push_back(c);
@@ -441,6 +445,41 @@ private:
         fc.loops.push_back(std::move(loop));
     }
     m_faces.push_back(std::move(fc));
+  }
+
+  // The largest distance between the surface image of `pc` and the edge's curve, sampled.
+  static double deviation(const Edge& ed, const Face& fc, const Handle(Geom2d_Curve) & pc) {
+    double worst = 0;
+    for (int k = 0; k <= 16; ++k) {
+      const double t = ed.view.range.min + ed.view.range.length() * k / 16;
+      const gp_Pnt2d uv = pc->Value(t);
+      worst = std::max(worst, fc.view.s->Value(uv.X(), uv.Y()).Distance(ed.view.c->Value(t)));
+    }
+    return worst;
+  }
+
+  // Some CAD writers store parameter curves that leave their edge by far more than its
+  // tolerance; the projection of the edge's curve onto the surface replaces such a curve when
+  // it lies closer.
+  static Handle(Geom2d_Curve)
+      better_parameter_curve(const Edge& ed, const Face& fc, const Handle(Geom2d_Curve) & pc) {
+    if (ed.degenerate || ed.view.c.IsNull())
+      return pc;
+    const double tol = 10 * std::max(ed.tolerance, fc.tolerance);
+    const double off = deviation(ed, fc, pc);
+    if (!(off > tol))
+      return pc;
+    try {
+      double reached = tol;
+      const Parameter_box& b = fc.view.box;
+      Handle(Geom2d_Curve) projected =
+          GeomProjLib::Curve2d(ed.view.c, ed.view.range.min, ed.view.range.max, fc.view.s, b.u.min,
+                               b.u.max, b.v.min, b.v.max, reached);
+      if (!projected.IsNull() && deviation(ed, fc, projected) < off)
+        return projected;
+    } catch (const Standard_Failure&) {
+    }
+    return pc;
   }
 
   TopTools_IndexedMapOfShape m_vmap, m_emap, m_fmap;
