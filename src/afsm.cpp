@@ -24,6 +24,7 @@
 #include <Message.hxx>
 #include <Message_Messenger.hxx>
 #include <Message_PrinterOStream.hxx>
+#include <BRep_Tool.hxx>
 #include <TopExp_Explorer.hxx>
 #include <TopoDS.hxx>
 
@@ -82,7 +83,8 @@ Indexed_triangles indexed(const Mesh& m,
   return r;
 }
 
-// The faces of each solid by id, and the requested faces in no solid (open shells).
+// The checks of each solid, of each shell outside the solids, and of the remaining faces; the
+// ids go on after the solids' for the shells and the loose faces.
 std::vector<Solid_check> check_solids(const Traits& brep, const TopoDS_Shape& shape,
                                       const Indexed_triangles& m, const AFSM::Mesher_result& result,
                                       bool self_intersections) {
@@ -104,6 +106,21 @@ std::vector<Solid_check> check_solids(const Traits& brep, const TopoDS_Shape& sh
       }
     if (any)
       checks.push_back(check_solid(m, solid, faces, all_meshed, self_intersections));
+  }
+  // A shell outside any solid is checked as closed when it is (a sewn IGES body often is).
+  for (TopExp_Explorer sh(shape, TopAbs_SHELL, TopAbs_SOLID); sh.More(); sh.Next(), ++solid) {
+    std::vector<std::size_t> faces;
+    bool all_meshed = true, any = false;
+    for (TopExp_Explorer f(sh.Current(), TopAbs_FACE); f.More(); f.Next())
+      if (auto id = brep.face_index(f.Current()); id && !in_solid[id->id()]) {
+        faces.push_back(id->id());
+        in_solid[id->id()] = true;
+        all_meshed = all_meshed && result.faces[id->id()].status == AFSM::Face_status::meshed;
+        any = any || requested(id->id());
+      }
+    if (any)
+      checks.push_back(check_solid(m, solid, faces, all_meshed && BRep_Tool::IsClosed(sh.Current()),
+                                   self_intersections));
   }
   std::vector<std::size_t> open;
   for (std::size_t f = 0; f < in_solid.size(); ++f)

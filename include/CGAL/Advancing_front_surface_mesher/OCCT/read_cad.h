@@ -196,7 +196,7 @@ inline void prepare(Cad_model& m, const Cad_read_options& o) {
                    (o.sew == Cad_read_options::Sewing::automatic && free_edges(m.shape) > 0 &&
                     count(m.shape, TopAbs_FACE) > 1);
   if (sew) {
-    const double tol = o.sewing_tolerance > 0 ? o.sewing_tolerance : std::max(1e-7, 1e-6 * diag);
+    const double tol = o.sewing_tolerance > 0 ? o.sewing_tolerance : std::max(1e-7, 1e-5 * diag);
     BRepBuilderAPI_Sewing sewing(tol);
     sewing.Add(m.shape);
     sewing.Perform();
