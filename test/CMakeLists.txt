@@ -50,7 +50,7 @@ if(AFSM_WITH_OCCT)
                      -DOUTPUT=${case_dir}/${C_OUTPUT} -DREPORT=${case_dir}/${name}.json
                      -DEXPECT_EXIT=${C_EXIT} -DEXPECT_MESSAGE=${C_MESSAGE} -DNEEDS_FILE=${C_NEEDS_FILE}
                      -DCHECK_REPORT=${C_CHECK_REPORT} -DARGS=${args} -P ${case_script})
-    set_tests_properties(afsm_${name} PROPERTIES SKIP_RETURN_CODE 77)
+    set_tests_properties(afsm_${name} PROPERTIES SKIP_REGULAR_EXPRESSION "SKIPPED:")
   endfunction()
 
   set(data ${CMAKE_CURRENT_SOURCE_DIR}/data)

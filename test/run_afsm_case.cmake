@@ -2,15 +2,16 @@
 # Runs `afsm mesh INPUT -o OUTPUT --report REPORT ARGS` and checks what a user relies on.
 #   EXPECT_EXIT     the exit code (default 0)
 #   EXPECT_MESSAGE  a regular expression the error output must match
-#   NEEDS_FILE      skip (exit 77) with a message when INPUT is absent (the shared corpus)
+#   NEEDS_FILE      skip with a message when INPUT is absent (the shared corpus)
 #   CHECK_REPORT    the report must show every face meshed and every solid checked and passed
 cmake_minimum_required(VERSION 3.20)
 if(NOT DEFINED EXPECT_EXIT)
   set(EXPECT_EXIT 0)
 endif()
 if(NEEDS_FILE AND NOT EXISTS "${INPUT}")
+  # ctest marks the test skipped on this line (SKIP_REGULAR_EXPRESSION).
   message("SKIPPED: ${INPUT} is absent (the shared corpus is not next to the project)")
-  cmake_language(EXIT 77)
+  return()
 endif()
 separate_arguments(extra UNIX_COMMAND "${ARGS}")
 file(REMOVE "${OUTPUT}" "${REPORT}")
