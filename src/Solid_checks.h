@@ -13,7 +13,6 @@
 
 #include <array>
 #include <cstddef>
-#include <map>
 #include <string>
 #include <utility>
 #include <vector>
@@ -84,23 +83,21 @@ inline Solid_check check_solid(const Indexed_triangles& m, std::size_t solid,
       tris.push_back(m.triangles[t]);
   c.triangles = tris.size();
   // Directed edge counts: a closed, consistently oriented surface uses each edge once each way.
-  std::map<std::pair<std::size_t, std::size_t>, std::array<int, 2>> uses;
+  std::vector<std::pair<std::size_t, std::size_t>> half_edges;
+  half_edges.reserve(3 * tris.size());
   for (const auto& t : tris) {
-    for (int k = 0; k < 3; ++k) {
-      const std::size_t a = t[k], b = t[(k + 1) % 3];
-      auto& u = uses[{std::min(a, b), std::max(a, b)}];
-      ++u[a < b ? 0 : 1];
-    }
+    for (int k = 0; k < 3; ++k)
+      half_edges.push_back({t[k], t[(k + 1) % 3]});
     const auto &p = m.points[t[0]], &q = m.points[t[1]], &r = m.points[t[2]];
     c.volume += (p[0] * (q[1] * r[2] - q[2] * r[1]) - p[1] * (q[0] * r[2] - q[2] * r[0]) +
                  p[2] * (q[0] * r[1] - q[1] * r[0])) /
                 6;
   }
-  for (const auto& [e, u] : uses) {
-    const int n = u[0] + u[1];
-    c.boundary_edges += n == 1;
-    c.nonmanifold_edges += n > 2;
-    c.misoriented_edges += n == 2 && u[0] != 1;
+  for (const auto& e :
+       CGAL::Advancing_front_surface_mesher::internal::edge_uses(std::move(half_edges))) {
+    c.boundary_edges += e.total() == 1;
+    c.nonmanifold_edges += e.total() > 2;
+    c.misoriented_edges += e.total() == 2 && e.forward != 1;
   }
   if (self_intersections)
     c.self_intersecting_pairs =

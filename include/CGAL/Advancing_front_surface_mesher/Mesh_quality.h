@@ -18,7 +18,6 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
-#include <map>
 #include <utility>
 #include <vector>
 
@@ -63,6 +62,33 @@ inline Quantiles quantiles_of(std::vector<double> v) {
     s += x;
   q.mean = s / double(v.size());
   return q;
+}
+
+/// An undirected mesh edge (a < b) and how many triangles run along it each way.
+struct Edge_use {
+  std::size_t a, b;
+  int forward = 0, backward = 0; ///< a to b, b to a
+  int total() const { return forward + backward; }
+};
+
+/// The edges of triangles given as half-edges (from, to), by one sort: no node per edge.
+inline std::vector<Edge_use>
+edge_uses(std::vector<std::pair<std::size_t, std::size_t>> half_edges) {
+  for (auto& h : half_edges)
+    h = h.first < h.second ? std::make_pair(2 * h.first, 2 * h.second)
+                           : std::make_pair(2 * h.second + 1, 2 * h.first);
+  // Encoded so that both directions sort together: (2 min [+1 when reversed], 2 max).
+  std::sort(half_edges.begin(), half_edges.end(), [](const auto& x, const auto& y) {
+    return std::make_pair(x.first / 2, x.second) < std::make_pair(y.first / 2, y.second);
+  });
+  std::vector<Edge_use> edges;
+  for (const auto& h : half_edges) {
+    const std::size_t a = h.first / 2, b = h.second / 2;
+    if (edges.empty() || edges.back().a != a || edges.back().b != b)
+      edges.push_back({a, b});
+    ++(h.first % 2 ? edges.back().backward : edges.back().forward);
+  }
+  return edges;
 }
 
 inline double distance(const std::array<double, 3>& a, const std::array<double, 3>& b) {
@@ -134,7 +160,8 @@ Mesh_quality mesh_quality(const std::vector<std::array<double, 3>>& points,
   std::vector<double> gammas, lengths;
   gammas.reserve(triangles.size());
   q.min_angle = 180;
-  std::map<std::pair<std::size_t, std::size_t>, int> uses;
+  std::vector<std::pair<std::size_t, std::size_t>> half_edges;
+  half_edges.reserve(3 * triangles.size());
   for (const auto& t : triangles) {
     const double a = internal::distance(points[t[1]], points[t[2]]);
     const double b = internal::distance(points[t[2]], points[t[0]]);
@@ -153,21 +180,21 @@ Mesh_quality mesh_quality(const std::vector<std::array<double, 3>>& points,
       q.min_angle = std::min(q.min_angle, ang * 180 / pi);
       q.max_angle = std::max(q.max_angle, ang * 180 / pi);
     }
-    for (int k = 0; k < 3; ++k) {
-      const std::size_t u = t[k], v = t[(k + 1) % 3];
-      ++uses[{std::min(u, v), std::max(u, v)}];
-    }
+    for (int k = 0; k < 3; ++k)
+      half_edges.push_back({t[k], t[(k + 1) % 3]});
   }
   q.triangles = gammas.size();
   std::size_t within = 0, targeted = 0;
-  for (const auto& [e, n] : uses) {
-    q.boundary_edges += n == 1;
-    q.nonmanifold_edges += n > 2;
-    const double len = internal::distance(points[e.first], points[e.second]);
+  const std::vector<internal::Edge_use> uses = internal::edge_uses(std::move(half_edges));
+  lengths.reserve(uses.size());
+  for (const internal::Edge_use& e : uses) {
+    q.boundary_edges += e.total() == 1;
+    q.nonmanifold_edges += e.total() > 2;
+    const double len = internal::distance(points[e.a], points[e.b]);
     lengths.push_back(len);
     std::array<double, 3> mid;
     for (int c = 0; c < 3; ++c)
-      mid[c] = 0.5 * (points[e.first][c] + points[e.second][c]);
+      mid[c] = 0.5 * (points[e.a][c] + points[e.b][c]);
     const double h = target(mid);
     if (h > 0) {
       ++targeted;
