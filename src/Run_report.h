@@ -109,6 +109,7 @@ inline nlohmann::ordered_json to_json(const Run_report& r) {
                       {"misoriented_edges", s.misoriented_edges},
                       {"volume", s.volume},
                       {"self_intersecting_pairs", s.self_intersecting_pairs},
+                      {"intersecting_faces", s.intersecting_faces},
                       {"passed", s.passed()}});
   j["solids"] = solids;
   nlohmann::ordered_json faces = nlohmann::ordered_json::array();

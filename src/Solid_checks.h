@@ -11,6 +11,7 @@
 
 #include <CGAL/Advancing_front_surface_mesher/Mesh_quality.h>
 
+#include <algorithm>
 #include <array>
 #include <cstddef>
 #include <string>
@@ -35,6 +36,7 @@ struct Solid_check {
   std::size_t boundary_edges = 0, nonmanifold_edges = 0, misoriented_edges = 0;
   double volume = 0;
   long self_intersecting_pairs = -1;
+  std::vector<std::pair<std::size_t, std::size_t>> intersecting_faces; ///< CAD face pairs
 
   bool passed() const {
     if (!closed_expected)
@@ -54,6 +56,14 @@ struct Solid_check {
     add(misoriented_edges, "misoriented edges");
     add(self_intersecting_pairs > 0 ? std::size_t(self_intersecting_pairs) : 0,
         "self-intersecting triangle pairs");
+    if (!intersecting_faces.empty()) {
+      s += " between faces";
+      for (std::size_t k = 0; k < intersecting_faces.size() && k < 8; ++k)
+        s += (k ? ", " : " ") + std::to_string(intersecting_faces[k].first) + " and " +
+             std::to_string(intersecting_faces[k].second);
+      if (intersecting_faces.size() > 8)
+        s += ", ...";
+    }
     if (closed_expected && !(volume > 0))
       s += (s.empty() ? "" : ", ") + std::string("inward orientation (volume ") +
            std::to_string(volume) + ")";
@@ -78,9 +88,12 @@ inline Solid_check check_solid(const Indexed_triangles& m, std::size_t solid,
     in[f] = true;
   }
   std::vector<std::array<std::size_t, 3>> tris;
+  std::vector<std::size_t> tri_face;
   for (std::size_t t = 0; t < m.triangles.size(); ++t)
-    if (m.face[t] < in.size() && in[m.face[t]])
+    if (m.face[t] < in.size() && in[m.face[t]]) {
       tris.push_back(m.triangles[t]);
+      tri_face.push_back(m.face[t]);
+    }
   c.triangles = tris.size();
   // Directed edge counts: a closed, consistently oriented surface uses each edge once each way.
   std::vector<std::pair<std::size_t, std::size_t>> half_edges;
@@ -99,9 +112,19 @@ inline Solid_check check_solid(const Indexed_triangles& m, std::size_t solid,
     c.nonmanifold_edges += e.total() > 2;
     c.misoriented_edges += e.total() == 2 && e.forward != 1;
   }
-  if (self_intersections)
-    c.self_intersecting_pairs =
-        CGAL::Advancing_front_surface_mesher::internal::count_self_intersections(m.points, tris);
+  if (self_intersections) {
+    const auto pairs =
+        CGAL::Advancing_front_surface_mesher::internal::self_intersecting_pairs(m.points, tris);
+    c.self_intersecting_pairs = long(pairs.size());
+    for (const auto& [x, y] : pairs) {
+      const std::size_t f = tri_face[x], g = tri_face[y];
+      c.intersecting_faces.push_back({std::min(f, g), std::max(f, g)});
+    }
+    std::sort(c.intersecting_faces.begin(), c.intersecting_faces.end());
+    c.intersecting_faces.erase(
+        std::unique(c.intersecting_faces.begin(), c.intersecting_faces.end()),
+        c.intersecting_faces.end());
+  }
   return c;
 }
 

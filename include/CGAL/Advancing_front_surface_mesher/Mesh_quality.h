@@ -96,8 +96,11 @@ inline double distance(const std::array<double, 3>& a, const std::array<double, 
                    (a[2] - b[2]) * (a[2] - b[2]));
 }
 
-inline long count_self_intersections(const std::vector<std::array<double, 3>>& points,
-                                     const std::vector<std::array<std::size_t, 3>>& triangles) {
+/// The pairs of triangles (indices into `triangles`) that intersect other than along what they
+/// share.
+inline std::vector<std::pair<std::size_t, std::size_t>>
+self_intersecting_pairs(const std::vector<std::array<double, 3>>& points,
+                        const std::vector<std::array<std::size_t, 3>>& triangles) {
   using K = CGAL::Exact_predicates_inexact_constructions_kernel;
   using Mesh = CGAL::Surface_mesh<K::Point_3>;
   // Triangles are tested as a soup (each its own vertices) against an index of shared corners:
@@ -130,20 +133,18 @@ inline long count_self_intersections(const std::vector<std::array<double, 3>>& p
   }
   std::vector<std::pair<Mesh::Face_index, Mesh::Face_index>> pairs;
   CGAL::Polygon_mesh_processing::self_intersections(m, std::back_inserter(pairs));
-  long n = 0;
+  std::vector<std::pair<std::size_t, std::size_t>> out;
   for (const auto& [f, g] : pairs) {
-    if (!detached[std::size_t(f)] && !detached[std::size_t(g)]) {
-      ++n;
-      continue;
-    }
-    const auto& a = triangles[of_face[std::size_t(f)]];
-    const auto& b = triangles[of_face[std::size_t(g)]];
+    const std::size_t i = of_face[std::size_t(f)], j = of_face[std::size_t(g)];
     bool shared = false;
-    for (std::size_t x : a)
-      shared = shared || std::find(b.begin(), b.end(), x) != b.end();
-    n += !shared;
+    if (detached[std::size_t(f)] || detached[std::size_t(g)])
+      for (std::size_t x : triangles[i])
+        shared =
+            shared || std::find(triangles[j].begin(), triangles[j].end(), x) != triangles[j].end();
+    if (!shared)
+      out.push_back({std::min(i, j), std::max(i, j)});
   }
-  return n;
+  return out;
 }
 
 } // namespace internal
@@ -212,7 +213,7 @@ Mesh_quality mesh_quality(const std::vector<std::array<double, 3>>& points,
   if (targeted > 0)
     q.size_conformity = double(within) / double(targeted);
   if (self_intersections)
-    q.self_intersecting_pairs = internal::count_self_intersections(points, triangles);
+    q.self_intersecting_pairs = long(internal::self_intersecting_pairs(points, triangles).size());
   return q;
 }
 
