@@ -85,7 +85,8 @@ The output format follows the extension of OUTPUT:
 The mesh is written to OUTPUT.part and renamed: an interrupted run leaves no partial file.
 
 Exit status: 0 every requested face meshed and the mesh passed its checks (each closed solid
-watertight, manifold, outward, free of self-intersections); 1 bad command line; 2 the input
+watertight, manifold, outward, free of self-intersections; a failed check names the faces);
+1 bad command line, or a size asking for more than --max-triangles; 2 the input
 cannot be read or holds no usable face; 3 faces failed or checks failed (nothing written
 unless --allow-partial); 4 the output cannot be written; 130 interrupted.
 
