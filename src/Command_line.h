@@ -199,7 +199,7 @@ inline const char* general_usage() {
 
 Commands:
   mesh INPUT -o OUTPUT [options]   mesh a CAD model (afsm mesh --help for the options)
-  info INPUT [--heal]              print the model: format, unit, solids, faces and their
+  info INPUT [--heal] [--face IDS]  print the model: format, unit, solids, faces and their
                                    surface types, and what validation finds
   --help                           print this help
   --version                        print the version

@@ -239,14 +239,53 @@ int run_mesh(const Mesh_options& o) {
   return finish(r, o, r.success ? ok : failed);
 }
 
+// One face as the mesher sees it: surface, parameter box, and each loop's coedges.
+void print_face(const Traits& brep, std::size_t id) {
+  if (id >= brep.number_of_faces())
+    throw Usage_error("--face: no face " + std::to_string(id) + " (the model has " +
+                      std::to_string(brep.number_of_faces()) + ")");
+  const Traits::Face_index f(id);
+  const auto b = brep.parameter_bounds(f);
+  std::cout << "  face " << id << ": " << brep.surface_type(f)
+            << (brep.is_reversed(f) ? ", reversed" : "") << ", parameters u [" << b.u.min << ", "
+            << b.u.max << "] v [" << b.v.min << ", " << b.v.max << "]"
+            << (brep.is_u_periodic(f) ? ", u-periodic" : "")
+            << (brep.is_v_periodic(f) ? ", v-periodic" : "") << ", tolerance " << brep.tolerance(f)
+            << "\n";
+  for (std::size_t l = 0; l < brep.number_of_loops(f); ++l) {
+    std::cout << "    loop " << l << (l == 0 ? " (outer)" : "") << ":\n";
+    for (auto c : brep.loop(f, l)) {
+      const auto e = brep.edge(c);
+      const auto [t0, t1] = brep.parameter_range(e);
+      std::cout << "      edge " << e.id() << " " << brep.curve_type(e) << ", length "
+                << brep.arc_length(e, t0, t1) << ", vertices " << brep.start_vertex(c).id()
+                << " -> " << brep.end_vertex(c).id() << (brep.is_seam(c) ? ", seam" : "")
+                << (brep.is_degenerate(e) ? ", degenerate (pole)" : "") << ", tolerance "
+                << brep.tolerance(e) << "\n";
+    }
+  }
+}
+
 int run_info(const std::vector<std::string>& args) {
   if (args.empty() || args[0] == "--help" || args[0] == "-h") {
-    std::cout << "Usage: afsm info INPUT [--heal]\n";
+    std::cout << "Usage: afsm info INPUT [--heal] [--face ID ...]\n"
+                 "Prints the model (format, unit, solids, shells, faces, edges, free edges, "
+                 "size, surface types)\nand what validation finds; --face describes faces "
+                 "loop by loop.\n";
     return args.empty() ? usage : ok;
   }
   silence_opencascade();
   AFSM::Cad_read_options ro;
-  ro.heal = args.size() > 1 && args[1] == "--heal";
+  std::vector<std::size_t> faces;
+  for (std::size_t i = 1; i < args.size(); ++i) {
+    if (args[i] == "--heal")
+      ro.heal = true;
+    else if (args[i] == "--face" && i + 1 < args.size())
+      for (std::size_t f : parse_id_list(args[++i], "face"))
+        faces.push_back(f);
+    else
+      throw Usage_error("afsm info: unknown option '" + args[i] + "'");
+  }
   try {
     const AFSM::Cad_model m = AFSM::read_cad_model(args[0], ro);
     const Traits brep(m.shape);
@@ -266,7 +305,11 @@ int run_info(const std::vector<std::string>& args) {
     for (std::size_t i = 0; i < v.issues.size() && i < 20; ++i)
       std::cout << "    " << v.issues[i].entity << ": " << AFSM::to_string(v.issues[i].error)
                 << ": " << v.issues[i].message << "\n";
+    for (std::size_t f : faces)
+      print_face(brep, f);
     return v.is_valid() ? ok : failed;
+  } catch (const Usage_error&) {
+    throw;
   } catch (const std::exception& e) {
     std::cerr << "afsm: " << e.what() << "\n";
     return bad_input;

@@ -70,6 +70,14 @@ if(AFSM_WITH_OCCT)
   afsm_case(wing_shortest_side_first ${wing} CHECK_REPORT ARGS --size 40 --priority
             shortest-side-first)
 
+  # afsm info describes the model and a face loop by loop; a face that does not exist is named.
+  add_test(NAME afsm_info_wing COMMAND afsm info ${wing} --face 0)
+  set_tests_properties(afsm_info_wing PROPERTIES PASS_REGULAR_EXPRESSION
+                       "1 solids, 1 shells, 4 faces.*validation: 0 issues.*face 0: bspline.*loop 0 \\(outer\\)")
+  add_test(NAME afsm_info_no_such_face COMMAND afsm info ${wing} --face 7)
+  set_tests_properties(afsm_info_no_such_face PROPERTIES PASS_REGULAR_EXPRESSION
+                       "no face 7 \\(the model has 4\\)")
+
   # A CI-sized subset of the shared corpus (about 5 k triangles each), skipped without it.
   set(cad ${PROJECT_SOURCE_DIR}/../shared/data/cad)
   foreach(model screw.step cone.brep torus.brep kurbelwelle.stp nist_ctc_01.stp pump_carter.stp
