@@ -117,7 +117,7 @@ inline po::options_description mesh_option_descriptions(Mesh_options& o, std::st
       "sew", po::value(&sew)->default_value("auto"),
       "sew faces into shells: auto (when the model has free edges), yes or no")(
       "sewing-tolerance", po::value(&o.read.sewing_tolerance),
-      "sewing tolerance (default 1e-5 of the diagonal)")(
+      "sewing tolerance (default 1e-5 of the diagonal, then 1e-4 if edges stay free)")(
       "scale", po::value(&o.read.scale)->default_value(1.0), "scale the model's coordinates")(
       "report", po::value(&o.report), "write a JSON report (per face, stages, quality, checks)")(
       "allow-partial", "write the mesh even when faces failed or checks failed")(

@@ -77,6 +77,7 @@ inline nlohmann::ordered_json to_json(const Run_report& r) {
                 {"free_edges", r.model.free_edges},
                 {"healed", r.model.healed},
                 {"sewn", r.model.sewn},
+                {"sewing_tolerance", r.model.sewing_tolerance},
                 {"diagonal", r.model.diagonal},
                 {"area", r.model.area}};
   j["size"] = r.size;
@@ -101,6 +102,8 @@ inline nlohmann::ordered_json to_json(const Run_report& r) {
   for (const Solid_check& s : r.solids)
     solids.push_back({{"solid", s.solid},
                       {"closed_expected", s.closed_expected},
+                      {"shell", s.shell},
+                      {"reoriented", s.reoriented},
                       {"faces", s.faces},
                       {"face_ids", s.face_ids},
                       {"triangles", s.triangles},

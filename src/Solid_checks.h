@@ -33,6 +33,8 @@ struct Solid_check {
   /// A solid whose faces were all requested and meshed; else a set of open faces (open shells,
   /// partial selections), of which only manifoldness and self-intersections are asked.
   bool closed_expected = true;
+  bool shell = false;      ///< a shell outside any solid
+  bool reoriented = false; ///< a closed shell whose triangles were turned over to face outward
   std::size_t boundary_edges = 0, nonmanifold_edges = 0, misoriented_edges = 0;
   double volume = 0;
   long self_intersecting_pairs = -1;

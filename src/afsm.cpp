@@ -11,6 +11,7 @@
 #include <CGAL/Advancing_front_surface_mesher.h>
 #include <CGAL/Advancing_front_surface_mesher/IO/write_mesh.h>
 #include <CGAL/Advancing_front_surface_mesher/Mesh_quality.h>
+#include <CGAL/Polygon_mesh_processing/orientation.h>
 #include <CGAL/Surface_mesh.h>
 
 #include <CGAL/Advancing_front_surface_mesher/OCCT/OCCT_brep_traits.h>
@@ -33,6 +34,7 @@
 #include <functional>
 #include <iostream>
 #include <map>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -118,9 +120,11 @@ std::vector<Solid_check> check_solids(const Traits& brep, const TopoDS_Shape& sh
         all_meshed = all_meshed && result.faces[id->id()].status == AFSM::Face_status::meshed;
         any = any || requested(id->id());
       }
-    if (any)
+    if (any) {
       checks.push_back(check_solid(m, solid, faces, all_meshed && BRep_Tool::IsClosed(sh.Current()),
                                    self_intersections));
+      checks.back().shell = true;
+    }
   }
   std::vector<std::size_t> open;
   for (std::size_t f = 0; f < in_solid.size(); ++f)
@@ -129,6 +133,24 @@ std::vector<Solid_check> check_solids(const Traits& brep, const TopoDS_Shape& sh
   if (!open.empty())
     checks.push_back(check_solid(m, solid, open, false, self_intersections));
   return checks;
+}
+
+// A closed shell outside any solid bounds the volume on the side of positive enclosed volume:
+// where its faces happen to point inward, its triangles are turned over.
+void orient_closed_shells(std::vector<Solid_check>& checks, Mesh& mesh,
+                          const Mesh::Property_map<Mesh::Face_index, std::size_t>& fp) {
+  for (Solid_check& c : checks) {
+    if (!c.shell || !c.closed_expected || !(c.volume < 0))
+      continue;
+    const std::set<std::size_t> faces(c.face_ids.begin(), c.face_ids.end());
+    std::vector<Mesh::Face_index> flip;
+    for (auto f : mesh.faces())
+      if (faces.count(fp[f]))
+        flip.push_back(f);
+    CGAL::Polygon_mesh_processing::reverse_face_orientations(flip, mesh);
+    c.volume = -c.volume;
+    c.reoriented = true;
+  }
 }
 
 template <class Priority>
@@ -223,6 +245,7 @@ int run_mesh(const Mesh_options& o) {
   r.quality = AFSM::mesh_quality(
       m.points, m.triangles, [h](const std::array<double, 3>&) { return h; }, false);
   r.solids = check_solids(*brep, r.model.shape, m, r.result, o.self_intersections);
+  orient_closed_shells(r.solids, mesh, fp);
   r.seconds.emplace_back("check", clock.lap());
   r.success = r.result.failed_faces() == 0 && r.checks_passed();
   if (r.success || o.allow_partial) {

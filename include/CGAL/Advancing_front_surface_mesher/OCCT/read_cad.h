@@ -73,8 +73,9 @@ struct Cad_model {
   std::size_t solids = 0, shells = 0, faces = 0;
   std::size_t free_edges_read = 0, free_edges = 0; ///< edges on one face, before and after
   bool healed = false, sewn = false;
-  double diagonal = 0; ///< of the bounding box, in the shape's units
-  double area = 0;     ///< of all faces, in the shape's units squared
+  double sewing_tolerance = 0; ///< the one that gave the shape, when sewn
+  double diagonal = 0;         ///< of the bounding box, in the shape's units
+  double area = 0;             ///< of all faces, in the shape's units squared
 };
 
 namespace internal {
@@ -196,14 +197,25 @@ inline void prepare(Cad_model& m, const Cad_read_options& o) {
                    (o.sew == Cad_read_options::Sewing::automatic && free_edges(m.shape) > 0 &&
                     count(m.shape, TopAbs_FACE) > 1);
   if (sew) {
-    const double tol = o.sewing_tolerance > 0 ? o.sewing_tolerance : std::max(1e-7, 1e-5 * diag);
-    BRepBuilderAPI_Sewing sewing(tol);
-    sewing.Add(m.shape);
-    sewing.Perform();
-    // Sewing only helps when it closes gaps; a shape it cannot improve is kept as read.
-    if (!sewing.SewedShape().IsNull() && free_edges(sewing.SewedShape()) < free_edges(m.shape)) {
-      m.shape = sewing.SewedShape();
-      m.sewn = true;
+    // A given tolerance is used as it is; by default 1e-5 of the diagonal, then 1e-4 when edges
+    // stay free (CAD writers leave gaps of that order between faces meant to meet).
+    std::vector<double> tolerances{o.sewing_tolerance};
+    if (!(o.sewing_tolerance > 0))
+      tolerances = {std::max(1e-7, 1e-5 * diag), std::max(1e-6, 1e-4 * diag)};
+    const TopoDS_Shape read = m.shape;
+    for (double tol : tolerances) {
+      BRepBuilderAPI_Sewing sewing(tol);
+      sewing.Add(read);
+      sewing.Perform();
+      // Sewing only helps when it closes gaps; a shape it cannot improve is kept as read.
+      const TopoDS_Shape& sewn = sewing.SewedShape();
+      if (!sewn.IsNull() && free_edges(sewn) < free_edges(m.shape)) {
+        m.shape = sewn;
+        m.sewn = true;
+        m.sewing_tolerance = tol;
+      }
+      if (free_edges(m.shape) == 0)
+        break;
     }
   }
   if (!o.solids.empty())
