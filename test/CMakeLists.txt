@@ -80,8 +80,15 @@ if(AFSM_WITH_OCCT)
 
   # A CI-sized subset of the shared corpus (about 5 k triangles each), skipped without it.
   set(cad ${PROJECT_SOURCE_DIR}/../shared/data/cad)
+  # Every model but inventor_11752 (rods far thinner than any of these sizes), at the default
+  # size (diagonal / 50); wing_fuselage at its 20 k benchmark size, the default being coarse
+  # enough to fold two triangles at the nose pole.
   foreach(model screw.step cone.brep torus.brep kurbelwelle.stp nist_ctc_01.stp pump_carter.stp
-                as1_oc_214.stp model1.igs sunglasses_lens.igs)
+                as1_oc_214.stp model1.igs sunglasses_lens.igs hemisphere_cylinder.stp onera_m6.stp
+                bottle.brep hammer.iges t106_blade.step fusee.stp problem_sphere.brep motor_c.brep
+                block.stp)
     afsm_case(corpus_${model} ${cad}/${model} NEEDS_FILE CHECK_REPORT)
   endforeach()
+  afsm_case(corpus_wing_fuselage.step ${cad}/wing_fuselage.step NEEDS_FILE CHECK_REPORT
+            ARGS --size 5.5)
 endif()
