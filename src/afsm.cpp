@@ -95,36 +95,38 @@ std::vector<Solid_check> check_solids(const Traits& brep, const TopoDS_Shape& sh
   const auto requested = [&](std::size_t f) {
     return result.faces[f].status != AFSM::Face_status::not_meshed;
   };
+  // The face ids of a solid or shell; a shell leaves out the faces a solid already has.
+  struct Part {
+    std::vector<std::size_t> faces;
+    bool all_meshed = true, any_requested = false;
+  };
+  const auto gather = [&](const TopoDS_Shape& part, bool skip_taken) {
+    Part p;
+    for (TopExp_Explorer f(part, TopAbs_FACE); f.More(); f.Next()) {
+      const auto id = brep.face_index(f.Current());
+      if (!id || (skip_taken && in_solid[id->id()]))
+        continue;
+      p.faces.push_back(id->id());
+      in_solid[id->id()] = true;
+      p.all_meshed = p.all_meshed && result.faces[id->id()].status == AFSM::Face_status::meshed;
+      p.any_requested = p.any_requested || requested(id->id());
+    }
+    return p;
+  };
   std::size_t solid = 0;
   for (TopExp_Explorer s(shape, TopAbs_SOLID); s.More(); s.Next(), ++solid) {
-    std::vector<std::size_t> faces;
-    bool all_meshed = true, any = false;
-    for (TopExp_Explorer f(s.Current(), TopAbs_FACE); f.More(); f.Next())
-      if (auto id = brep.face_index(f.Current())) {
-        faces.push_back(id->id());
-        in_solid[id->id()] = true;
-        all_meshed = all_meshed && result.faces[id->id()].status == AFSM::Face_status::meshed;
-        any = any || requested(id->id());
-      }
-    if (any)
-      checks.push_back(check_solid(m, solid, faces, all_meshed, self_intersections));
+    const Part p = gather(s.Current(), false);
+    if (p.any_requested)
+      checks.push_back(check_solid(m, solid, p.faces, p.all_meshed, self_intersections));
   }
   // A shell outside any solid is checked as closed when it is (a sewn IGES body often is).
   for (TopExp_Explorer sh(shape, TopAbs_SHELL, TopAbs_SOLID); sh.More(); sh.Next(), ++solid) {
-    std::vector<std::size_t> faces;
-    bool all_meshed = true, any = false;
-    for (TopExp_Explorer f(sh.Current(), TopAbs_FACE); f.More(); f.Next())
-      if (auto id = brep.face_index(f.Current()); id && !in_solid[id->id()]) {
-        faces.push_back(id->id());
-        in_solid[id->id()] = true;
-        all_meshed = all_meshed && result.faces[id->id()].status == AFSM::Face_status::meshed;
-        any = any || requested(id->id());
-      }
-    if (any) {
-      checks.push_back(check_solid(m, solid, faces, all_meshed && BRep_Tool::IsClosed(sh.Current()),
-                                   self_intersections));
-      checks.back().shell = true;
-    }
+    const Part p = gather(sh.Current(), true);
+    if (!p.any_requested)
+      continue;
+    checks.push_back(check_solid(
+        m, solid, p.faces, p.all_meshed && BRep_Tool::IsClosed(sh.Current()), self_intersections));
+    checks.back().shell = true;
   }
   std::vector<std::size_t> open;
   for (std::size_t f = 0; f < in_solid.size(); ++f)

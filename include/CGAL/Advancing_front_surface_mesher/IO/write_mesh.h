@@ -11,6 +11,8 @@
 // file is written beside its target under a temporary name and renamed, so that a failed or
 // interrupted write never leaves a partial mesh behind.
 
+#include <CGAL/Advancing_front_surface_mesher/internal/File_extension.h>
+
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
@@ -31,14 +33,6 @@
 namespace CGAL {
 namespace Advancing_front_surface_mesher {
 namespace internal {
-
-inline std::string extension_of(const std::string& path) {
-  const auto dot = path.find_last_of('.');
-  std::string ext = dot == std::string::npos ? "" : path.substr(dot + 1);
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char c) { return char(std::tolower(c)); });
-  return ext;
-}
 
 template <class Mesh, class FacePatchMap>
 struct Indexed_mesh {

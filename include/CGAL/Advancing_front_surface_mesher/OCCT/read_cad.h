@@ -9,6 +9,8 @@
 // says nothing), then optionally heals, sews, scales and selects solids. Every error names the
 // file and the reason; OpenCASCADE exceptions never escape as such.
 
+#include <CGAL/Advancing_front_surface_mesher/internal/File_extension.h>
+
 #include <BRepBndLib.hxx>
 #include <BRepGProp.hxx>
 #include <GProp_GProps.hxx>
@@ -80,21 +82,10 @@ struct Cad_model {
 
 namespace internal {
 
-inline std::string lower_extension(const std::string& path) {
-  const auto dot = path.find_last_of('.');
-  const auto slash = path.find_last_of('/');
-  if (dot == std::string::npos || (slash != std::string::npos && dot < slash))
-    return "";
-  std::string ext = path.substr(dot + 1);
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char c) { return char(std::tolower(c)); });
-  return ext;
-}
-
 // The format by extension, else by the first bytes: STEP opens with ISO-10303-21, BREP with
 // OpenCASCADE's header, IGES has an 'S' in column 73 of its first line.
 inline std::string cad_format(const std::string& path) {
-  const std::string ext = lower_extension(path);
+  const std::string ext = extension_of(path);
   if (ext == "step" || ext == "stp" || ext == "p21")
     return "STEP";
   if (ext == "iges" || ext == "igs")
