@@ -114,6 +114,9 @@ inline po::options_description mesh_option_descriptions(Mesh_options& o, std::st
       "ideal-point", po::value(&o.ideal_point)->default_value(o.ideal_point),
       "ideal-point method: improved or standard")("no-enhance", "skip edge swaps and smoothing")(
       "heal", "repair the model with OpenCASCADE's ShapeFix before meshing")(
+      "keep-stray-cavities",
+      "keep the cavities that touch their solid's outer shell (removed by default: their "
+      "mesh overlaps the outer one)")(
       "sew", po::value(&sew)->default_value("auto"),
       "sew faces into shells: auto (when the model has free edges), yes or no")(
       "sewing-tolerance", po::value(&o.read.sewing_tolerance),
@@ -186,6 +189,7 @@ inline std::optional<Mesh_options> parse_mesh_options(const std::vector<std::str
   if (!solids.empty())
     o.read.solids = parse_id_list(solids, "solids");
   o.read.heal = vm.count("heal") > 0;
+  o.read.remove_stray_cavities = vm.count("keep-stray-cavities") == 0;
   o.enhance = vm.count("no-enhance") == 0;
   o.allow_partial = vm.count("allow-partial") > 0;
   o.self_intersections = vm.count("no-self-intersection-check") == 0;

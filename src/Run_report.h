@@ -20,6 +20,7 @@
 #include <fstream>
 #include <map>
 #include <ostream>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -59,6 +60,13 @@ inline nlohmann::ordered_json quantiles_json(const AFSM::Quantiles& q) {
           {"median", q.median}, {"mean", q.mean}, {"max", q.max}};
 }
 
+inline nlohmann::ordered_json cavities_json(const AFSM::Cad_model& m) {
+  nlohmann::ordered_json a = nlohmann::ordered_json::array();
+  for (const AFSM::Stray_cavity& c : m.stray_cavities)
+    a.push_back({{"solid", c.solid}, {"shell", c.shell}, {"faces", c.faces}});
+  return a;
+}
+
 inline nlohmann::ordered_json to_json(const Run_report& r) {
   nlohmann::ordered_json j;
   j["input"] = r.input;
@@ -78,6 +86,8 @@ inline nlohmann::ordered_json to_json(const Run_report& r) {
                 {"healed", r.model.healed},
                 {"sewn", r.model.sewn},
                 {"sewing_tolerance", r.model.sewing_tolerance},
+                {"stray_cavities", cavities_json(r.model)},
+                {"cavities_removed", r.model.cavities_removed},
                 {"diagonal", r.model.diagonal},
                 {"area", r.model.area}};
   j["size"] = r.size;
@@ -146,6 +156,21 @@ inline void write_json(const std::string& path, const nlohmann::ordered_json& j)
   }
 }
 
+/// One line per cavity that touches its solid's outer shell ("" when there is none).
+inline std::string describe_stray_cavities(const AFSM::Cad_model& m) {
+  std::ostringstream os;
+  for (const AFSM::Stray_cavity& c : m.stray_cavities) {
+    os << "  CAD DEFECT solid " << c.solid << ": cavity shell " << c.shell << " (faces";
+    for (std::size_t i = 0; i < c.faces.size() && i < 8; ++i)
+      os << " " << c.faces[i];
+    os << (c.faces.size() > 8 ? " ..." : "") << ") is not strictly inside the outer shell: "
+       << (m.cavities_removed ? "removed (--keep-stray-cavities keeps it)"
+                              : "kept, its mesh overlaps the outer shell's")
+       << "\n";
+  }
+  return os.str();
+}
+
 inline void print_summary(std::ostream& os, const Run_report& r) {
   char line[512];
   const auto& q = r.quality;
@@ -153,7 +178,8 @@ inline void print_summary(std::ostream& os, const Run_report& r) {
   if (!r.model.file_unit.empty())
     os << ", file unit " << r.model.file_unit;
   os << "): " << r.model.solids << " solids, " << r.model.faces << " faces"
-     << (r.model.healed ? ", healed" : "") << (r.model.sewn ? ", sewn" : "") << "\n";
+     << (r.model.healed ? ", healed" : "") << (r.model.sewn ? ", sewn" : "") << "\n"
+     << describe_stray_cavities(r.model);
   std::snprintf(line, sizeof line,
                 "  faces: %zu meshed, %zu failed of %zu requested; target size %.4g\n"
                 "  mesh: %zu vertices, %zu triangles, %zu boundary edges, %zu non-manifold edges\n"

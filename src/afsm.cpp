@@ -293,7 +293,7 @@ void print_face(const Traits& brep, std::size_t id) {
 
 int run_info(const std::vector<std::string>& args) {
   if (args.empty() || args[0] == "--help" || args[0] == "-h") {
-    std::cout << "Usage: afsm info INPUT [--heal] [--face ID ...]\n"
+    std::cout << "Usage: afsm info INPUT [--heal] [--keep-stray-cavities] [--face ID ...]\n"
                  "Prints the model (format, unit, solids, shells, faces, edges, free edges, "
                  "size, surface types)\nand what validation finds; --face describes faces "
                  "loop by loop.\n";
@@ -305,6 +305,8 @@ int run_info(const std::vector<std::string>& args) {
   for (std::size_t i = 1; i < args.size(); ++i) {
     if (args[i] == "--heal")
       ro.heal = true;
+    else if (args[i] == "--keep-stray-cavities")
+      ro.remove_stray_cavities = false;
     else if (args[i] == "--face" && i + 1 < args.size())
       for (std::size_t f : parse_id_list(args[++i], "face"))
         faces.push_back(f);
@@ -325,8 +327,9 @@ int run_info(const std::vector<std::string>& args) {
               << "\n  surfaces:";
     for (const auto& [t, n] : types)
       std::cout << " " << t << " " << n;
+    std::cout << "\n" << describe_stray_cavities(m);
     const AFSM::Brep_validation_report v = AFSM::validate_brep(brep);
-    std::cout << "\n  validation: " << v.issues.size() << " issues\n";
+    std::cout << "  validation: " << v.issues.size() << " issues\n";
     for (std::size_t i = 0; i < v.issues.size() && i < 20; ++i)
       std::cout << "    " << v.issues[i].entity << ": " << AFSM::to_string(v.issues[i].error)
                 << ": " << v.issues[i].message << "\n";

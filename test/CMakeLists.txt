@@ -5,7 +5,7 @@ include(Catch)
 # One executable keeps the number of heavy translation units (Eigen, CGAL, Catch2) small.
 add_executable(afsm_tests test_main.cpp test_curves.cpp test_surfaces.cpp test_brep.cpp
                           test_policies.cpp
-                          test_mesher.cpp)
+                          test_mesher.cpp test_metric.cpp)
 target_link_libraries(afsm_tests PRIVATE CGAL::Advancing_front_surface_mesher Catch2::Catch2)
 target_compile_options(afsm_tests PRIVATE ${AFSM_WARNING_FLAGS})
 catch_discover_tests(afsm_tests)
@@ -80,9 +80,9 @@ if(AFSM_WITH_OCCT)
 
   # A CI-sized subset of the shared corpus (about 5 k triangles each), skipped without it.
   set(cad ${PROJECT_SOURCE_DIR}/../shared/data/cad)
-  # Every model but inventor_11752 (rods far thinner than any of these sizes), at the default
-  # size (diagonal / 50); wing_fuselage at its 20 k benchmark size, the default being coarse
-  # enough to fold two triangles at the nose pole.
+  # Every model at the default size (diagonal / 50), but two at their 20 k benchmark size:
+  # wing_fuselage, the default being coarse enough to fold two triangles at its nose pole, and
+  # inventor_11752, whose 1.6 mm wide annulus (face 1007) the default size cannot close.
   foreach(model screw.step cone.brep torus.brep kurbelwelle.stp nist_ctc_01.stp pump_carter.stp
                 as1_oc_214.stp model1.igs sunglasses_lens.igs hemisphere_cylinder.stp onera_m6.stp
                 bottle.brep hammer.iges t106_blade.step fusee.stp problem_sphere.brep motor_c.brep
@@ -91,4 +91,8 @@ if(AFSM_WITH_OCCT)
   endforeach()
   afsm_case(corpus_wing_fuselage.step ${cad}/wing_fuselage.step NEEDS_FILE CHECK_REPORT
             ARGS --size 5.5)
+  # Its rods (radius 1.6 mm, 1140 mm long) are meshed along the curvature, its two cavities
+  # touching the outer shell removed.
+  afsm_case(corpus_inventor_11752.stp ${cad}/inventor_11752.stp NEEDS_FILE CHECK_REPORT
+            ARGS --size 16.8)
 endif()

@@ -23,6 +23,9 @@
 #include <BRep_Tool.hxx>
 #include <Bnd_Box.hxx>
 #include <TopoDS.hxx>
+#include <TopoDS_Shell.hxx>
+#include <TopoDS_Solid.hxx>
+#include <gp_Pnt.hxx>
 
 #include <catch2/catch.hpp>
 
@@ -31,6 +34,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace AFSM = CGAL::Advancing_front_surface_mesher;
 namespace PMP = CGAL::Polygon_mesh_processing;
@@ -183,6 +187,46 @@ TEST_CASE("unsewn faces are sewn so that their meshes conform", "[occt]") {
   const auto r = CGAL::advancing_front_surface_mesh(Traits(sewn.shape), 0.5, mesh);
   CHECK(r.is_success());
   CHECK(r.boundary_edges == 0);
+}
+
+TEST_CASE("a cavity touching the outer shell is found and removed; one inside is kept", "[occt]") {
+  // A 10 mm cube with two cavities: one strictly inside, one sharing the plane x = 0.
+  const TopoDS_Shape outer = BRepPrimAPI_MakeBox(10, 10, 10).Shape();
+  const TopoDS_Shape inside = BRepPrimAPI_MakeBox(gp_Pnt(4, 4, 4), 2, 2, 2).Shape();
+  const TopoDS_Shape touching = BRepPrimAPI_MakeBox(gp_Pnt(0, 1, 1), 2, 2, 2).Shape();
+  auto shell_of = [](const TopoDS_Shape& s) {
+    return TopoDS::Shell(TopExp_Explorer(s, TopAbs_SHELL).Current());
+  };
+  BRep_Builder b;
+  TopoDS_Solid solid;
+  b.MakeSolid(solid);
+  b.Add(solid, shell_of(outer));
+  b.Add(solid, shell_of(inside).Reversed());
+  b.Add(solid, shell_of(touching).Reversed());
+  const std::vector<AFSM::Stray_cavity> c = AFSM::stray_cavities(solid);
+  REQUIRE(c.size() == 1);
+  CHECK(c[0].solid == 0);
+  CHECK(c[0].shell == 2);
+  CHECK(c[0].faces == std::vector<std::size_t>{12, 13, 14, 15, 16, 17});
+  const std::string path = "afsm_test_cavities.brep";
+  BRepTools::Write(solid, path.c_str());
+  const AFSM::Cad_model m = AFSM::read_cad_model(path);
+  AFSM::Cad_read_options keep;
+  keep.remove_stray_cavities = false;
+  const AFSM::Cad_model kept = AFSM::read_cad_model(path, keep);
+  std::remove(path.c_str());
+  CHECK(m.cavities_removed == 1);
+  CHECK(m.shells == 2);
+  CHECK(m.faces == 12);
+  CHECK(kept.cavities_removed == 0);
+  CHECK(kept.stray_cavities.size() == 1);
+  CHECK(kept.shells == 3);
+  // What is left meshes as a valid solid with its inner cavity.
+  Mesh mesh;
+  const auto r = CGAL::advancing_front_surface_mesh(Traits(m.shape), 1.0, mesh);
+  CHECK(r.is_success());
+  CHECK(CGAL::is_closed(mesh));
+  CHECK_FALSE(PMP::does_self_intersect(mesh));
 }
 
 TEST_CASE("solids are selected by id; a missing one is named", "[occt]") {

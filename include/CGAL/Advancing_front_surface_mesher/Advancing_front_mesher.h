@@ -30,6 +30,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <map>
 #include <stdexcept>
 #include <string>
 #include <unordered_map>
@@ -135,7 +136,7 @@ public:
     auto t1 = std::chrono::steady_clock::now();
     m_seconds_triangulate += std::chrono::duration<double>(t1 - t0).count();
     if (rep.status == Face_status::meshed && m_opt.enhance)
-      internal::Enhancer<Geometry>(g, mesh).run();
+      internal::Enhancer<Geometry>(g, mesh, rep.anisotropic_sides > 0).run();
     m_seconds_enhance +=
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
     if (rep.status != Face_status::meshed && rep.reason.empty())
@@ -250,10 +251,15 @@ public:
       put(vpm, vd[i], P(m.points[i].x(), m.points[i].y(), m.points[i].z()));
       put(vem, vd[i], m.vertex_entity[i]);
     }
+    // Copies of vertices where separate sheets touch (shells meeting at a corner): a face graph
+    // holds one fan per vertex, so the other fans get a copy with the same point and entity.
+    std::map<std::size_t, std::vector<typename GT::vertex_descriptor>> copies;
     for (std::size_t t = 0; t < m.triangles.size(); ++t) {
       const auto& ids = m.triangles[t];
-      const std::array<typename GT::vertex_descriptor, 3> tri{vd[ids[0]], vd[ids[1]], vd[ids[2]]};
-      const auto f = CGAL::Euler::add_face(tri, g);
+      std::array<typename GT::vertex_descriptor, 3> tri{vd[ids[0]], vd[ids[1]], vd[ids[2]]};
+      auto f = CGAL::Euler::add_face(tri, g);
+      if (f == GT::null_face())
+        f = add_face_with_copies(g, vpm, vem, m, ids, copies, tri);
       if (f == GT::null_face()) {
         ++result.nonmanifold_edges; // the face graph cannot hold it
         continue;
@@ -278,6 +284,35 @@ public:
   }
 
 private:
+  // Tries the triangle with the existing copies of its corners, then with a new copy of each
+  // corner whose fan is closed (a vertex no new face can join); null when an edge is full.
+  template <class FaceGraph, class VPM, class EntityMap, class Copies, class Tri>
+  static auto add_face_with_copies(FaceGraph& g, VPM vpm, EntityMap vem, const Merged_mesh& m,
+                                   const std::array<std::uint32_t, 3>& ids, Copies& copies,
+                                   Tri& tri) {
+    using GT = boost::graph_traits<FaceGraph>;
+    for (int k = 0; k < 3; ++k)
+      for (auto c : copies[ids[k]]) {
+        Tri alt = tri;
+        alt[k] = c;
+        if (auto f = CGAL::Euler::add_face(alt, g); f != GT::null_face())
+          return f;
+      }
+    bool copied = false;
+    for (int k = 0; k < 3; ++k) {
+      const auto v = tri[k];
+      if (halfedge(v, g) == GT::null_halfedge() || CGAL::is_border(v, g))
+        continue;
+      const auto c = add_vertex(g);
+      put(vpm, c, get(vpm, v));
+      put(vem, c, m.vertex_entity[ids[k]]);
+      copies[ids[k]].push_back(c);
+      tri[k] = c;
+      copied = true;
+    }
+    return copied ? CGAL::Euler::add_face(tri, g) : GT::null_face();
+  }
+
   void require_discretized() const {
     if (!m_discretized)
       throw std::logic_error("Advancing_front_mesher: discretize_curves() must come first");

@@ -85,7 +85,8 @@ struct Face_report {
   std::size_t peak_front_size = 0;     ///< the largest number of front sides during the run
   std::size_t rejected_candidates = 0; ///< candidate triangles found invalid
   std::size_t relaxations = 0;         ///< sides that needed relaxed criteria
-  std::size_t checks_3d = 0; ///< candidates also checked in 3D (distorted parametrization)
+  std::size_t checks_3d = 0;         ///< candidates also checked in 3D (distorted parametrization)
+  std::size_t anisotropic_sides = 0; ///< advances tried in a stretched metric (size or curvature)
   Ideal_point_statistics ideal_point;
 };
 

@@ -9,6 +9,7 @@
 // says nothing), then optionally heals, sews, scales and selects solids. Every error names the
 // file and the reason; OpenCASCADE exceptions never escape as such.
 
+#include <CGAL/Advancing_front_surface_mesher/OCCT/Stray_cavities.h>
 #include <CGAL/Advancing_front_surface_mesher/internal/File_extension.h>
 
 #include <BRepBndLib.hxx>
@@ -57,6 +58,10 @@ struct Cad_read_options {
     never
   };
   bool heal = false; ///< run OpenCASCADE's ShapeFix_Shape
+  /// Remove the cavities that are not strictly inside their solid's outer shell (see
+  /// stray_cavities()): their faces lie on the outer shell's, so no mesh of the solid as given
+  /// is free of self-intersections.
+  bool remove_stray_cavities = true;
   Sewing sew = Sewing::automatic;
   double sewing_tolerance = 0;     ///< 0: 1e-6 of the bounding-box diagonal, at least 1e-7
   double scale = 1;                ///< applied to the coordinates after reading
@@ -75,6 +80,10 @@ struct Cad_model {
   std::size_t solids = 0, shells = 0, faces = 0;
   std::size_t free_edges_read = 0, free_edges = 0; ///< edges on one face, before and after
   bool healed = false, sewn = false;
+  /// Cavities not strictly inside their solid (face ids of the shape as read and sewn), removed
+  /// unless the options say otherwise (`cavities_removed`).
+  std::vector<Stray_cavity> stray_cavities;
+  std::size_t cavities_removed = 0;
   double sewing_tolerance = 0; ///< the one that gave the shape, when sewn
   double diagonal = 0;         ///< of the bounding box, in the shape's units
   double area = 0;             ///< of all faces, in the shape's units squared
@@ -208,6 +217,11 @@ inline void prepare(Cad_model& m, const Cad_read_options& o) {
       if (free_edges(m.shape) == 0)
         break;
     }
+  }
+  m.stray_cavities = stray_cavities(m.shape);
+  if (o.remove_stray_cavities && !m.stray_cavities.empty()) {
+    m.shape = remove_cavities(m.shape, m.stray_cavities);
+    m.cavities_removed = m.stray_cavities.size();
   }
   if (!o.solids.empty())
     m.shape = select_solids(m.shape, o.solids, m.path);

@@ -30,7 +30,16 @@ class Enhancer {
 public:
   using K = CGAL::Exact_predicates_inexact_constructions_kernel;
 
-  Enhancer(const Geometry& g, Face_mesh& m) : m_g(g), m_m(m) {}
+  /// `anisotropic`: the face's metric is not isotropic somewhere, so shapes are judged in the
+  /// metric at each triangle (the mean of its corners' metrics) rather than in plain 3D.
+  Enhancer(const Geometry& g, Face_mesh& m, bool anisotropic = false)
+      : m_g(g), m_m(m), m_anisotropic(anisotropic) {
+    if (m_anisotropic) {
+      m_metric.reserve(m.nodes.size());
+      for (const Face_node& n : m.nodes)
+        m_metric.push_back(m_g.local_metric(n.uv).xyz);
+    }
+  }
 
   void run(int swap_passes = 3, int smoothing_passes = 3) {
     for (int i = 0; i < swap_passes; ++i)
@@ -56,7 +65,11 @@ private:
     const Vec3 ns = na.normal + nb.normal + nc.normal;
     if (!(nt.dot(ns) > 0))
       return -1;
-    return gamma_quality(na.point, nb.point, nc.point);
+    if (!m_anisotropic)
+      return gamma_quality(na.point, nb.point, nc.point);
+    const Eigen::Matrix3d t = (m_metric[a] + m_metric[b] + m_metric[c]) / 3;
+    const Eigen::Matrix3d u = Eigen::LLT<Eigen::Matrix3d>(t).matrixU();
+    return gamma_quality(u * na.point, u * nb.point, u * nc.point);
   }
   bool same_vertex(std::uint32_t i, std::uint32_t j) const {
     return m_m.nodes[i].vertex != no_vertex && m_m.nodes[i].vertex == m_m.nodes[j].vertex;
@@ -169,6 +182,11 @@ private:
       m_m.nodes[v].uv = *uv;
       m_m.nodes[v].point = m_g.point(*uv);
       m_m.nodes[v].normal = m_g.natural_normal(*uv);
+      Eigen::Matrix3d saved_metric = Eigen::Matrix3d::Zero();
+      if (m_anisotropic) {
+        saved_metric = m_metric[v];
+        m_metric[v] = m_g.local_metric(*uv).xyz;
+      }
       double new_q = 1, new_sum = 0;
       bool ok = true;
       for (const std::uint32_t* t = first; t != last && ok; ++t) {
@@ -180,13 +198,18 @@ private:
       }
       // Better on average without making the worst triangle bad: a good star may trade a little
       // of its best shape for its mean.
-      if (!ok || new_q < std::min(old_q, 0.7) || new_sum <= old_sum)
+      if (!ok || new_q < std::min(old_q, 0.7) || new_sum <= old_sum) {
         m_m.nodes[v] = saved;
+        if (m_anisotropic)
+          m_metric[v] = saved_metric;
+      }
     }
   }
 
   const Geometry& m_g;
   Face_mesh& m_m;
+  bool m_anisotropic;
+  std::vector<Eigen::Matrix3d> m_metric; // per node, on anisotropic faces only
   std::vector<std::pair<std::uint64_t, std::uint32_t>> m_edges;
   std::vector<std::size_t> m_start, m_fill;
   std::vector<std::uint32_t> m_around;

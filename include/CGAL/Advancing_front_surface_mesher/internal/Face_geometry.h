@@ -11,6 +11,8 @@
 
 #include <CGAL/Advancing_front_surface_mesher/Geometry/Types.h>
 #include <CGAL/Advancing_front_surface_mesher/internal/Curve_discretizer.h>
+#include <CGAL/Advancing_front_surface_mesher/internal/Sizing_traits.h>
+#include <CGAL/Advancing_front_surface_mesher/internal/Surface_metric.h>
 
 #include <Eigen/Dense>
 
@@ -32,7 +34,8 @@ public:
   using Point_3 = typename Traits::Point_3;
 
   Face_geometry(const Traits& t, Face_index f, const Sizing& s)
-      : m_t(t), m_f(f), m_s(s), m_box(t.parameter_bounds(f)), m_reversed(t.is_reversed(f)) {}
+      : m_t(t), m_f(f), m_s(s), m_box(t.parameter_bounds(f)), m_reversed(t.is_reversed(f)),
+        m_follow_curvature(!has_pole(t, f)) {}
 
   const Traits& traits() const { return m_t; }
   Face_index face() const { return m_f; }
@@ -66,30 +69,36 @@ public:
     return Vec2(CGAL::to_double(r.uv.x()), CGAL::to_double(r.uv.y()));
   }
 
-  /// The metric at uv. Where the first fundamental form is singular (a pole, an apex) it is
-  /// taken at a point moved towards `inward`, which stands for the nearby interior.
+  /// The parameter-space metric at uv (see local_metric()).
   Eigen::Matrix2d metric(const Vec2& uv, const Vec2& inward = Vec2::Zero()) const {
+    return local_metric(uv, inward).uv;
+  }
+
+  /// The metric at uv: the size specification's (its anisotropic metric where it has one,
+  /// G / h^2 otherwise), refined where the surface turns faster than max_surface_angle per
+  /// target length. Where the first fundamental form is singular (a pole, an apex) it is taken
+  /// at a point moved towards `inward`, which stands for the nearby interior.
+  Local_metric local_metric(const Vec2& uv, const Vec2& inward = Vec2::Zero()) const {
     Vec2 q = uv;
     const double scale = std::max(m_box.u.length(), m_box.v.length());
     Vec2 dir = inward.norm() > 0 ? Vec2(inward.normalized()) : Vec2(center() - uv);
     if (dir.norm() > 0)
       dir.normalize();
     for (int k = 0; k < 6; ++k) {
-      const Surface_derivatives e = evaluate(q, 1);
+      const Surface_derivatives e = evaluate(q, 2);
       Eigen::Matrix2d g;
       g << e.du.dot(e.du), e.du.dot(e.dv), e.du.dot(e.dv), e.dv.dot(e.dv);
       const double tr = g.trace();
-      if (g.determinant() > 1e-10 * tr * tr && tr > 0) {
-        const double h = spacing(e.point);
-        return g / (h * h);
-      }
+      if (g.determinant() > 1e-10 * tr * tr && tr > 0)
+        return regular_metric(e, g);
       q = uv + dir * scale * std::pow(10.0, -6 + k);
     }
     // A whole neighbourhood is singular: an isotropic guess keeps the front moving.
     const double h = spacing(point(uv));
     const Surface_derivatives e = evaluate(center(), 1);
     const double s = std::max(e.du.squaredNorm(), e.dv.squaredNorm());
-    return Eigen::Matrix2d::Identity() * s / (h * h);
+    return {Eigen::Matrix2d::Identity() * s / (h * h), Eigen::Matrix3d::Identity() / (h * h),
+            false};
   }
 
   /// The point on the ray from `uv` along `dir` (parameter space) whose 3D distance from
@@ -111,11 +120,49 @@ public:
   }
 
 private:
+  // Towards a pole (a cone's apex, a sphere's pole) the curvature grows without bound while
+  // the pole's fan closes the face anyway: such faces keep the specified size.
+  static bool has_pole(const Traits& t, Face_index f) {
+    for (std::size_t l = 0; l < t.number_of_loops(f); ++l)
+      for (const auto& c : t.loop(f, l))
+        if (t.is_degenerate(t.edge(c)))
+          return true;
+    return false;
+  }
+
+  Local_metric regular_metric(const Surface_derivatives& e, const Eigen::Matrix2d& g) const {
+    double k = 0;
+    if constexpr (Has_metric<Sizing, Point_3>::value) {
+      const Eigen::Matrix3d t =
+          m_s.metric(Point_3(e.point.x(), e.point.y(), e.point.z())).template cast<double>();
+      const Eigen::Matrix2d m = pull_back(t, e.du, e.dv);
+      const double finest = std::sqrt(std::max(t.eigenvalues().real().maxCoeff(), 0.0));
+      const Eigen::Matrix2d c = curvature_metric(
+          e, g, max_surface_angle, max_surface_angle * max_curvature_stretch * finest, k);
+      const Eigen::Matrix2d both = m_follow_curvature ? metric_intersection(m, c) : m;
+      return {both, lift_metric(both, g, e.du, e.dv), true};
+    } else {
+      const double h = spacing(e.point);
+      const Eigen::Matrix2d m = g / (h * h);
+      const Eigen::Matrix2d c = curvature_metric(e, g, max_surface_angle,
+                                                 max_surface_angle * max_curvature_stretch / h, k);
+      // Only where a target length would turn by more than curvature_trigger: isotropic
+      // triangles of the specified size still follow wider fillets and holes well.
+      if (m_follow_curvature && k * h > curvature_trigger) {
+        const Eigen::Matrix2d both =
+            limit_stretch(metric_intersection(m, c), g, max_curvature_stretch);
+        return {both, lift_metric(both, g, e.du, e.dv), true};
+      }
+      return {m, Eigen::Matrix3d::Identity() / (h * h), false};
+    }
+  }
+
   const Traits& m_t;
   Face_index m_f;
   const Sizing& m_s;
   Parameter_box m_box;
   bool m_reversed;
+  bool m_follow_curvature;
 };
 
 } // namespace internal

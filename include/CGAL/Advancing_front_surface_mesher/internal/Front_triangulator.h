@@ -71,6 +71,15 @@ inline double gamma_quality(const Vec3& a, const Vec3& b, const Vec3& c) {
   return den > 0 ? 16 * area2 / den : 0.0;
 }
 
+/// The shape quality measured in a metric: that of the triangle mapped to the space where the
+/// metric is the identity (the plain 3D quality for an isotropic metric).
+inline double metric_quality(const Vec3& a, const Vec3& b, const Vec3& c, const Local_metric& lm) {
+  if (!lm.anisotropic)
+    return gamma_quality(a, b, c);
+  const Eigen::Matrix3d u = Eigen::LLT<Eigen::Matrix3d>(lm.xyz).matrixU();
+  return gamma_quality(u * a, u * b, u * c);
+}
+
 /// The distance between segments [p0, p1] and [q0, q1] in 3D.
 inline double segment_distance(const Vec3& p0, const Vec3& p1, const Vec3& q0, const Vec3& q1) {
   const Vec3 d1 = p1 - p0, d2 = q1 - q0, r = p0 - q0;
@@ -295,22 +304,27 @@ private:
     const Vec2 d = nb.uv - na.uv;
     const Vec2 mid = 0.5 * (na.uv + nb.uv);
     const double h = m_g.spacing(0.5 * (na.point + nb.point));
-    const double chord = (nb.point - na.point).norm();
     const Vec2 inward(-d.y(), d.x());
     // A side on a pole has no length in 3D: its metric is taken half a target length into the
     // face, where the triangle will be, and its apex is one target length away.
-    const bool on_pole = !(chord > 1e-9 * h);
-    const Eigen::Matrix2d m =
-        on_pole ? m_g.metric(m_g.at_distance(mid, inward, na.point, 0.5 * h), inward)
-                : m_g.metric(mid, inward);
-    // The apex distance: halfway between the target and the side's own length (an isosceles
-    // triangle closer to equilateral than one with legs h), kept within what the side allows.
-    const double r = on_pole ? h : std::min(std::max(0.5 * (h + chord), 0.55 * chord), 2.0 * chord);
-    const Ideal_point ip = m_ideal({na.uv, nb.uv, na.point, nb.point, r, h}, m);
+    const bool on_pole = !((nb.point - na.point).norm() > 1e-9 * h);
+    const Local_metric lm =
+        on_pole ? m_g.local_metric(m_g.at_distance(mid, inward, na.point, 0.5 * h), inward)
+                : m_g.local_metric(mid, inward);
+    const Eigen::Matrix2d& m = lm.uv;
+    m_report.anisotropic_sides += lm.anisotropic;
+    // Lengths from here on are in the metric: the target length is 1. The apex distance is
+    // halfway between the target and the side's own length (an isosceles triangle closer to
+    // equilateral than one with legs of the target length), kept within what the side allows.
+    const Vec3 side = nb.point - na.point;
+    const double chord = std::sqrt(std::max(side.dot(lm.xyz * side), 0.0));
+    const double r =
+        on_pole ? 1.0 : std::min(std::max(0.5 * (1.0 + chord), 0.55 * chord), 2.0 * chord);
+    const Ideal_point ip = m_ideal({na.uv, nb.uv, na.point, nb.point, r, lm.xyz}, m);
 
-    // Candidates: front nodes near the ideal point, in metric distance (units of h).
+    // Candidates: front nodes near the ideal point, in metric distance.
     const Eigen::Matrix2d mi = m.inverse();
-    const double reach = lv.search * r / h;
+    const double reach = lv.search * r;
     const Vec2 ext(reach * std::sqrt(std::max(mi(0, 0), 0.0)),
                    reach * std::sqrt(std::max(mi(1, 1), 0.0)));
     std::vector<std::pair<double, std::uint32_t>>& cand = m_cand;
@@ -338,23 +352,23 @@ private:
     cand.erase(std::unique(cand.begin(), cand.end()), cand.end());
     // The new point competes as if it were at half the target distance from the ideal point:
     // existing nodes closer than that are preferred to creating a node next to them.
-    const double new_rank = 0.5 * r / h;
+    const double new_rank = 0.5 * r;
     bool tried_new = !ideal_ok;
     for (const auto& [dist, i] : cand) {
       if (!tried_new && dist > new_rank) {
         tried_new = true;
-        if (try_new(sid, ip, m, h, r, lv))
+        if (try_new(sid, ip, lm, r, lv))
           return true;
       }
       if (dist > reach && i != prev && i != next)
         continue;
-      if (valid(a, b, i, lv, m, h, r, false)) {
+      if (valid(a, b, i, lv, lm, r, false)) {
         commit(sid, i);
         return true;
       }
       ++m_report.rejected_candidates;
     }
-    if (!tried_new && try_new(sid, ip, m, h, r, lv))
+    if (!tried_new && try_new(sid, ip, lm, r, lv))
       return true;
     if (level == 2 && ideal_ok) {
       // Last resort: lower apexes on the way from the side to the ideal point.
@@ -362,15 +376,15 @@ private:
         Ideal_point q = ip;
         q.uv = mid + f * (ip.uv - mid);
         q.point = m_g.point(q.uv);
-        if (try_new(sid, q, m, h, r, lv))
+        if (try_new(sid, q, lm, r, lv))
           return true;
       }
     }
     return false;
   }
 
-  bool try_new(std::uint32_t sid, const Ideal_point& ip, const Eigen::Matrix2d& m, double h,
-               double r, const Level& lv) {
+  bool try_new(std::uint32_t sid, const Ideal_point& ip, const Local_metric& lm, double r,
+               const Level& lv) {
     if (!ip.uv.allFinite() || !ip.point.allFinite())
       return false;
     const std::uint32_t c = std::uint32_t(m_mesh->nodes.size());
@@ -378,7 +392,7 @@ private:
     m_degree.push_back(0);
     m_in.push_back(no_id);
     m_out.push_back(no_id);
-    if (valid(m_sides[sid].a, m_sides[sid].b, c, lv, m, h, r, true)) {
+    if (valid(m_sides[sid].a, m_sides[sid].b, c, lv, lm, r, true)) {
       m_grid.insert_node(c, ip.uv);
       commit(sid, c);
       return true;
@@ -396,7 +410,8 @@ private:
   }
 
   bool valid(std::uint32_t a, std::uint32_t b, std::uint32_t c, const Level& lv,
-             const Eigen::Matrix2d& m, double h, double r, bool is_new) {
+             const Local_metric& lm, double r, bool is_new) {
+    const Eigen::Matrix2d& m = lm.uv;
     const Vec2 &A = node(a).uv, &B = node(b).uv, &C = node(c).uv;
     if (!left_turn(A, B, C))
       return false;
@@ -420,20 +435,20 @@ private:
         if (n.squaredNorm() > 0.25 && nt.dot(n) < corner_cos_normal * ntn)
           return false;
       }
-      if (gamma_quality(pa, pb, pc) < lv.quality)
+      if (metric_quality(pa, pb, pc, lm) < lv.quality)
         return false;
     }
     const Vec2 lo = A.cwiseMin(B).cwiseMin(C), hi = A.cwiseMax(B).cwiseMax(C);
     const bool ac_closes = find_side(c, a) != no_id, cb_closes = find_side(b, c) != no_id;
     if (!topologically_valid(a, b, c, ac_closes, cb_closes))
       return false;
-    if (is_new && !clearance_ok(c, m, h, r, lv))
+    if (is_new && !clearance_ok(c, m, r, lv))
       return false;
     // No front node next to a new edge either: passing that close would leave a sliver pocket
     // in the front (rows of nodes on symmetric surfaces are exactly collinear).
-    if (!ac_closes && !edge_clear(a, c, m, h, r, lv))
+    if (!ac_closes && !edge_clear(a, c, m, r, lv))
       return false;
-    if (!cb_closes && !edge_clear(c, b, m, h, r, lv))
+    if (!cb_closes && !edge_clear(c, b, m, r, lv))
       return false;
     // Where the parametrization is distorted, 2D and 3D can disagree (paper section 3): the new
     // edges must also keep a 3D distance from the nearby front sides.
@@ -558,9 +573,9 @@ private:
     return ok;
   }
 
-  bool edge_clear(std::uint32_t i, std::uint32_t j, const Eigen::Matrix2d& m, double h, double r,
+  bool edge_clear(std::uint32_t i, std::uint32_t j, const Eigen::Matrix2d& m, double r,
                   const Level& lv) {
-    const double need = 0.5 * lv.clearance * r / h;
+    const double need = 0.5 * lv.clearance * r;
     const Eigen::Matrix2d mi = m.inverse();
     const Vec2 ext(need * std::sqrt(std::max(mi(0, 0), 0.0)),
                    need * std::sqrt(std::max(mi(1, 1), 0.0)));
@@ -592,10 +607,9 @@ private:
   }
 
   // A new node keeps a distance from the front: from its nodes and sides, in the metric.
-  bool clearance_ok(std::uint32_t c, const Eigen::Matrix2d& m, double h, double r,
-                    const Level& lv) {
-    const double need = lv.clearance * r / h; // metric units
-    const double need_node = lv.node_clearance * r / h;
+  bool clearance_ok(std::uint32_t c, const Eigen::Matrix2d& m, double r, const Level& lv) {
+    const double need = lv.clearance * r; // metric units
+    const double need_node = lv.node_clearance * r;
     const double far = std::max(need, need_node);
     const Eigen::Matrix2d mi = m.inverse();
     const Vec2 ext(far * std::sqrt(std::max(mi(0, 0), 0.0)),

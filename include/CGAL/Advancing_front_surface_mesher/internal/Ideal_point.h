@@ -26,13 +26,15 @@ struct Ideal_point {
   bool converged;
 };
 
-/// One side: its ends in parameter space and in 3D, the target distance `r` (3D) of the apex
-/// from both ends, and the parameter-space direction towards the unmeshed region.
+/// One side: its ends in parameter space and in 3D, the 3D metric at the side, and the target
+/// distance `r` of the apex from both ends, measured in that metric.
 struct Side_geometry {
   Vec2 uv_a, uv_b;
   Vec3 a, b;
-  double r; ///< the apex's target distance from both ends
-  double h; ///< the target spacing at the side (one unit of the metric)
+  double r;          ///< the apex's target distance from both ends (metric units)
+  Eigen::Matrix3d t; ///< the 3D metric: the target length has unit length
+
+  double length(const Vec3& v) const { return std::sqrt(std::max(v.dot(t * v), 0.0)); }
 };
 
 template <class Geometry>
@@ -81,14 +83,14 @@ private:
         q && (*q - mid).norm() < (s.uv_b - s.uv_a).norm())
       mid = *q;
     const Vec2 n = metric_normal(s.uv_b - s.uv_a, metric);
-    const double half = 0.5 * (s.b - s.a).norm();
+    const double half = 0.5 * s.length(s.b - s.a);
     const double height = std::sqrt(std::max(s.r * s.r - half * half, 0.25 * s.r * s.r));
     // Stage 2: Newton from mid + alpha * height * n, alpha reduced on each restart; the best
     // point seen is kept.
     Ideal_point best{mid, m_g.point(mid), false};
     double best_res = std::numeric_limits<double>::infinity();
     double alpha = 1.0;
-    const double target_h = height / s.h; // n has unit metric length: one target length h
+    const double target_h = height; // n has unit metric length: one target length
     for (int k = 0; k < 5; ++k) {
       if (k > 0)
         ++m_st.restarts;
@@ -109,7 +111,7 @@ private:
     ++m_st.fallbacks;
     const Vec3 nn = m_g.natural_normal(mid);
     const Vec3 dir = nn.cross(s.b - s.a).normalized();
-    const Vec3 p3 = 0.5 * (s.a + s.b) + height * dir;
+    const Vec3 p3 = 0.5 * (s.a + s.b) + height / s.length(dir) * dir;
     if (const auto q = m_g.project(p3, mid + target_h * n); q && on_left(s, *q)) {
       const Vec3 x = m_g.point(*q);
       const double res = residual(s, x);
@@ -127,23 +129,23 @@ private:
 
   double residual(const Side_geometry& s, const Vec3& x) const {
     const double r2 = s.r * s.r;
-    return std::max(std::abs((x - s.a).squaredNorm() - r2),
-                    std::abs((x - s.b).squaredNorm() - r2)) /
-           r2;
+    const Vec3 xa = x - s.a, xb = x - s.b;
+    return std::max(std::abs(xa.dot(s.t * xa) - r2), std::abs(xb.dot(s.t * xb) - r2)) / r2;
   }
 
   // Newton on F(x) = (|S(x) - A|^2 - r^2, |S(x) - B|^2 - r^2); for a side whose ends coincide in
   // 3D (at a pole) the two equations are one, solved along the starting direction.
   bool newton(const Side_geometry& s, Vec2 x, Ideal_point& out, double& res, int iterations) {
     const double r2 = s.r * s.r;
-    const bool collapsed = (s.b - s.a).norm() < 1e-9 * s.r;
+    const bool collapsed = s.length(s.b - s.a) < 1e-9 * s.r;
     const Vec2 dir = (x - 0.5 * (s.uv_a + s.uv_b)).normalized();
     const double span = std::max(m_g.box().u.length(), m_g.box().v.length());
     for (int it = 0; it < iterations; ++it) {
       ++m_st.newton_iterations;
       const Surface_derivatives e = m_g.evaluate(x, 1);
       const Vec3 ra = e.point - s.a, rb = e.point - s.b;
-      const Vec2 f(ra.squaredNorm() - r2, rb.squaredNorm() - r2);
+      const Vec3 ta = s.t * ra, tb = s.t * rb;
+      const Vec2 f(ra.dot(ta) - r2, rb.dot(tb) - r2);
       res = std::max(std::abs(f.x()), std::abs(f.y())) / r2;
       out.uv = x;
       out.point = e.point;
@@ -153,13 +155,13 @@ private:
         return true;
       Vec2 step;
       if (collapsed) {
-        const double df = 2 * ra.dot(e.du * dir.x() + e.dv * dir.y());
+        const double df = 2 * ta.dot(e.du * dir.x() + e.dv * dir.y());
         if (!(std::abs(df) > 0))
           return false;
         step = -f.x() / df * dir;
       } else {
         Eigen::Matrix2d j;
-        j << 2 * ra.dot(e.du), 2 * ra.dot(e.dv), 2 * rb.dot(e.du), 2 * rb.dot(e.dv);
+        j << 2 * ta.dot(e.du), 2 * ta.dot(e.dv), 2 * tb.dot(e.du), 2 * tb.dot(e.dv);
         const double det = j.determinant();
         if (!(std::abs(det) > 1e-14 * j.squaredNorm()))
           return false;
@@ -172,9 +174,7 @@ private:
     const Surface_derivatives e = m_g.evaluate(x, 0);
     out.uv = x;
     out.point = e.point;
-    res = std::max(std::abs((e.point - s.a).squaredNorm() - r2),
-                   std::abs((e.point - s.b).squaredNorm() - r2)) /
-          r2;
+    res = residual(s, e.point);
     return res < 1e-6;
   }
 

@@ -1,0 +1,121 @@
+// Copyright (c) 2026 The Advancing_front_surface_mesher authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Author(s): The Advancing_front_surface_mesher authors
+
+#ifndef CGAL_ADVANCING_FRONT_SURFACE_MESHER_INTERNAL_SURFACE_METRIC_H
+#define CGAL_ADVANCING_FRONT_SURFACE_MESHER_INTERNAL_SURFACE_METRIC_H
+
+// The metric of the size specification pulled back to a face's parameter space, limited by the
+// surface's curvature, and pushed forward again to 3D for the distances the triangulator
+// measures. A metric M says which vectors have the target length: those with v^T M v == 1.
+
+#include <CGAL/Advancing_front_surface_mesher/Geometry/Types.h>
+
+#include <Eigen/Dense>
+#include <Eigen/Eigenvalues>
+
+#include <algorithm>
+#include <cmath>
+
+namespace CGAL {
+namespace Advancing_front_surface_mesher {
+namespace internal {
+
+/// The largest angle the surface normal may turn through along one element side, across the
+/// direction of strongest curvature: as on curves, ten elements around a full cylinder, so that a
+/// tube thinner than the size is still a closed prism whose triangles face outwards.
+constexpr double max_surface_angle = 2 * 3.14159265358979323846 / 10;
+/// The turning within one target length beyond which an isotropic size gives way to the
+/// curvature: fewer than four elements around a full cylinder cannot close it.
+constexpr double curvature_trigger = 3.14159265358979323846 / 2;
+/// How much longer than across the curvature an element may be along it, when the size
+/// specification is isotropic and only the curvature asks for a smaller size; also how much
+/// smaller than the specified size the curvature may make it.
+constexpr double max_curvature_stretch = 10;
+
+/// A metric at one point of a face: in parameter space (2 x 2) and in 3D space (3 x 3, exact on
+/// the tangent plane, the finest tangent size along the normal).
+struct Local_metric {
+  Eigen::Matrix2d uv;
+  Eigen::Matrix3d xyz;
+  bool anisotropic; ///< differs from G / h^2 for a scalar h
+};
+
+/// The metric that is at least as fine as both `a` and `b` in every direction and no finer
+/// (simultaneous reduction; `a` positive definite, `b` positive semi-definite).
+inline Eigen::Matrix2d metric_intersection(const Eigen::Matrix2d& a, const Eigen::Matrix2d& b) {
+  const Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::Matrix2d> es(b, a);
+  if (es.info() != Eigen::Success)
+    return a;
+  // V^T a V = I and V^T b V = diag(lambda): in the basis V, a is the identity.
+  const Eigen::Matrix2d vi = es.eigenvectors().inverse();
+  const Eigen::Vector2d l = es.eigenvalues().cwiseMax(1.0);
+  return vi.transpose() * l.asDiagonal() * vi;
+}
+
+/// The curvature metric in parameter space: along each principal direction, one target length
+/// per `angle` of turning (zero where the surface is flat). Curvatures are clamped to
+/// `max_curvature` (a cone's grows without bound towards its apex) and the largest one seen
+/// is returned in `curvature`.
+inline Eigen::Matrix2d curvature_metric(const Surface_derivatives& e, const Eigen::Matrix2d& g,
+                                        double angle, double max_curvature, double& curvature) {
+  const Vec3 n = e.du.cross(e.dv).normalized();
+  Eigen::Matrix2d second;
+  second << e.duu.dot(n), e.duv.dot(n), e.duv.dot(n), e.dvv.dot(n);
+  const Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::Matrix2d> es(second, g);
+  curvature = 0;
+  if (es.info() != Eigen::Success || !second.allFinite())
+    return Eigen::Matrix2d::Zero();
+  Eigen::Matrix2d m = Eigen::Matrix2d::Zero();
+  for (int i = 0; i < 2; ++i) {
+    // x^T G x = 1: the covector of a unit principal direction is G x.
+    const Eigen::Vector2d w = g * es.eigenvectors().col(i);
+    const double k = std::min(std::abs(es.eigenvalues()(i)), max_curvature);
+    curvature = std::max(curvature, k);
+    m += (k / angle) * (k / angle) * w * w.transpose();
+  }
+  return m;
+}
+
+/// Raises the smaller eigenvalue of `m` (relative to `g`) so that lengths differ by at most
+/// `stretch` between the principal directions.
+inline Eigen::Matrix2d limit_stretch(const Eigen::Matrix2d& m, const Eigen::Matrix2d& g,
+                                     double stretch) {
+  const Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::Matrix2d> es(m, g);
+  if (es.info() != Eigen::Success)
+    return m;
+  Eigen::Vector2d l = es.eigenvalues();
+  l(0) = std::max(l(0), l(1) / (stretch * stretch));
+  // m = G Y diag(l) Y^T G with Y^T G Y = I.
+  const Eigen::Matrix2d gy = g * es.eigenvectors();
+  return gy * l.asDiagonal() * gy.transpose();
+}
+
+/// The 3D metric of a parameter-space metric `m`: on the tangent plane, the length of J w is
+/// that of w; along the normal, the finest tangent length.
+inline Eigen::Matrix3d lift_metric(const Eigen::Matrix2d& m, const Eigen::Matrix2d& g,
+                                   const Vec3& du, const Vec3& dv) {
+  Eigen::Matrix<double, 3, 2> j;
+  j.col(0) = du;
+  j.col(1) = dv;
+  const Eigen::Matrix2d gi = g.inverse();
+  const Eigen::Matrix<double, 3, 2> p = j * gi; // the pseudo-inverse's transpose
+  const Vec3 n = du.cross(dv).normalized();
+  const Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::Matrix2d> es(m, g);
+  const double finest = es.info() == Eigen::Success ? es.eigenvalues()(1) : m.trace() / g.trace();
+  return p * m * p.transpose() + finest * n * n.transpose();
+}
+
+/// The parameter-space metric of a 3D metric `t` at a point with first derivatives du, dv.
+inline Eigen::Matrix2d pull_back(const Eigen::Matrix3d& t, const Vec3& du, const Vec3& dv) {
+  Eigen::Matrix<double, 3, 2> j;
+  j.col(0) = du;
+  j.col(1) = dv;
+  return j.transpose() * t * j;
+}
+
+} // namespace internal
+} // namespace Advancing_front_surface_mesher
+} // namespace CGAL
+
+#endif
