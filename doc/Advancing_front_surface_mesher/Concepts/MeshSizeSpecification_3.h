@@ -34,7 +34,10 @@ public:
   /// The anisotropic metric at `p`: a symmetric positive definite 3 x 3 matrix `M` (an
   /// `Eigen::Matrix3d`) in which a vector `v` of the ideal length and direction has
   /// `sqrt(v^T M v) == 1`. Its eigenvectors are the stretching directions, and
-  /// `1 / sqrt(eigenvalue)` the target lengths along them.
+  /// `1 / sqrt(eigenvalue)` the target lengths along them. When present, the triangulator
+  /// meshes in this metric (pulled back to each face's parameter space); `spacing()` then
+  /// serves the curve discretization and the front priority, and should return the smallest
+  /// target length at `p`.
   unspecified_type metric(const Point_3& p) const;
   /// @}
 };

@@ -10,6 +10,7 @@
 // the nodes divide that integral evenly (smooth spacing, no tiny last segment).
 
 #include <CGAL/Advancing_front_surface_mesher/Geometry/Types.h>
+#include <CGAL/Advancing_front_surface_mesher/internal/Sizing_traits.h>
 
 #include <CGAL/number_utils.h>
 
@@ -55,6 +56,18 @@ Edge_discretization discretize_edge(const Traits& tr, typename Traits::Edge_inde
   auto spacing = [&](const Vec3& x) {
     return CGAL::to_double(sizing.spacing(Point_3(x.x(), x.y(), x.z())));
   };
+  // The size specification's nodes per unit length along the unit tangent: from its metric
+  // where it has one (a stretched size gives long segments along its long direction).
+  auto size_density = [&](const Vec3& x, const Vec3& tangent) {
+    if constexpr (Has_metric<Sizing, Point_3>::value) {
+      if (tangent.allFinite()) {
+        const Eigen::Matrix3d m =
+            sizing.metric(Point_3(x.x(), x.y(), x.z())).template cast<double>();
+        return std::sqrt(std::max(tangent.dot(m * tangent), 0.0));
+      }
+    }
+    return 1.0 / spacing(x);
+  };
   // Nodes per unit length: the size specification's, and at least one per max_segment_angle of
   // turning, so that a hole or fillet much smaller than the size is still a polygon that keeps
   // its shape (and its distance to the loops around it).
@@ -66,7 +79,7 @@ Edge_discretization discretize_edge(const Traits& tr, typename Traits::Edge_inde
                   CGAL::to_double(ev.d2.z()));
     const double speed = d1.norm();
     const double curvature = speed > 0 ? d1.cross(d2).norm() / (speed * speed * speed) : 0.0;
-    return std::max(1.0 / spacing(to_vec3(ev.point)), curvature / max_segment_angle);
+    return std::max(size_density(to_vec3(ev.point), d1 / speed), curvature / max_segment_angle);
   };
   // Samples dense enough that h varies little between them: a first coarse estimate of the
   // segment count sets the final sampling.
