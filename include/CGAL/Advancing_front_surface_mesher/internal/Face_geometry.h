@@ -35,7 +35,7 @@ public:
 
   Face_geometry(const Traits& t, Face_index f, const Sizing& s)
       : m_t(t), m_f(f), m_s(s), m_box(t.parameter_bounds(f)), m_reversed(t.is_reversed(f)),
-        m_follow_curvature(!has_pole(t, f)) {}
+        m_follow_curvature(!has_pole(t, f) && curved_beyond_size()) {}
 
   const Traits& traits() const { return m_t; }
   Face_index face() const { return m_f; }
@@ -85,7 +85,7 @@ public:
     if (dir.norm() > 0)
       dir.normalize();
     for (int k = 0; k < 6; ++k) {
-      const Surface_derivatives e = evaluate(q, 2);
+      const Surface_derivatives e = evaluate(q, m_follow_curvature ? 2 : 1);
       Eigen::Matrix2d g;
       g << e.du.dot(e.du), e.du.dot(e.dv), e.du.dot(e.dv), e.dv.dot(e.dv);
       const double tr = g.trace();
@@ -130,31 +130,81 @@ private:
     return false;
   }
 
+  // The largest target length at p, whatever the direction.
+  double coarsest_length(const Vec3& p) const {
+    if constexpr (Has_metric<Sizing, Point_3>::value) {
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es;
+      es.computeDirect(m_s.metric(Point_3(p.x(), p.y(), p.z())).template cast<double>(),
+                       Eigen::EigenvaluesOnly);
+      return es.eigenvalues()(0) > 0 ? 1 / std::sqrt(es.eigenvalues()(0)) : spacing(p);
+    } else {
+      return spacing(p);
+    }
+  }
+
+  // Whether the curvature may ask for a finer size anywhere on the face, from a grid of samples
+  // (with a margin of two for what lies between them); the other faces skip the second
+  // derivatives.
+  bool curved_beyond_size() const {
+    constexpr int n = 8;
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j) {
+        const Vec2 uv(m_box.u.min + m_box.u.length() * (i + 0.5) / n,
+                      m_box.v.min + m_box.v.length() * (j + 0.5) / n);
+        const Surface_derivatives e = evaluate(uv, 2);
+        Eigen::Matrix2d g;
+        g << e.du.dot(e.du), e.du.dot(e.dv), e.du.dot(e.dv), e.dv.dot(e.dv);
+        const double tr = g.trace();
+        if (!(g.determinant() > 1e-10 * tr * tr && tr > 0))
+          continue;
+        if (2 * curvature_bound(e, g) * coarsest_length(e.point) > curvature_trigger)
+          return true;
+      }
+    return false;
+  }
+
   Local_metric regular_metric(const Surface_derivatives& e, const Eigen::Matrix2d& g) const {
-    double k = 0;
     if constexpr (Has_metric<Sizing, Point_3>::value) {
       const Eigen::Matrix3d t =
           m_s.metric(Point_3(e.point.x(), e.point.y(), e.point.z())).template cast<double>();
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es;
+      es.computeDirect(t, Eigen::EigenvaluesOnly);
+      const double lmin = es.eigenvalues()(0), lmax = es.eigenvalues()(2);
+      // An isotropic metric (a uniform size's) is a scalar size.
+      if (lmax <= lmin * (1 + 1e-9) && lmin > 0)
+        return isotropic_metric(e, g, 1 / std::sqrt(lmin));
       const Eigen::Matrix2d m = pull_back(t, e.du, e.dv);
-      const double finest = std::sqrt(std::max(t.eigenvalues().real().maxCoeff(), 0.0));
-      const Eigen::Matrix2d c = curvature_metric(
-          e, g, max_surface_angle, max_surface_angle * max_curvature_stretch * finest, k);
-      const Eigen::Matrix2d both = m_follow_curvature ? metric_intersection(m, c) : m;
-      return {both, lift_metric(both, g, e.du, e.dv), true};
+      double k = 0;
+      if (m_follow_curvature && curvature_bound(e, g) / std::sqrt(lmax) > curvature_trigger) {
+        const Eigen::Matrix2d c =
+            curvature_metric(e, g, max_surface_angle,
+                             max_surface_angle * max_curvature_stretch * std::sqrt(lmax), k);
+        const Eigen::Matrix2d both = metric_intersection(m, c);
+        return {both, lift_metric(both, g, e.du, e.dv), true};
+      }
+      return {m, lift_metric(m, g, e.du, e.dv), true};
     } else {
-      const double h = spacing(e.point);
-      const Eigen::Matrix2d m = g / (h * h);
+      return isotropic_metric(e, g, spacing(e.point));
+    }
+  }
+
+  // The metric of a scalar size h, refined across the curvature only where a target length
+  // would turn by more than curvature_trigger: isotropic triangles of the size still follow
+  // wider fillets and holes well.
+  Local_metric isotropic_metric(const Surface_derivatives& e, const Eigen::Matrix2d& g,
+                                double h) const {
+    const Eigen::Matrix2d m = g / (h * h);
+    if (m_follow_curvature && curvature_bound(e, g) * h > curvature_trigger) {
+      double k = 0;
       const Eigen::Matrix2d c = curvature_metric(e, g, max_surface_angle,
                                                  max_surface_angle * max_curvature_stretch / h, k);
-      // Only where a target length would turn by more than curvature_trigger: isotropic
-      // triangles of the specified size still follow wider fillets and holes well.
-      if (m_follow_curvature && k * h > curvature_trigger) {
+      if (k * h > curvature_trigger) {
         const Eigen::Matrix2d both =
             limit_stretch(metric_intersection(m, c), g, max_curvature_stretch);
         return {both, lift_metric(both, g, e.du, e.dv), true};
       }
-      return {m, Eigen::Matrix3d::Identity() / (h * h), false};
     }
+    return {m, Eigen::Matrix3d::Identity() / (h * h), false};
   }
 
   const Traits& m_t;

@@ -77,6 +77,16 @@ inline Eigen::Matrix2d curvature_metric(const Surface_derivatives& e, const Eige
   return m;
 }
 
+/// An upper bound of the principal curvatures' magnitude, without solving for them:
+/// k1^2 + k2^2 = trace(S^2) for the shape operator S = G^-1 II.
+inline double curvature_bound(const Surface_derivatives& e, const Eigen::Matrix2d& g) {
+  const Vec3 n = e.du.cross(e.dv).normalized();
+  Eigen::Matrix2d second;
+  second << e.duu.dot(n), e.duv.dot(n), e.duv.dot(n), e.dvv.dot(n);
+  const Eigen::Matrix2d s = g.inverse() * second;
+  return std::sqrt(std::max((s * s).trace(), 0.0));
+}
+
 /// Raises the smaller eigenvalue of `m` (relative to `g`) so that lengths differ by at most
 /// `stretch` between the principal directions.
 inline Eigen::Matrix2d limit_stretch(const Eigen::Matrix2d& m, const Eigen::Matrix2d& g,
