@@ -1,0 +1,77 @@
+// Copyright (c) 2026 The Advancing_front_surface_mesher authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Nanoseconds per spacing() query of the size specifications, for growing numbers of sources.
+// Sources are spread over a cube whose side grows with the cube root of their number, so that
+// about the same share of the points is refined at every count (printed).
+// Usage: afsm_bench_sizing [queries]
+
+#include <CGAL/Advancing_front_surface_mesher/Sizing/Source_mesh_size_3.h>
+#include <CGAL/Advancing_front_surface_mesher/Sizing/Uniform_mesh_size_3.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Random.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <vector>
+
+namespace AFSM = CGAL::Advancing_front_surface_mesher;
+using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+using P = K::Point_3;
+
+template <class Size>
+double ns_per_query(const Size& s, const std::vector<P>& q, double& sink) {
+  const auto t0 = std::chrono::steady_clock::now();
+  for (const P& p : q)
+    sink += CGAL::to_double(s.spacing(p));
+  const auto t1 = std::chrono::steady_clock::now();
+  return std::chrono::duration<double, std::nano>(t1 - t0).count() / double(q.size());
+}
+
+int main(int argc, char** argv) {
+  const std::size_t queries = argc > 1 ? std::size_t(std::atol(argv[1])) : 1000000;
+  double sink = 0;
+  std::printf("| specification | sources | ns per query | queries finer than the background |\n");
+  std::printf("|---|---|---|---|\n");
+  {
+    const AFSM::Uniform_mesh_size_3<K> u(1.0);
+    std::vector<P> q(queries, P(0, 0, 0));
+    std::printf("| uniform | 0 | %.1f | 0 |\n", ns_per_query(u, q, sink));
+  }
+  for (std::size_t n : {10u, 1000u, 100000u}) {
+    CGAL::Random rnd(1);
+    // About one source per 1000 unit cubes; reach about 5 units.
+    const double side = 10 * std::cbrt(double(n));
+    AFSM::Source_mesh_size_3<K> s(10.0);
+    auto rp = [&] {
+      return P(rnd.get_double(0, side), rnd.get_double(0, side), rnd.get_double(0, side));
+    };
+    for (std::size_t i = 0; i < n; ++i) {
+      const P a = rp();
+      const double delta = rnd.get_double(1, 3), r1 = rnd.get_double(0, 1);
+      const double r2 = r1 + rnd.get_double(0.5, 1.5);
+      if (i % 3 == 0)
+        s.insert_point_source(a, delta, r1, r2);
+      else if (i % 3 == 1)
+        s.insert_line_source(a, P(a.x() + 2, a.y() + 1, a.z()), delta, r1, r2);
+      else
+        s.insert_triangle_source(a, P(a.x() + 2, a.y(), a.z()), P(a.x(), a.y() + 2, a.z()), delta,
+                                 r1, r2);
+    }
+    std::vector<P> q;
+    q.reserve(queries);
+    for (std::size_t i = 0; i < queries; ++i)
+      q.push_back(rp());
+    s.spacing(q[0]); // builds the index
+    // The share of query points some source refines, on a sample.
+    std::size_t hits = 0;
+    const std::size_t sample = std::min<std::size_t>(queries, 10000);
+    for (std::size_t i = 0; i < sample; ++i)
+      hits += s.spacing(q[i]) < 10.0;
+    std::printf("| sources (point, line, triangle) | %zu | %.1f | %.2f |\n", n,
+                ns_per_query(s, q, sink), double(hits) / double(sample));
+  }
+  std::fprintf(stderr, "(checksum %g)\n", sink);
+}

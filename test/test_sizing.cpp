@@ -1,0 +1,174 @@
+// Copyright (c) 2026 The Advancing_front_surface_mesher authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Point, line and triangle sources: the FLITE convention, the index against a linear scan,
+// changes and the regions they report, bad input, and meshes graded by them.
+
+#include "test_support.h"
+
+#include <CGAL/Advancing_front_surface_mesher.h>
+#include <CGAL/Advancing_front_surface_mesher/Sizing/Source_mesh_size_3.h>
+
+#include <CGAL/Polygon_mesh_processing/self_intersections.h>
+#include <CGAL/Random.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/helpers.h>
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <limits>
+#include <vector>
+
+namespace AFSM = CGAL::Advancing_front_surface_mesher;
+namespace PMP = CGAL::Polygon_mesh_processing;
+using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+using P = K::Point_3;
+using Sources = AFSM::Source_mesh_size_3<K>;
+
+namespace {
+
+// FLITE: delta within r1, doubling every r2 - r1 beyond, never above the background.
+double flite(double d, double delta, double r1, double r2, double bg) {
+  return std::min(bg, delta * std::exp2(std::max(0.0, d - r1) / (r2 - r1)));
+}
+
+bool inside(const CGAL::Bbox_3& b, const P& p) {
+  return p.x() >= b.xmin() && p.x() <= b.xmax() && p.y() >= b.ymin() && p.y() <= b.ymax() &&
+         p.z() >= b.zmin() && p.z() <= b.zmax();
+}
+
+} // namespace
+
+TEST_CASE("point, line and triangle sources follow the FLITE convention", "[sizing]") {
+  Sources s(1.0);
+  s.insert_point_source(P(0, 0, 0), 0.1, 0.5, 1.5);
+  CHECK(s.spacing(P(0.3, 0, 0)) == Approx(0.1));
+  CHECK(s.spacing(P(0, 1.5, 0)) == Approx(0.2)); // doubled after r2 - r1
+  CHECK(s.spacing(P(0, 0, 2.5)) == Approx(0.4));
+  CHECK(s.spacing(P(9, 9, 9)) == Approx(1.0)); // the background
+  Sources l(1.0);
+  l.insert_line_source(P(0, 0, 0), P(10, 0, 0), 0.05, 0.2, 0.7);
+  for (double d : {0.1, 0.45, 0.9, 1.6, 3.0}) {
+    CHECK(l.spacing(P(4, d, 0)) == Approx(flite(d, 0.05, 0.2, 0.7, 1.0)));  // beside it
+    CHECK(l.spacing(P(-d, 0, 0)) == Approx(flite(d, 0.05, 0.2, 0.7, 1.0))); // beyond an end
+  }
+  Sources t(2.0);
+  t.insert_triangle_source(P(0, 0, 0), P(4, 0, 0), P(0, 4, 0), 0.1, 0.3, 0.8);
+  for (double d : {0.2, 0.55, 1.3, 2.0}) {
+    CHECK(t.spacing(P(1, 1, d)) == Approx(flite(d, 0.1, 0.3, 0.8, 2.0)));  // above the inside
+    CHECK(t.spacing(P(1, 1, -d)) == Approx(flite(d, 0.1, 0.3, 0.8, 2.0))); // below
+    CHECK(t.spacing(P(-d, 1, 0)) == Approx(flite(d, 0.1, 0.3, 0.8, 2.0))); // beside an edge
+  }
+  CHECK(t.min_spacing() == Approx(0.1));
+}
+
+TEST_CASE("thousands of sources: the index finds what a linear scan finds", "[sizing]") {
+  CGAL::Random rnd(7);
+  Sources s(1.0);
+  struct Raw {
+    int kind;
+    P a, b, c;
+    double delta, r1, r2;
+  };
+  std::vector<Raw> raw;
+  auto rp = [&] { return P(rnd.get_double(0, 10), rnd.get_double(0, 10), rnd.get_double(0, 10)); };
+  for (int i = 0; i < 3000; ++i) {
+    const P a = rp();
+    const P b(a.x() + rnd.get_double(0.1, 1), a.y() + rnd.get_double(-1, 1), a.z());
+    const P c(a.x(), a.y() + rnd.get_double(0.1, 1), a.z() + rnd.get_double(-1, 1));
+    const double delta = rnd.get_double(0.01, 0.5), r1 = rnd.get_double(0, 0.3),
+                 r2 = r1 + rnd.get_double(0.05, 1);
+    const int kind = i % 3;
+    if (kind == 0)
+      s.insert_point_source(a, delta, r1, r2);
+    else if (kind == 1)
+      s.insert_line_source(a, b, delta, r1, r2);
+    else
+      s.insert_triangle_source(a, b, c, delta, r1, r2);
+    raw.push_back({kind, a, b, c, delta, r1, r2});
+  }
+  for (int q = 0; q < 2000; ++q) {
+    const P p(rnd.get_double(-1, 11), rnd.get_double(-1, 11), rnd.get_double(-1, 11));
+    double expect = 1.0;
+    for (const Raw& r : raw) {
+      const double d2 = r.kind == 0   ? CGAL::squared_distance(p, r.a)
+                        : r.kind == 1 ? CGAL::squared_distance(p, K::Segment_3(r.a, r.b))
+                                      : CGAL::squared_distance(p, K::Triangle_3(r.a, r.b, r.c));
+      expect = std::min(expect, flite(std::sqrt(d2), r.delta, r.r1, r.r2, 1.0));
+    }
+    REQUIRE(s.spacing(p) == Approx(expect).epsilon(1e-12));
+    // A box around the point never claims more than the point's size.
+    const CGAL::Bbox_3 box(p.x() - 0.3, p.y() - 0.3, p.z() - 0.3, p.x(), p.y(), p.z());
+    REQUIRE(s.min_spacing(box) <= s.spacing(p) * (1 + 1e-12));
+  }
+}
+
+TEST_CASE("changes are seen by the next query and reported as changed regions", "[sizing]") {
+  Sources s(1.0);
+  const std::size_t v0 = s.version();
+  CHECK(s.changed_since(v0).xmin() > s.changed_since(v0).xmax()); // nothing yet
+  const auto id = s.insert_point_source(P(0, 0, 0), 0.25, 0.5, 1.0);
+  // Reach: r1 + (r2 - r1) log2(1 / 0.25) = 1.5.
+  const CGAL::Bbox_3 r = s.changed_since(v0);
+  CHECK(r.xmin() == Approx(-1.5));
+  CHECK(r.xmax() == Approx(1.5));
+  CHECK(s.spacing(P(0, 0, 0)) == Approx(0.25));
+  const std::size_t v1 = s.version();
+  s.move(id, P(5, 0, 0));
+  CHECK(s.spacing(P(0, 0, 0)) == Approx(1.0));
+  CHECK(s.spacing(P(5, 0, 0.2)) == Approx(0.25));
+  const CGAL::Bbox_3 moved = s.changed_since(v1);
+  CHECK(inside(moved, P(0, 0, 0))); // where it was
+  CHECK(inside(moved, P(5, 0, 0))); // where it is
+  CHECK_FALSE(inside(moved, P(2.5, 3, 0)));
+  const std::size_t v2 = s.version();
+  s.change(id, 0.1, 0.5, 1.0);
+  CHECK(s.spacing(P(5, 0, 0)) == Approx(0.1));
+  CHECK(inside(s.changed_since(v2), P(5, 0, 1.9)));
+  s.remove(id);
+  CHECK(s.spacing(P(5, 0, 0)) == Approx(1.0));
+  CHECK(s.number_of_sources() == 0);
+  CHECK(s.version() > v2);
+  s.set_background(0.5);
+  CHECK(s.spacing(P(7, 7, 7)) == Approx(0.5));
+}
+
+TEST_CASE("bad sources are refused with a clear error", "[sizing][errors]") {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  CHECK_THROWS_WITH(Sources(-1.0), Catch::Contains("background size must be a positive"));
+  Sources s(1.0);
+  CHECK_THROWS_WITH(s.insert_point_source(P(0, 0, 0), -0.1, 0, 1), Catch::Contains("delta"));
+  CHECK_THROWS_WITH(s.insert_point_source(P(0, 0, 0), 0.1, 1, 0.5), Catch::Contains("r1 < r2"));
+  CHECK_THROWS_WITH(s.insert_point_source(P(0, 0, 0), nan, 0, 1), Catch::Contains("delta"));
+  CHECK_THROWS_WITH(s.insert_point_source(P(nan, 0, 0), 0.1, 0, 1), Catch::Contains("not finite"));
+  CHECK_THROWS_WITH(s.insert_line_source(P(1, 1, 1), P(1, 1, 1), 0.1, 0, 1),
+                    Catch::Contains("ends coincide"));
+  CHECK_THROWS_WITH(s.insert_triangle_source(P(0, 0, 0), P(1, 0, 0), P(2, 0, 0), 0.1, 0, 1),
+                    Catch::Contains("collinear"));
+  const auto id = s.insert_point_source(P(0, 0, 0), 0.1, 0, 1);
+  s.remove(id);
+  CHECK_THROWS_WITH(s.remove(id), Catch::Contains("does not exist"));
+  CHECK_THROWS_WITH(s.move(99, P(0, 0, 0)), Catch::Contains("source 99"));
+}
+
+TEST_CASE("line and triangle sources grade a mesh that stays valid", "[sizing][mesher]") {
+  using Mesh = CGAL::Surface_mesh<P>;
+  const AFSM::Brep_3 b = AFSM::make_box(AFSM::Vec3(0, 0, 0), AFSM::Vec3(2, 1, 0.5));
+  const AFSM::Native_brep_traits_3<> t(b);
+  Sources s(0.2);
+  s.insert_line_source(P(0, 0, 0.5), P(2, 0, 0.5), 0.03, 0.05, 0.2);
+  s.insert_triangle_source(P(1.5, 0.5, 0), P(2, 0.5, 0), P(2, 1, 0), 0.04, 0.0, 0.2);
+  Mesh m;
+  const auto r = CGAL::advancing_front_surface_mesh(t, s, m);
+  REQUIRE(r.is_success());
+  CHECK(CGAL::is_closed(m));
+  CHECK_FALSE(PMP::does_self_intersect(m));
+  std::size_t in = 0;
+  for (auto e : m.edges()) {
+    const P p = m.point(m.vertex(e, 0)), q = m.point(m.vertex(e, 1));
+    const double l = std::sqrt(CGAL::squared_distance(p, q));
+    const double target = s.spacing(CGAL::midpoint(p, q));
+    in += l >= target / std::sqrt(2.0) && l <= target * std::sqrt(2.0);
+  }
+  CHECK(double(in) / m.number_of_edges() >= 0.85);
+}
