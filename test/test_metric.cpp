@@ -57,7 +57,7 @@ TEST_CASE("metric algebra: intersection, stretch limit, curvature, lift and pull
   // The finer of both in each direction.
   CHECK(AFSM::internal::metric_intersection(a, b).isApprox(
       Eigen::Vector2d(9, 4).asDiagonal().toDenseMatrix()));
-  CHECK(AFSM::internal::metric_intersection(a, M2::Zero()).isApprox(a));
+  CHECK(AFSM::internal::metric_intersection(a, M2(M2::Zero())).isApprox(a));
   // Lengths may differ by at most 2 between the directions: the coarse one is refined.
   const M2 g = M2::Identity();
   const M2 l = AFSM::internal::limit_stretch(Eigen::Vector2d(100, 1).asDiagonal(), g, 2);

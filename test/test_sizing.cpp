@@ -6,7 +6,9 @@
 #include "test_support.h"
 
 #include <CGAL/Advancing_front_surface_mesher.h>
+#include <CGAL/Advancing_front_surface_mesher/Sizing/Minimum_mesh_size_3.h>
 #include <CGAL/Advancing_front_surface_mesher/Sizing/Source_mesh_size_3.h>
+#include <CGAL/Advancing_front_surface_mesher/Sizing/Uniform_mesh_size_3.h>
 
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
 #include <CGAL/Random.h>
@@ -131,6 +133,43 @@ TEST_CASE("changes are seen by the next query and reported as changed regions", 
   CHECK(s.version() > v2);
   s.set_background(0.5);
   CHECK(s.spacing(P(7, 7, 7)) == Approx(0.5));
+}
+
+namespace {
+// Target lengths along x, y, z.
+struct Axis_size {
+  using FT = double;
+  using Point_3 = P;
+  double hx, hy, hz;
+  double spacing(const P&) const { return std::min({hx, hy, hz}); }
+  double min_spacing() const { return std::min({hx, hy, hz}); }
+  Eigen::Matrix3d metric(const P&) const {
+    return Eigen::Vector3d(1 / (hx * hx), 1 / (hy * hy), 1 / (hz * hz)).asDiagonal();
+  }
+};
+} // namespace
+
+TEST_CASE("the minimum of specifications: finest size, intersected metrics", "[sizing]") {
+  Sources s(1.0);
+  s.insert_point_source(P(0, 0, 0), 0.1, 0.5, 1.5);
+  AFSM::Minimum_mesh_size_3<AFSM::Uniform_mesh_size_3<K>, Sources> both(
+      AFSM::Uniform_mesh_size_3<K>(0.5), s);
+  CHECK(both.spacing(P(0, 0, 0)) == Approx(0.1)); // the source
+  CHECK(both.spacing(P(9, 0, 0)) == Approx(0.5)); // the uniform size beats the background
+  CHECK(both.min_spacing() == Approx(0.1));
+  CHECK(both.min_spacing(CGAL::Bbox_3(5, 5, 5, 6, 6, 6)) == Approx(0.5));
+  // Changing a held specification is seen.
+  both.get<1>().insert_point_source(P(9, 0, 0), 0.2, 0.5, 1.5);
+  CHECK(both.spacing(P(9, 0, 0)) == Approx(0.2));
+  // Metrics: the finest length in every direction.
+  AFSM::Minimum_mesh_size_3<Axis_size, Axis_size> m(Axis_size{0.4, 0.1, 1.0},
+                                                    Axis_size{0.2, 0.3, 0.5});
+  const Eigen::Matrix3d t = m.metric(P(0, 0, 0));
+  CHECK(t.isApprox(Eigen::Vector3d(1 / 0.04, 1 / 0.01, 1 / 0.25).asDiagonal().toDenseMatrix()));
+  // An isotropic member counts as I / h^2.
+  AFSM::Minimum_mesh_size_3<Axis_size, AFSM::Uniform_mesh_size_3<K>> mu(
+      Axis_size{0.4, 0.1, 1.0}, AFSM::Uniform_mesh_size_3<K>(0.25));
+  CHECK(mu.metric(P(0, 0, 0)).isApprox(Eigen::Vector3d(16, 100, 16).asDiagonal().toDenseMatrix()));
 }
 
 TEST_CASE("bad sources are refused with a clear error", "[sizing][errors]") {

@@ -42,14 +42,17 @@ struct Local_metric {
 };
 
 /// The metric that is at least as fine as both `a` and `b` in every direction and no finer
-/// (simultaneous reduction; `a` positive definite, `b` positive semi-definite).
-inline Eigen::Matrix2d metric_intersection(const Eigen::Matrix2d& a, const Eigen::Matrix2d& b) {
-  const Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::Matrix2d> es(b, a);
+/// (simultaneous reduction; `a` positive definite, `b` positive semi-definite), in 2D or 3D.
+template <int N>
+Eigen::Matrix<double, N, N> metric_intersection(const Eigen::Matrix<double, N, N>& a,
+                                                const Eigen::Matrix<double, N, N>& b) {
+  using M = Eigen::Matrix<double, N, N>;
+  const Eigen::GeneralizedSelfAdjointEigenSolver<M> es(b, a);
   if (es.info() != Eigen::Success)
     return a;
   // V^T a V = I and V^T b V = diag(lambda): in the basis V, a is the identity.
-  const Eigen::Matrix2d vi = es.eigenvectors().inverse();
-  const Eigen::Vector2d l = es.eigenvalues().cwiseMax(1.0);
+  const M vi = es.eigenvectors().inverse();
+  const Eigen::Matrix<double, N, 1> l = es.eigenvalues().cwiseMax(1.0);
   return vi.transpose() * l.asDiagonal() * vi;
 }
 
