@@ -31,6 +31,7 @@ struct Usage_error : std::runtime_error {
 
 struct Mesh_options {
   std::string input, output, report;
+  std::string sizing; ///< a size-specification file (background and sources) instead of a size
   std::optional<double> size;      ///< absolute target edge length, in model units
   double relative_size = 1.0 / 50; ///< of the bounding-box diagonal, when no --size is given
   std::vector<std::size_t> faces;  ///< empty: all
@@ -93,6 +94,7 @@ unless --allow-partial); 4 the output cannot be written; 130 interrupted.
 Examples:
   afsm mesh part.step -o part.msh                     # size: bounding-box diagonal / 50
   afsm mesh part.step -o part.vtk --size 2.5 --report part.json
+  afsm mesh part.step -o part.msh --sizing sizes.yaml   # background size and sources
   afsm mesh wing.igs -o wing.stl --heal --faces 0-3,7
 )";
 }
@@ -107,6 +109,9 @@ inline po::options_description mesh_option_descriptions(Mesh_options& o, std::st
       "STEP and IGES)")(
       "relative-size", po::value(&o.relative_size)->default_value(o.relative_size, "0.02"),
       "target edge length as a fraction of the bounding-box diagonal, when --size is not given")(
+      "sizing", po::value(&o.sizing),
+      "a size-specification file (YAML: background size and point, line, triangle sources; "
+      "see the manual), instead of --size")(
       "faces", po::value(&faces), "mesh only these face ids, e.g. 0,4,7-9 (see `afsm info`)")(
       "solids", po::value(&solids), "keep only these solid ids, e.g. 0,2")(
       "priority", po::value(&o.priority)->default_value(o.priority),
@@ -160,6 +165,8 @@ inline std::optional<Mesh_options> parse_mesh_options(const std::vector<std::str
   if (!AFSM::is_supported_mesh_format(o.output))
     throw Usage_error(o.output + ": unknown mesh format (use .msh, .vtk, .vtu, .mesh, .off, .stl, "
                                  ".obj or .ply)");
+  if (vm.count("size") && vm.count("sizing"))
+    throw Usage_error("give --size or --sizing, not both");
   if (vm.count("size")) {
     o.size = vm["size"].as<double>();
     if (!(*o.size > 0) || !std::isfinite(*o.size))

@@ -32,7 +32,8 @@ namespace AFSM = CGAL::Advancing_front_surface_mesher;
 struct Run_report {
   std::string input, output;
   AFSM::Cad_model model;
-  double size = 0;
+  double size = 0;    ///< the target size, or the background size of a sizing file
+  std::string sizing; ///< the sizing file, if one was given
   std::size_t requested_faces = 0;
   AFSM::Mesher_result result;
   AFSM::Mesh_quality quality;
@@ -91,6 +92,7 @@ inline nlohmann::ordered_json to_json(const Run_report& r) {
                 {"diagonal", r.model.diagonal},
                 {"area", r.model.area}};
   j["size"] = r.size;
+  j["sizing"] = r.sizing;
   j["requested_faces"] = r.requested_faces;
   j["meshed_faces"] = r.meshed_faces();
   j["failed_faces"] = r.result.failed_faces();

@@ -20,6 +20,7 @@
 #include "Command_line.h"
 #include "Progress_visitor.h"
 #include "Run_report.h"
+#include "Sizing_file.h"
 #include "Solid_checks.h"
 
 #include <Message.hxx>
@@ -155,9 +156,9 @@ void orient_closed_shells(std::vector<Solid_check>& checks, Mesh& mesh,
   }
 }
 
-template <class Priority>
-AFSM::Mesher_result mesh_with(const Traits& brep, double size, Mesh& mesh, const Mesh_options& o,
-                              Progress_visitor& progress,
+template <class Priority, class Sizing>
+AFSM::Mesher_result mesh_with(const Traits& brep, const Sizing& size, Mesh& mesh,
+                              const Mesh_options& o, Progress_visitor& progress,
                               Mesh::Property_map<Mesh::Face_index, std::size_t> fp) {
   std::vector<std::size_t> faces = o.faces;
   if (faces.empty())
@@ -211,7 +212,19 @@ int run_mesh(const Mesh_options& o) {
     std::cerr << "afsm: " << e.what() << "\n";
     return bad_input;
   }
-  r.size = o.size ? *o.size : o.relative_size * r.model.diagonal;
+  std::optional<Sizing_file_reader<K>::Sizes> sizes;
+  if (!o.sizing.empty()) {
+    try {
+      sizes.emplace(Sizing_file_reader<K>(o.sizing).read());
+    } catch (const std::exception& e) {
+      std::cerr << "afsm: " << e.what() << "\n";
+      return bad_input;
+    }
+  }
+  r.sizing = o.sizing;
+  r.size = sizes    ? CGAL::to_double(sizes->background())
+           : o.size ? *o.size
+                    : o.relative_size * r.model.diagonal;
   r.requested_faces = o.faces.empty() ? brep->number_of_faces() : o.faces.size();
   Progress_visitor progress(r.requested_faces, o.quiet);
   std::signal(SIGINT, on_interrupt);
@@ -220,9 +233,12 @@ int run_mesh(const Mesh_options& o) {
   auto fp = mesh.add_property_map<Mesh::Face_index, std::size_t>("f:brep_face", 0).first;
   clock.lap();
   try {
-    r.result = o.priority == "shortest-side-first"
-                   ? mesh_with<AFSM::Shortest_side_first>(*brep, r.size, mesh, o, progress, fp)
-                   : mesh_with<AFSM::Old_sides_first>(*brep, r.size, mesh, o, progress, fp);
+    auto run = [&](const auto& size) {
+      return o.priority == "shortest-side-first"
+                 ? mesh_with<AFSM::Shortest_side_first>(*brep, size, mesh, o, progress, fp)
+                 : mesh_with<AFSM::Old_sides_first>(*brep, size, mesh, o, progress, fp);
+    };
+    r.result = sizes ? run(*sizes) : run(r.size);
   } catch (const std::length_error& e) {
     std::cerr << "afsm: " << o.input << ": " << e.what() << "\n";
     return usage;
@@ -245,7 +261,11 @@ int run_mesh(const Mesh_options& o) {
   const Indexed_triangles m = indexed(mesh, fp);
   const double h = r.size;
   r.quality = AFSM::mesh_quality(
-      m.points, m.triangles, [h](const std::array<double, 3>&) { return h; }, false);
+      m.points, m.triangles,
+      [&](const std::array<double, 3>& x) {
+        return sizes ? CGAL::to_double(sizes->spacing(K::Point_3(x[0], x[1], x[2]))) : h;
+      },
+      false);
   r.solids = check_solids(*brep, r.model.shape, m, r.result, o.self_intersections);
   orient_closed_shells(r.solids, mesh, fp);
   r.seconds.emplace_back("check", clock.lap());

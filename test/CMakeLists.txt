@@ -70,6 +70,27 @@ if(AFSM_WITH_OCCT)
   afsm_case(wing_shortest_side_first ${wing} CHECK_REPORT ARGS --size 40 --priority
             shortest-side-first)
 
+  # A sizing file: sources refine the wing; each bad file names its line and the cause.
+  afsm_case(wing_sizing ${wing} CHECK_REPORT ARGS --sizing
+            ${CMAKE_CURRENT_SOURCE_DIR}/data/wing_sizes.yaml)
+  set(sizing_data ${CMAKE_CURRENT_SOURCE_DIR}/data)
+  afsm_case(sizing_negative ${wing} EXIT 2 MESSAGE "sizing_negative.yaml:4: the source size must be positive"
+            ARGS --sizing ${sizing_data}/sizing_negative.yaml)
+  afsm_case(sizing_radii ${wing} EXIT 2 MESSAGE "sizing_radii.yaml:6: the radii must satisfy 0 <= r1 < r2"
+            ARGS --sizing ${sizing_data}/sizing_radii.yaml)
+  afsm_case(sizing_nan ${wing} EXIT 2 MESSAGE "sizing_nan.yaml:3: a coordinate of a point source must be finite"
+            ARGS --sizing ${sizing_data}/sizing_nan.yaml)
+  afsm_case(sizing_unknown_key ${wing} EXIT 2 MESSAGE "sizing_unknown_key.yaml:4: unknown key 'sise'"
+            ARGS --sizing ${sizing_data}/sizing_unknown_key.yaml)
+  afsm_case(sizing_degenerate ${wing} EXIT 2 MESSAGE "sizing_degenerate.yaml:3: triangle source: its corners are collinear"
+            ARGS --sizing ${sizing_data}/sizing_degenerate.yaml)
+  afsm_case(sizing_malformed ${wing} EXIT 2 MESSAGE "sizing_malformed.yaml:2: not a valid YAML file"
+            ARGS --sizing ${sizing_data}/sizing_malformed.yaml)
+  afsm_case(sizing_missing ${wing} EXIT 2 MESSAGE "nothere.yaml: cannot open the sizing file"
+            ARGS --sizing ${sizing_data}/nothere.yaml)
+  afsm_case(sizing_and_size ${wing} EXIT 1 MESSAGE "give --size or --sizing, not both"
+            ARGS --sizing ${sizing_data}/wing_sizes.yaml --size 3)
+
   # afsm info describes the model and a face loop by loop; a face that does not exist is named.
   add_test(NAME afsm_info_wing COMMAND afsm info ${wing} --face 0)
   set_tests_properties(afsm_info_wing PROPERTIES PASS_REGULAR_EXPRESSION

@@ -102,6 +102,7 @@ public:
       prepare(s);
     record(everywhere());
   }
+  FT background() const { return FT(m_bg); }
   std::size_t number_of_sources() const {
     return std::size_t(
         std::count_if(m_sources.begin(), m_sources.end(), [](const Source& s) { return s.alive; }));

@@ -1,0 +1,1 @@
+background: [60

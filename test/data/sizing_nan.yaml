@@ -1,0 +1,6 @@
+background: 60
+sources:
+  - point: [0, .nan, 0]
+    size: 5
+    r1: 1
+    r2: 2
