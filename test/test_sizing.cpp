@@ -8,6 +8,7 @@
 #include <CGAL/Advancing_front_surface_mesher.h>
 #include <CGAL/Advancing_front_surface_mesher/Sizing/Minimum_mesh_size_3.h>
 #include <CGAL/Advancing_front_surface_mesher/Sizing/Source_mesh_size_3.h>
+#include <CGAL/Advancing_front_surface_mesher/Sizing/Tetrahedral_background_mesh_size_3.h>
 #include <CGAL/Advancing_front_surface_mesher/Sizing/Uniform_mesh_size_3.h>
 
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
@@ -210,4 +211,131 @@ TEST_CASE("line and triangle sources grade a mesh that stays valid", "[sizing][m
     in += l >= target / std::sqrt(2.0) && l <= target * std::sqrt(2.0);
   }
   CHECK(double(in) / m.number_of_edges() >= 0.85);
+}
+
+namespace {
+using Grid = AFSM::Tetrahedral_background_mesh_size_3<K>;
+
+// An n x n x n block of unit cubes from `lo`, each cut into six tetrahedra around its
+// diagonal (Kuhn), with the node values given by `node`.
+template <class F>
+Grid block_grid(int n, double cell, F node, double outside) {
+  std::vector<Grid::Node> nodes;
+  auto id = [n](int i, int j, int k) { return std::size_t((k * (n + 1) + j) * (n + 1) + i); };
+  for (int k = 0; k <= n; ++k)
+    for (int j = 0; j <= n; ++j)
+      for (int i = 0; i <= n; ++i)
+        nodes.push_back(node(P(i * cell, j * cell, k * cell)));
+  std::vector<std::array<std::size_t, 4>> tets;
+  const int perms[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
+  for (int k = 0; k < n; ++k)
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i)
+        for (const auto& pm : perms) {
+          std::array<int, 3> c{i, j, k};
+          std::array<std::size_t, 4> t;
+          t[0] = id(c[0], c[1], c[2]);
+          for (int s = 0; s < 3; ++s) {
+            ++c[pm[s]];
+            t[s + 1] = id(c[0], c[1], c[2]);
+          }
+          tets.push_back(t);
+        }
+  return Grid(nodes, tets, outside);
+}
+} // namespace
+
+TEST_CASE("a tetrahedral background grid interpolates linear fields exactly", "[sizing]") {
+  auto linear = [](const P& p) { return 0.5 + 0.1 * p.x() - 0.05 * p.y() + 0.2 * p.z(); };
+  const Grid g = block_grid(
+      4, 1.0,
+      [&](const P& p) {
+        return Grid::Node{p, linear(p), {}};
+      },
+      7.0);
+  CHECK(g.number_of_tetrahedra() == 6 * 64);
+  CGAL::Random rnd(3);
+  for (int q = 0; q < 2000; ++q) {
+    const P p(rnd.get_double(0, 4), rnd.get_double(0, 4), rnd.get_double(0, 4));
+    REQUIRE(g.spacing(p) == Approx(linear(p)).epsilon(1e-12));
+  }
+  // Outside: the constant size, and the docs say so.
+  CHECK(g.spacing(P(-1, 2, 2)) == Approx(7.0));
+  CHECK(g.spacing(P(2, 2, 4.5)) == Approx(7.0));
+  CHECK(g.min_spacing() == Approx(linear(P(0, 4, 0))));
+  CHECK(g.min_spacing(CGAL::Bbox_3(3.5, 0, 3.5, 4, 0.5, 4)) <= linear(P(3.7, 0.2, 3.7)));
+}
+
+TEST_CASE("a background grid's stretching gives the metric and the triangles it asks for",
+          "[sizing][metric][mesher]") {
+  // Along x the length is 4 times the size, elsewhere the size.
+  const Grid g = block_grid(
+      2, 3.0,
+      [](const P& p) {
+        return Grid::Node{p, 0.1, {{K::Vector_3(1, 0, 0), 4.0}}};
+      },
+      0.1);
+  const Eigen::Matrix3d m = g.metric(P(1, 1, 1));
+  CHECK(m(0, 0) == Approx(1 / (0.4 * 0.4)));
+  CHECK(m(1, 1) == Approx(1 / (0.1 * 0.1)));
+  CHECK(m(0, 1) == Approx(0).margin(1e-9));
+  // A flat box inside the grid: the top face's triangles are 4 times longer along x.
+  const AFSM::Brep_3 b = AFSM::make_box(AFSM::Vec3(0.5, 0.5, 0.5), AFSM::Vec3(4.5, 2.5, 1.0));
+  const AFSM::Native_brep_traits_3<> t(b);
+  CGAL::Surface_mesh<P> mesh;
+  const auto r = CGAL::advancing_front_surface_mesh(t, g, mesh);
+  REQUIRE(r.is_success());
+  CHECK(CGAL::is_closed(mesh));
+  std::vector<double> ratio, angle;
+  for (auto f : mesh.faces()) {
+    std::vector<AFSM::Vec3> p;
+    for (auto v : CGAL::vertices_around_face(mesh.halfedge(f), mesh))
+      p.push_back(AFSM::Vec3(mesh.point(v).x(), mesh.point(v).y(), mesh.point(v).z()));
+    if (std::abs(p[0].z() - 1) > 1e-9 || std::abs(p[1].z() - 1) > 1e-9 ||
+        std::abs(p[2].z() - 1) > 1e-9)
+      continue;
+    const AFSM::Vec3 c = (p[0] + p[1] + p[2]) / 3;
+    Eigen::Matrix2d s = Eigen::Matrix2d::Zero();
+    for (const AFSM::Vec3& q : p) {
+      const Eigen::Vector2d d(q.x() - c.x(), q.y() - c.y());
+      s += d * d.transpose();
+    }
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(s);
+    ratio.push_back(std::sqrt(es.eigenvalues()(1) / es.eigenvalues()(0)));
+    angle.push_back(std::acos(std::min(1.0, std::abs(es.eigenvectors()(0, 1)))) * 180 /
+                    AFSM::internal::pi);
+  }
+  REQUIRE(ratio.size() > 100);
+  std::sort(ratio.begin(), ratio.end());
+  std::sort(angle.begin(), angle.end());
+  CHECK(ratio[ratio.size() / 2] == Approx(4).epsilon(0.2));
+  CHECK(angle[angle.size() / 2] < 10);
+}
+
+TEST_CASE("background grid: changes give their region; bad grids are refused", "[sizing]") {
+  Grid g = block_grid(
+      2, 1.0,
+      [](const P& p) {
+        return Grid::Node{p, 0.5, {}};
+      },
+      1.0);
+  const std::size_t v = g.version();
+  g.set_node(0, Grid::Node{P(0, 0, 0), 0.1, {}}); // the corner at the origin
+  CHECK(g.spacing(P(0, 0, 0)) == Approx(0.1));
+  const CGAL::Bbox_3 changed = g.changed_since(v);
+  CHECK(changed.xmin() == Approx(0));
+  CHECK(changed.xmax() == Approx(1)); // only the cube at the corner
+  CHECK(g.spacing(P(1.5, 1.5, 1.5)) == Approx(0.5));
+  std::vector<Grid::Node> nodes{
+      {P(0, 0, 0), 1, {}}, {P(1, 0, 0), 1, {}}, {P(0, 1, 0), 1, {}}, {P(1, 1, 0), 1, {}}};
+  CHECK_THROWS_WITH(Grid(nodes, {{0, 1, 2, 3}}, 1.0), Catch::Contains("tetrahedron 0: degenerate"));
+  nodes.push_back({P(0, 0, 1), -2, {}});
+  CHECK_THROWS_WITH(Grid(nodes, {{0, 1, 2, 4}}, 1.0), Catch::Contains("node 4: the size must be"));
+  nodes.back().size = 1;
+  CHECK_THROWS_WITH(Grid(nodes, {{0, 1, 2, 9}}, 1.0), Catch::Contains("no node 9"));
+  nodes.back().stretching = {{K::Vector_3(1, 0, 0), 2.0}, {K::Vector_3(1, 1, 0), 2.0}};
+  CHECK_THROWS_WITH(Grid(nodes, {{0, 1, 2, 4}}, 1.0), Catch::Contains("orthogonal"));
+  nodes.back().stretching = {{K::Vector_3(1, 0, 0), 0.5}};
+  CHECK_THROWS_WITH(Grid(nodes, {{0, 1, 2, 4}}, 1.0), Catch::Contains("at least 1"));
+  CHECK_THROWS_WITH(Grid({}, {}, -1.0), Catch::Contains("outside size"));
 }

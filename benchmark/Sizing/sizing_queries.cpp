@@ -6,6 +6,7 @@
 // Usage: afsm_bench_sizing [queries]
 
 #include <CGAL/Advancing_front_surface_mesher/Sizing/Source_mesh_size_3.h>
+#include <CGAL/Advancing_front_surface_mesher/Sizing/Tetrahedral_background_mesh_size_3.h>
 #include <CGAL/Advancing_front_surface_mesher/Sizing/Uniform_mesh_size_3.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -72,6 +73,45 @@ int main(int argc, char** argv) {
       hits += s.spacing(q[i]) < 10.0;
     std::printf("| sources (point, line, triangle) | %zu | %.1f | %.2f |\n", n,
                 ns_per_query(s, q, sink), double(hits) / double(sample));
+  }
+  {
+    // A 26^3 block of cubes, six tetrahedra each (105 456), sizes and one stretching per node.
+    using Grid = AFSM::Tetrahedral_background_mesh_size_3<K>;
+    const int n = 26;
+    std::vector<Grid::Node> nodes;
+    auto id = [n](int i, int j, int k) { return std::size_t((k * (n + 1) + j) * (n + 1) + i); };
+    for (int k = 0; k <= n; ++k)
+      for (int j = 0; j <= n; ++j)
+        for (int i = 0; i <= n; ++i)
+          nodes.push_back({P(i, j, k), 0.5 + 0.01 * i, {{K::Vector_3(1, 0, 0), 3.0}}});
+    std::vector<std::array<std::size_t, 4>> tets;
+    const int perms[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
+    for (int k = 0; k < n; ++k)
+      for (int j = 0; j < n; ++j)
+        for (int i = 0; i < n; ++i)
+          for (const auto& pm : perms) {
+            std::array<int, 3> c{i, j, k};
+            std::array<std::size_t, 4> t;
+            t[0] = id(c[0], c[1], c[2]);
+            for (int s = 0; s < 3; ++s) {
+              ++c[pm[s]];
+              t[s + 1] = id(c[0], c[1], c[2]);
+            }
+            tets.push_back(t);
+          }
+    const Grid g(nodes, tets, 1.0);
+    CGAL::Random rnd(2);
+    std::vector<P> random, walk;
+    for (std::size_t i = 0; i < queries; ++i) {
+      random.push_back(P(rnd.get_double(0, n), rnd.get_double(0, n), rnd.get_double(0, n)));
+      // A front's queries: small steps along a path through the grid.
+      const double t = double(i) / double(queries);
+      walk.push_back(P(n * t, 0.5 * n + 5 * std::sin(40 * t), 0.5 * n + 5 * std::cos(40 * t)));
+    }
+    std::printf("| tetrahedral grid, random points | %zu tetrahedra | %.1f | |\n",
+                g.number_of_tetrahedra(), ns_per_query(g, random, sink));
+    std::printf("| tetrahedral grid, points along a path | %zu tetrahedra | %.1f | |\n",
+                g.number_of_tetrahedra(), ns_per_query(g, walk, sink));
   }
   std::fprintf(stderr, "(checksum %g)\n", sink);
 }
