@@ -3,14 +3,19 @@
 // Nanoseconds per spacing() query of the size specifications, for growing numbers of sources.
 // Sources are spread over a cube whose side grows with the cube root of their number, so that
 // about the same share of the points is refined at every count (printed).
+// Then the meshing slowdown each causes: a sphere meshed at the same target size through each
+// specification, time per triangle relative to the uniform size.
 // Usage: afsm_bench_sizing [queries]
 
+#include <CGAL/Advancing_front_surface_mesher.h>
+#include <CGAL/Advancing_front_surface_mesher/Sizing/Minimum_mesh_size_3.h>
 #include <CGAL/Advancing_front_surface_mesher/Sizing/Source_mesh_size_3.h>
 #include <CGAL/Advancing_front_surface_mesher/Sizing/Tetrahedral_background_mesh_size_3.h>
 #include <CGAL/Advancing_front_surface_mesher/Sizing/Uniform_mesh_size_3.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Random.h>
+#include <CGAL/Surface_mesh.h>
 
 #include <chrono>
 #include <cmath>
@@ -29,6 +34,52 @@ double ns_per_query(const Size& s, const std::vector<P>& q, double& sink) {
     sink += CGAL::to_double(s.spacing(p));
   const auto t1 = std::chrono::steady_clock::now();
   return std::chrono::duration<double, std::nano>(t1 - t0).count() / double(q.size());
+}
+
+// A block of n^3 cubes of side `cell` from `lo`, six tetrahedra each, every node of size h.
+AFSM::Tetrahedral_background_mesh_size_3<K> block_grid(int n, double lo, double cell, double h,
+                                                       double stretch) {
+  using Grid = AFSM::Tetrahedral_background_mesh_size_3<K>;
+  std::vector<Grid::Node> nodes;
+  auto id = [n](int i, int j, int k) { return std::size_t((k * (n + 1) + j) * (n + 1) + i); };
+  for (int k = 0; k <= n; ++k)
+    for (int j = 0; j <= n; ++j)
+      for (int i = 0; i <= n; ++i) {
+        Grid::Node node{P(lo + i * cell, lo + j * cell, lo + k * cell), h, {}};
+        if (stretch > 1)
+          node.stretching.push_back({K::Vector_3(1, 0, 0), stretch});
+        nodes.push_back(node);
+      }
+  std::vector<std::array<std::size_t, 4>> tets;
+  const int perms[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
+  for (int k = 0; k < n; ++k)
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i)
+        for (const auto& pm : perms) {
+          std::array<int, 3> c{i, j, k};
+          std::array<std::size_t, 4> t;
+          t[0] = id(c[0], c[1], c[2]);
+          for (int s = 0; s < 3; ++s) {
+            ++c[pm[s]];
+            t[s + 1] = id(c[0], c[1], c[2]);
+          }
+          tets.push_back(t);
+        }
+  return Grid(nodes, tets, h);
+}
+
+template <class Size>
+void mesh_row(const char* name, const AFSM::Native_brep_traits_3<>& t, const Size& size,
+              double& uniform_us) {
+  CGAL::Surface_mesh<P> m;
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto r = CGAL::advancing_front_surface_mesh(t, size, m);
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double us = 1e6 * s / double(m.number_of_faces());
+  if (uniform_us == 0)
+    uniform_us = us;
+  std::printf("| %s | %zu | %s | %.3f | %.2f | %.2f |\n", name, std::size_t(m.number_of_faces()),
+              r.is_success() ? "yes" : "no", s, us, us / uniform_us);
 }
 
 int main(int argc, char** argv) {
@@ -75,31 +126,10 @@ int main(int argc, char** argv) {
                 ns_per_query(s, q, sink), double(hits) / double(sample));
   }
   {
-    // A 26^3 block of cubes, six tetrahedra each (105 456), sizes and one stretching per node.
-    using Grid = AFSM::Tetrahedral_background_mesh_size_3<K>;
+    // A 26^3 block of cubes, six tetrahedra each (105 456), one stretching per node.
     const int n = 26;
-    std::vector<Grid::Node> nodes;
-    auto id = [n](int i, int j, int k) { return std::size_t((k * (n + 1) + j) * (n + 1) + i); };
-    for (int k = 0; k <= n; ++k)
-      for (int j = 0; j <= n; ++j)
-        for (int i = 0; i <= n; ++i)
-          nodes.push_back({P(i, j, k), 0.5 + 0.01 * i, {{K::Vector_3(1, 0, 0), 3.0}}});
-    std::vector<std::array<std::size_t, 4>> tets;
-    const int perms[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
-    for (int k = 0; k < n; ++k)
-      for (int j = 0; j < n; ++j)
-        for (int i = 0; i < n; ++i)
-          for (const auto& pm : perms) {
-            std::array<int, 3> c{i, j, k};
-            std::array<std::size_t, 4> t;
-            t[0] = id(c[0], c[1], c[2]);
-            for (int s = 0; s < 3; ++s) {
-              ++c[pm[s]];
-              t[s + 1] = id(c[0], c[1], c[2]);
-            }
-            tets.push_back(t);
-          }
-    const Grid g(nodes, tets, 1.0);
+    const auto g = block_grid(n, 0, 1, 0.5, 3.0);
+
     CGAL::Random rnd(2);
     std::vector<P> random, walk;
     for (std::size_t i = 0; i < queries; ++i) {
@@ -112,6 +142,30 @@ int main(int argc, char** argv) {
                 g.number_of_tetrahedra(), ns_per_query(g, random, sink));
     std::printf("| tetrahedral grid, points along a path | %zu tetrahedra | %.1f | |\n",
                 g.number_of_tetrahedra(), ns_per_query(g, walk, sink));
+  }
+  {
+    const AFSM::Brep_3 sphere = AFSM::make_sphere(1);
+    const AFSM::Native_brep_traits_3<> t(sphere);
+    const double h = 0.01;
+    std::printf("\n| sphere (radius 1) meshed through | triangles | all faces meshed | s | "
+                "µs per triangle | slowdown |\n|---|---|---|---|---|---|\n");
+    double uniform_us = 0;
+    mesh_row("uniform size 0.01", t, h, uniform_us);
+    CGAL::Random rnd(5);
+    AFSM::Source_mesh_size_3<K> sources(h);
+    for (int i = 0; i < 1000; ++i)
+      sources.insert_point_source(
+          P(rnd.get_double(-1, 1), rnd.get_double(-1, 1), rnd.get_double(-1, 1)), 0.5 * h, 0.0,
+          0.02);
+    mesh_row("1000 point sources (0.005 near each), background 0.01", t, sources, uniform_us);
+    mesh_row("tetrahedral grid, 105 456 tetrahedra, size 0.01 at every node", t,
+             block_grid(26, -1.3, 2.6 / 26, h, 1.0), uniform_us);
+    mesh_row("tetrahedral grid, size 0.01 stretched 2:1 along x", t,
+             block_grid(26, -1.3, 2.6 / 26, h, 2.0), uniform_us);
+    mesh_row("minimum of the uniform size and the 1000 sources", t,
+             AFSM::Minimum_mesh_size_3<AFSM::Uniform_mesh_size_3<K>, AFSM::Source_mesh_size_3<K>>(
+                 AFSM::Uniform_mesh_size_3<K>(h), sources),
+             uniform_us);
   }
   std::fprintf(stderr, "(checksum %g)\n", sink);
 }
