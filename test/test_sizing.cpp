@@ -6,6 +6,7 @@
 #include "test_support.h"
 
 #include <CGAL/Advancing_front_surface_mesher.h>
+#include <CGAL/Advancing_front_surface_mesher/Sizing/Cartesian_background_mesh_size_3.h>
 #include <CGAL/Advancing_front_surface_mesher/Sizing/Minimum_mesh_size_3.h>
 #include <CGAL/Advancing_front_surface_mesher/Sizing/Source_mesh_size_3.h>
 #include <CGAL/Advancing_front_surface_mesher/Sizing/Tetrahedral_background_mesh_size_3.h>
@@ -338,4 +339,63 @@ TEST_CASE("background grid: changes give their region; bad grids are refused", "
   nodes.back().stretching = {{K::Vector_3(1, 0, 0), 0.5}};
   CHECK_THROWS_WITH(Grid(nodes, {{0, 1, 2, 4}}, 1.0), Catch::Contains("at least 1"));
   CHECK_THROWS_WITH(Grid({}, {}, -1.0), Catch::Contains("outside size"));
+}
+
+TEST_CASE("a Cartesian background is balanced 2:1, gradation-limited and fine in its boxes",
+          "[sizing]") {
+  using Cartesian = AFSM::Cartesian_background_mesh_size_3<K>;
+  const std::vector<Cartesian::Sized_box> boxes{
+      {CGAL::Bbox_3(0.1, 0.1, 0.1, 0.2, 0.15, 0.12), 0.01},
+      {CGAL::Bbox_3(0.7, 0.6, 0.5, 0.9, 0.9, 0.55), 0.03}};
+  const double slope = 0.3;
+  const Cartesian c(CGAL::Bbox_3(0, 0, 0, 1, 1, 1), 0.25, slope, boxes);
+  REQUIRE(c.number_of_leaves() > 1000);
+  std::size_t checked = 0;
+  c.for_each_leaf([&](const CGAL::Bbox_3& b, int level, const std::array<double, 8>& s) {
+    const double side = b.xmax() - b.xmin();
+    // Gradation along the leaf's twelve edges, and never above the default size.
+    static constexpr int edges[12][2] = {{0, 1}, {2, 3}, {4, 5}, {6, 7}, {0, 2}, {1, 3},
+                                         {4, 6}, {5, 7}, {0, 4}, {1, 5}, {2, 6}, {3, 7}};
+    for (const auto& e : edges)
+      REQUIRE(std::abs(s[e[0]] - s[e[1]]) <= slope * side * (1 + 1e-9));
+    for (double x : s)
+      REQUIRE(x <= 0.25 + 1e-12);
+    // 2:1 balance with every neighbour across faces, edges and corners.
+    const double eps = 0.25 * side;
+    for (int dx = -1; dx <= 1; ++dx)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dz = -1; dz <= 1; ++dz) {
+          auto at = [&](int k, int d) {
+            return d < 0 ? b.min(k) - eps : (d > 0 ? b.max(k) + eps : 0.5 * (b.min(k) + b.max(k)));
+          };
+          const int n = c.level_at(P(at(0, dx), at(1, dy), at(2, dz)));
+          if (n >= 0)
+            REQUIRE(std::abs(n - level) <= 1);
+        }
+    ++checked;
+  });
+  CHECK(checked == c.number_of_leaves());
+  // Inside each box: cells no larger than its size, and the size at most the box's.
+  CGAL::Random rnd(11);
+  for (const auto& sb : boxes)
+    for (int q = 0; q < 200; ++q) {
+      const P p(rnd.get_double(sb.box.xmin(), sb.box.xmax()),
+                rnd.get_double(sb.box.ymin(), sb.box.ymax()),
+                rnd.get_double(sb.box.zmin(), sb.box.zmax()));
+      REQUIRE(1.0 / double(1 << c.level_at(p)) <= sb.size);
+      REQUIRE(c.spacing(p) <= sb.size * (1 + 1e-12));
+    }
+  // Far from the boxes the size grows with the slope up to the default.
+  CHECK(c.spacing(P(0, 1, 1)) == Approx(0.25)); // the far corner
+  CHECK(c.spacing(P(2, 2, 2)) == Approx(0.25)); // outside the domain
+  CHECK(c.min_spacing() == Approx(0.01));
+  CHECK(c.min_spacing(CGAL::Bbox_3(0.12, 0.12, 0.1, 0.13, 0.13, 0.11)) <= 0.01);
+  CHECK_THROWS_WITH(Cartesian(CGAL::Bbox_3(0, 0, 0, 1, 1, 1), -1, 0.3, {}),
+                    Catch::Contains("default size"));
+  CHECK_THROWS_WITH(Cartesian(CGAL::Bbox_3(0, 0, 0, 1, 1, 1), 1, 0, {}), Catch::Contains("slope"));
+  CHECK_THROWS_WITH(Cartesian(CGAL::Bbox_3(0, 0, 0, 0, 1, 1), 1, 0.3, {}),
+                    Catch::Contains("domain"));
+  CHECK_THROWS_WITH(
+      Cartesian(CGAL::Bbox_3(0, 0, 0, 1, 1, 1), 1, 0.3, {{CGAL::Bbox_3(0, 0, 0, 1, 1, 1), -2}}),
+      Catch::Contains("box 0"));
 }

@@ -8,6 +8,7 @@
 // Usage: afsm_bench_sizing [queries]
 
 #include <CGAL/Advancing_front_surface_mesher.h>
+#include <CGAL/Advancing_front_surface_mesher/Sizing/Cartesian_background_mesh_size_3.h>
 #include <CGAL/Advancing_front_surface_mesher/Sizing/Minimum_mesh_size_3.h>
 #include <CGAL/Advancing_front_surface_mesher/Sizing/Source_mesh_size_3.h>
 #include <CGAL/Advancing_front_surface_mesher/Sizing/Tetrahedral_background_mesh_size_3.h>
@@ -142,6 +143,21 @@ int main(int argc, char** argv) {
                 g.number_of_tetrahedra(), ns_per_query(g, random, sink));
     std::printf("| tetrahedral grid, points along a path | %zu tetrahedra | %.1f | |\n",
                 g.number_of_tetrahedra(), ns_per_query(g, walk, sink));
+  }
+  {
+    // About a million leaves: a slab of size 0.005 graded through the unit cube.
+    using Cartesian = AFSM::Cartesian_background_mesh_size_3<K>;
+    const auto t0 = std::chrono::steady_clock::now();
+    const Cartesian c(CGAL::Bbox_3(0, 0, 0, 1, 1, 1), 0.1, 0.2,
+                      {{CGAL::Bbox_3(0, 0, 0.45, 1, 1, 0.5), 0.005}});
+    const double build =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    CGAL::Random rnd(4);
+    std::vector<P> q;
+    for (std::size_t i = 0; i < queries; ++i)
+      q.push_back(P(rnd.get_double(0, 1), rnd.get_double(0, 1), rnd.get_double(0, 1)));
+    std::printf("| Cartesian background, random points (built in %.1f s) | %zu leaves | %.1f | |\n",
+                build, c.number_of_leaves(), ns_per_query(c, q, sink));
   }
   {
     const AFSM::Brep_3 sphere = AFSM::make_sphere(1);

@@ -18,6 +18,7 @@ mesher. The mesher detects the optional members at compile time and uses them wh
 \cgalHasModels{CGAL::Advancing_front_surface_mesher::Source_mesh_size_3}
 \cgalHasModels{CGAL::Advancing_front_surface_mesher::Minimum_mesh_size_3}
 \cgalHasModels{CGAL::Advancing_front_surface_mesher::Tetrahedral_background_mesh_size_3}
+\cgalHasModels{CGAL::Advancing_front_surface_mesher::Cartesian_background_mesh_size_3}
 \cgalHasModelsEnd
 */
 class MeshSizeSpecification_3 {

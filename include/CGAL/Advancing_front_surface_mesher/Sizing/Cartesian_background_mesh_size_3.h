@@ -1,0 +1,327 @@
+// Copyright (c) 2026 The Advancing_front_surface_mesher authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Author(s): The Advancing_front_surface_mesher authors
+
+#ifndef CGAL_ADVANCING_FRONT_SURFACE_MESHER_SIZING_CARTESIAN_BACKGROUND_MESH_SIZE_3_H
+#define CGAL_ADVANCING_FRONT_SURFACE_MESHER_SIZING_CARTESIAN_BACKGROUND_MESH_SIZE_3_H
+
+#include <CGAL/Bbox_3.h>
+#include <CGAL/number_utils.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <queue>
+#include <stdexcept>
+#include <string>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Advancing_front_surface_mesher {
+
+/// \ingroup PkgAdvancingFrontSurfaceMesherSizing
+/// A Cartesian background mesh (the paper's section 6): an octree over the domain whose leaves
+/// carry sizes at their corners, queried by trilinear interpolation in the leaf that holds the
+/// point. Built from boxes with sizes: every cell that meets a box is refined until its edge is
+/// no longer than the box's size, and the corners of the leaves meeting it take that size; the
+/// tree is balanced 2:1 (neighbouring leaves, across faces, edges and corners, differ by one
+/// level at most), and the sizes are prolonged through the whole domain with the gradation
+/// `slope`: no corner's size exceeds a neighbour's by more than slope times their distance, nor
+/// the default size. Outside the domain the default size applies.
+/// \cgalModels{MeshSizeSpecification_3}
+template <class Kernel>
+class Cartesian_background_mesh_size_3 {
+public:
+  using FT = typename Kernel::FT;
+  using Point_3 = typename Kernel::Point_3;
+
+  struct Sized_box {
+    CGAL::Bbox_3 box;
+    double size;
+  };
+
+  Cartesian_background_mesh_size_3(const CGAL::Bbox_3& domain, FT default_size, double slope,
+                                   const std::vector<Sized_box>& boxes)
+      : m_default(CGAL::to_double(default_size)), m_slope(slope) {
+    if (!(m_default > 0) || !std::isfinite(m_default))
+      throw std::invalid_argument("Cartesian background: the default size must be positive");
+    if (!(slope > 0) || !std::isfinite(slope))
+      throw std::invalid_argument("Cartesian background: the slope must be positive");
+    double side = 0;
+    for (int k = 0; k < 3; ++k) {
+      if (!(domain.max(k) > domain.min(k)) || !std::isfinite(domain.max(k) - domain.min(k)))
+        throw std::invalid_argument("Cartesian background: the domain box is empty or infinite");
+      side = std::max(side, domain.max(k) - domain.min(k));
+    }
+    for (std::size_t i = 0; i < boxes.size(); ++i)
+      if (!(boxes[i].size > 0) || !std::isfinite(boxes[i].size))
+        throw std::invalid_argument("Cartesian background: box " + std::to_string(i) +
+                                    " has a size that is not a positive number");
+    m_origin = {domain.xmin(), domain.ymin(), domain.zmin()};
+    m_side = side;
+    m_cells.push_back({-1, 0, 0, 0, 0});
+    refine(boxes);
+    balance();
+    number_corners();
+    set_sizes(boxes);
+    grade();
+  }
+
+  FT spacing(const Point_3& p) const {
+    const std::array<double, 3> x{CGAL::to_double(p.x()), CGAL::to_double(p.y()),
+                                  CGAL::to_double(p.z())};
+    const std::int32_t c = leaf_at(x);
+    if (c < 0)
+      return FT(m_default);
+    const Cell& l = m_cells[std::size_t(c)];
+    const double size = cell_side(l.level);
+    std::array<double, 3> t;
+    for (int k = 0; k < 3; ++k)
+      t[k] = std::clamp((x[k] - m_origin[k]) / size - double(coord(l, k)), 0.0, 1.0);
+    const auto& corner = m_corners[std::size_t(l.leaf)];
+    double h = 0;
+    for (int v = 0; v < 8; ++v) {
+      double w = 1;
+      for (int k = 0; k < 3; ++k)
+        w *= (v >> k & 1) ? t[k] : 1 - t[k];
+      h += w * m_size[corner[v]];
+    }
+    return FT(h);
+  }
+  FT min_spacing() const {
+    return FT(std::min(m_default, *std::min_element(m_size.begin(), m_size.end())));
+  }
+  /// The smallest corner size of the leaves meeting `b` (the default size where `b` leaves
+  /// the domain).
+  FT min_spacing(const CGAL::Bbox_3& b) const {
+    double h = std::numeric_limits<double>::infinity();
+    bool outside = false;
+    for (int k = 0; k < 3; ++k)
+      outside = outside || b.min(k) < m_origin[k] || b.max(k) > m_origin[k] + m_side;
+    visit_leaves(0, b, [&](const Cell& l) {
+      for (std::size_t v : m_corners[std::size_t(l.leaf)])
+        h = std::min(h, m_size[v]);
+    });
+    return FT(outside || !std::isfinite(h) ? std::min(h, m_default) : h);
+  }
+
+  std::size_t number_of_leaves() const { return m_corners.size(); }
+  std::size_t number_of_corners() const { return m_size.size(); }
+  /// The leaves: box, level (0 the root) and the sizes at its eight corners.
+  template <class F>
+  void for_each_leaf(F f) const {
+    for (const Cell& c : m_cells)
+      if (c.child < 0) {
+        std::array<double, 8> s;
+        for (int v = 0; v < 8; ++v)
+          s[v] = m_size[m_corners[std::size_t(c.leaf)][v]];
+        f(box_of(c), int(c.level), s);
+      }
+  }
+  /// The leaf holding x: its level, or -1 outside the domain.
+  int level_at(const Point_3& p) const {
+    const std::int32_t c =
+        leaf_at({CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())});
+    return c < 0 ? -1 : int(m_cells[std::size_t(c)].level);
+  }
+  double slope() const { return m_slope; }
+
+private:
+  static constexpr int max_level = 20;
+  struct Cell {
+    std::int32_t child; // the first of eight children, -1 for a leaf
+    std::uint8_t level;
+    std::uint32_t i, j, k; // integer position at its level
+    std::int32_t leaf = -1;
+  };
+
+  static std::uint32_t coord(const Cell& c, int k) { return k == 0 ? c.i : (k == 1 ? c.j : c.k); }
+  double cell_side(int level) const { return m_side / double(std::uint64_t(1) << level); }
+  CGAL::Bbox_3 box_of(const Cell& c) const {
+    const double s = cell_side(c.level);
+    return CGAL::Bbox_3(m_origin[0] + c.i * s, m_origin[1] + c.j * s, m_origin[2] + c.k * s,
+                        m_origin[0] + (c.i + 1) * s, m_origin[1] + (c.j + 1) * s,
+                        m_origin[2] + (c.k + 1) * s);
+  }
+
+  void split(std::size_t c) {
+    const Cell parent = m_cells[c];
+    m_cells[c].child = std::int32_t(m_cells.size());
+    for (int v = 0; v < 8; ++v)
+      m_cells.push_back({-1, std::uint8_t(parent.level + 1), 2 * parent.i + (v & 1),
+                         2 * parent.j + (v >> 1 & 1), 2 * parent.k + (v >> 2 & 1)});
+  }
+
+  void refine(const std::vector<Sized_box>& boxes) {
+    // Depth first from the root: a cell is split while a box it meets asks for a smaller one.
+    std::vector<std::size_t> todo{0};
+    while (!todo.empty()) {
+      const std::size_t c = todo.back();
+      todo.pop_back();
+      const CGAL::Bbox_3 b = box_of(m_cells[c]);
+      const double side = cell_side(m_cells[c].level);
+      bool needs = false;
+      for (const Sized_box& s : boxes)
+        if (s.size < side && CGAL::do_overlap(s.box, b)) {
+          needs = true;
+          break;
+        }
+      if (!needs || m_cells[c].level >= max_level)
+        continue;
+      split(c);
+      for (int v = 0; v < 8; ++v)
+        todo.push_back(std::size_t(m_cells[c].child) + v);
+    }
+  }
+
+  // The leaf holding x, or -1 outside the domain.
+  std::int32_t leaf_at(const std::array<double, 3>& x) const {
+    for (int k = 0; k < 3; ++k)
+      if (!(x[k] >= m_origin[k] && x[k] <= m_origin[k] + m_side))
+        return -1;
+    std::size_t c = 0;
+    while (m_cells[c].child >= 0) {
+      const Cell& p = m_cells[c];
+      const double half = cell_side(p.level + 1);
+      int v = 0;
+      for (int k = 0; k < 3; ++k)
+        if (x[k] - m_origin[k] >= (2 * double(coord(p, k)) + 1) * half)
+          v |= 1 << k;
+      c = std::size_t(p.child) + v;
+    }
+    return std::int32_t(c);
+  }
+
+  // 2:1 balance by ripples: from the finest leaves up, the leaves holding the points just
+  // outside a leaf's faces, edges and corners are split until they are at most one level
+  // coarser.
+  void balance() {
+    for (int level = max_level; level >= 2; --level) {
+      for (std::size_t c = 0; c < m_cells.size(); ++c) {
+        if (m_cells[c].child >= 0 || m_cells[c].level != level)
+          continue;
+        const CGAL::Bbox_3 b = box_of(m_cells[c]);
+        const double eps = 0.25 * cell_side(level);
+        for (int dx = -1; dx <= 1; ++dx)
+          for (int dy = -1; dy <= 1; ++dy)
+            for (int dz = -1; dz <= 1; ++dz) {
+              if (dx == 0 && dy == 0 && dz == 0)
+                continue;
+              const std::array<double, 3> x{probe(b, 0, dx, eps), probe(b, 1, dy, eps),
+                                            probe(b, 2, dz, eps)};
+              for (;;) {
+                const std::int32_t n = leaf_at(x);
+                if (n < 0 || m_cells[std::size_t(n)].level >= level - 1)
+                  break;
+                split(std::size_t(n));
+              }
+            }
+      }
+    }
+  }
+  static double probe(const CGAL::Bbox_3& b, int k, int d, double eps) {
+    return d < 0 ? b.min(k) - eps : (d > 0 ? b.max(k) + eps : 0.5 * (b.min(k) + b.max(k)));
+  }
+
+  // Corners shared by index: keyed by their integer position at the finest level.
+  void number_corners() {
+    std::unordered_map<std::uint64_t, std::size_t> id;
+    for (Cell& c : m_cells) {
+      if (c.child >= 0)
+        continue;
+      c.leaf = std::int32_t(m_corners.size());
+      std::array<std::size_t, 8> corner;
+      const std::uint64_t scale = std::uint64_t(1) << (max_level - c.level);
+      for (int v = 0; v < 8; ++v) {
+        const std::uint64_t i = (c.i + (v & 1)) * scale, j = (c.j + (v >> 1 & 1)) * scale,
+                            k = (c.k + (v >> 2 & 1)) * scale;
+        const std::uint64_t key = (i << 42) | (j << 21) | k;
+        const auto [it, fresh] = id.emplace(key, m_points.size());
+        if (fresh) {
+          const double unit = cell_side(max_level);
+          m_points.push_back({m_origin[0] + double(i) * unit, m_origin[1] + double(j) * unit,
+                              m_origin[2] + double(k) * unit});
+        }
+        corner[v] = it->second;
+      }
+      m_corners.push_back(corner);
+    }
+  }
+
+  void set_sizes(const std::vector<Sized_box>& boxes) {
+    m_size.assign(m_points.size(), m_default);
+    for (const Sized_box& s : boxes)
+      visit_leaves(0, s.box, [&](const Cell& l) {
+        for (std::size_t v : m_corners[std::size_t(l.leaf)])
+          m_size[v] = std::min(m_size[v], s.size);
+      });
+  }
+
+  template <class F>
+  void visit_leaves(std::size_t c, const CGAL::Bbox_3& b, F f) const {
+    std::vector<std::size_t> todo{c};
+    while (!todo.empty()) {
+      const std::size_t x = todo.back();
+      todo.pop_back();
+      if (!CGAL::do_overlap(box_of(m_cells[x]), b))
+        continue;
+      if (m_cells[x].child < 0) {
+        f(m_cells[x]);
+        continue;
+      }
+      for (int v = 0; v < 8; ++v)
+        todo.push_back(std::size_t(m_cells[x].child) + v);
+    }
+  }
+
+  // Prolongation with the slope: Dijkstra from the smallest sizes along the leaves' edges.
+  void grade() {
+    std::vector<std::vector<std::size_t>> adj(m_points.size());
+    static constexpr int edges[12][2] = {{0, 1}, {2, 3}, {4, 5}, {6, 7}, {0, 2}, {1, 3},
+                                         {4, 6}, {5, 7}, {0, 4}, {1, 5}, {2, 6}, {3, 7}};
+    for (const auto& c : m_corners)
+      for (const auto& e : edges) {
+        adj[c[e[0]]].push_back(c[e[1]]);
+        adj[c[e[1]]].push_back(c[e[0]]);
+      }
+    using Item = std::pair<double, std::size_t>;
+    std::priority_queue<Item, std::vector<Item>, std::greater<Item>> q;
+    for (std::size_t v = 0; v < m_size.size(); ++v)
+      q.push({m_size[v], v});
+    while (!q.empty()) {
+      const auto [h, v] = q.top();
+      q.pop();
+      if (h > m_size[v])
+        continue;
+      for (std::size_t w : adj[v]) {
+        double d2 = 0;
+        for (int k = 0; k < 3; ++k)
+          d2 += (m_points[v][k] - m_points[w][k]) * (m_points[v][k] - m_points[w][k]);
+        const double hw = h + m_slope * std::sqrt(d2);
+        if (hw < m_size[w]) {
+          m_size[w] = hw;
+          q.push({hw, w});
+        }
+      }
+    }
+  }
+
+  double m_default, m_slope;
+  std::array<double, 3> m_origin{0, 0, 0};
+  double m_side = 1;
+  std::vector<Cell> m_cells;
+  std::vector<std::array<std::size_t, 8>> m_corners; // per leaf
+  std::vector<std::array<double, 3>> m_points;       // per corner
+  std::vector<double> m_size;                        // per corner
+};
+
+} // namespace Advancing_front_surface_mesher
+} // namespace CGAL
+
+#endif
