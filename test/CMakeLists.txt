@@ -37,7 +37,8 @@ if(AFSM_WITH_OCCT)
   set(case_dir ${CMAKE_CURRENT_BINARY_DIR}/afsm_cases)
   file(MAKE_DIRECTORY ${case_dir})
   function(afsm_case name input)
-    cmake_parse_arguments(C "NEEDS_FILE;CHECK_REPORT" "EXIT;MESSAGE;OUTPUT" "ARGS" ${ARGN})
+    cmake_parse_arguments(C "NEEDS_FILE;CHECK_REPORT" "EXIT;MESSAGE;OUTPUT;MIN_CONFORMITY" "ARGS"
+                          ${ARGN})
     if(NOT C_EXIT)
       set(C_EXIT 0)
     endif()
@@ -49,7 +50,8 @@ if(AFSM_WITH_OCCT)
              COMMAND ${CMAKE_COMMAND} -DAFSM=$<TARGET_FILE:afsm> -DINPUT=${input}
                      -DOUTPUT=${case_dir}/${C_OUTPUT} -DREPORT=${case_dir}/${name}.json
                      -DEXPECT_EXIT=${C_EXIT} -DEXPECT_MESSAGE=${C_MESSAGE} -DNEEDS_FILE=${C_NEEDS_FILE}
-                     -DCHECK_REPORT=${C_CHECK_REPORT} -DARGS=${args} -P ${case_script})
+                     -DCHECK_REPORT=${C_CHECK_REPORT} -DMIN_CONFORMITY=${C_MIN_CONFORMITY}
+                     -DARGS=${args} -P ${case_script})
     set_tests_properties(afsm_${name} PROPERTIES SKIP_REGULAR_EXPRESSION "SKIPPED:")
   endfunction()
 
@@ -71,7 +73,7 @@ if(AFSM_WITH_OCCT)
             shortest-side-first)
 
   # A sizing file: sources refine the wing; each bad file names its line and the cause.
-  afsm_case(wing_sizing ${wing} CHECK_REPORT ARGS --sizing
+  afsm_case(wing_sizing ${wing} CHECK_REPORT MIN_CONFORMITY 0.85 ARGS --sizing
             ${CMAKE_CURRENT_SOURCE_DIR}/data/wing_sizes.yaml)
   set(sizing_data ${CMAKE_CURRENT_SOURCE_DIR}/data)
   afsm_case(sizing_negative ${wing} EXIT 2 MESSAGE "sizing_negative.yaml:4: the source size must be positive"
@@ -114,6 +116,9 @@ if(AFSM_WITH_OCCT)
             ARGS --size 5.5)
   # Its rods (radius 1.6 mm, 1140 mm long) are meshed along the curvature, its two cavities
   # touching the outer shell removed.
+  # The paper's ONERA M6 wing graded by line sources along its leading and trailing edges.
+  afsm_case(corpus_onera_m6_sources ${cad}/onera_m6.stp NEEDS_FILE CHECK_REPORT MIN_CONFORMITY 0.85
+            ARGS --sizing ${CMAKE_CURRENT_SOURCE_DIR}/data/onera_m6_sizes.yaml)
   afsm_case(corpus_inventor_11752.stp ${cad}/inventor_11752.stp NEEDS_FILE CHECK_REPORT
             ARGS --size 16.8)
 endif()

@@ -4,6 +4,8 @@
 #   EXPECT_MESSAGE  a regular expression the error output must match
 #   NEEDS_FILE      skip with a message when INPUT is absent (the shared corpus)
 #   CHECK_REPORT    the report must show every face meshed and every solid checked and passed
+#   MIN_CONFORMITY  with CHECK_REPORT: the least share of edges within [0.707, 1.414] of the local
+#                   target size
 cmake_minimum_required(VERSION 3.20)
 if(NOT DEFINED EXPECT_EXIT)
   set(EXPECT_EXIT 0)
@@ -39,6 +41,12 @@ if(CHECK_REPORT)
   string(JSON triangles GET "${json}" triangles)
   if(NOT failed EQUAL 0 OR triangles LESS 100)
     message(FATAL_ERROR "${failed} failed faces, ${triangles} triangles")
+  endif()
+  if(MIN_CONFORMITY)
+    string(JSON conformity GET "${json}" quality size_conformity)
+    if(conformity LESS MIN_CONFORMITY)
+      message(FATAL_ERROR "size conformity ${conformity}, below ${MIN_CONFORMITY}")
+    endif()
   endif()
   string(JSON nsolids LENGTH "${json}" solids)
   math(EXPR last "${nsolids} - 1")
