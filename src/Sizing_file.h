@@ -6,15 +6,19 @@
 #define AFSM_TOOL_SIZING_FILE_H
 
 // The size-specification file of `afsm mesh --sizing FILE` (YAML, read with yaml-cpp; the format
-// is in doc/Advancing_front_surface_mesher/sizing_file.md): a background size and point, line
-// and triangle sources. Every error names the file, the line and what is wrong.
+// is in doc/Advancing_front_surface_mesher/sizing_file.md): a background size, point, line and
+// triangle sources, and a tetrahedral background grid in a file of its own. Every error names
+// the file, the line and what is wrong.
 
 #include <CGAL/Advancing_front_surface_mesher/Sizing/Source_mesh_size_3.h>
+#include <CGAL/Advancing_front_surface_mesher/Sizing/Tetrahedral_background_mesh_size_3.h>
 
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
 #include <fstream>
+#include <optional>
+#include <regex>
 #include <set>
 #include <stdexcept>
 #include <string>
@@ -26,13 +30,98 @@ template <class Kernel>
 class Sizing_file_reader {
 public:
   using Sizes = CGAL::Advancing_front_surface_mesher::Source_mesh_size_3<Kernel>;
+  using Grid = CGAL::Advancing_front_surface_mesher::Tetrahedral_background_mesh_size_3<Kernel>;
   using Point_3 = typename Kernel::Point_3;
 
   explicit Sizing_file_reader(std::string path) : m_path(std::move(path)) {}
 
-  Sizes read() const {
+  /// The sources, and the grid the file names in `background_grid` (a path relative to the
+  /// sizing file's folder), whose outside size is the background.
+  struct Result {
+    Sizes sources;
+    std::optional<Grid> grid;
+  };
+
+  Result read_all() const {
+    const YAML::Node root = load();
+    Result r{read_sources(root), std::nullopt};
+    if (const YAML::Node g = root["background_grid"]) {
+      std::string path;
+      try {
+        path = g.as<std::string>();
+      } catch (const YAML::Exception&) {
+        throw std::runtime_error(where(g.Mark()) + "'background_grid' must be a file name");
+      }
+      if (!path.empty() && path[0] != '/') {
+        const auto slash = m_path.find_last_of('/');
+        if (slash != std::string::npos)
+          path = m_path.substr(0, slash + 1) + path;
+      }
+      r.grid.emplace(Sizing_file_reader(path).read_grid(CGAL::to_double(r.sources.background())));
+    }
+    return r;
+  }
+
+  Sizes read() const { return read_sources(load()); }
+
+  /// A grid file: `nodes` ([x, y, z, h] or [x, y, z, h, dx, dy, dz, ratio, ...]) and
+  /// `tetrahedra` ([a, b, c, d], 0-based node indices).
+  Grid read_grid(double outside) const {
+    const YAML::Node root = load();
+    known_keys(root, {"nodes", "tetrahedra"});
+    const YAML::Node nodes = root["nodes"], tets = root["tetrahedra"];
+    if (!nodes || !nodes.IsSequence() || !tets || !tets.IsSequence())
+      throw std::runtime_error(m_path +
+                               ": a background grid has the lists 'nodes' and 'tetrahedra'");
+    std::vector<typename Grid::Node> n;
+    for (const YAML::Node& x : nodes) {
+      if (!x.IsSequence() || x.size() < 4 || (x.size() - 4) % 4 != 0 || x.size() > 16)
+        throw std::runtime_error(where(x.Mark()) +
+                                 "a node is [x, y, z, size] followed by up to three "
+                                 "[dx, dy, dz, ratio] stretchings");
+      typename Grid::Node node{Point_3(number(x[0], "x"), number(x[1], "y"), number(x[2], "z")),
+                               number(x[3], "the size"),
+                               {}};
+      for (std::size_t k = 4; k < x.size(); k += 4)
+        node.stretching.push_back(
+            {typename Kernel::Vector_3(number(x[k], "dx"), number(x[k + 1], "dy"),
+                                       number(x[k + 2], "dz")),
+             number(x[k + 3], "the ratio")});
+      n.push_back(node);
+    }
+    std::vector<std::array<std::size_t, 4>> t;
+    for (const YAML::Node& x : tets) {
+      if (!x.IsSequence() || x.size() != 4)
+        throw std::runtime_error(where(x.Mark()) + "a tetrahedron is [a, b, c, d]");
+      std::array<std::size_t, 4> ids;
+      for (int k = 0; k < 4; ++k) {
+        const double v = number(x[k], "a node index");
+        if (!(v >= 0) || v != std::floor(v))
+          throw std::runtime_error(where(x[k].Mark()) + "a node index is a whole number >= 0");
+        ids[k] = std::size_t(v);
+      }
+      t.push_back(ids);
+    }
+    try {
+      return Grid(std::move(n), std::move(t), outside);
+    } catch (const std::invalid_argument& e) {
+      // The grid names the node or tetrahedron: point at its line.
+      const std::string what = e.what();
+      std::smatch m;
+      if (std::regex_search(what, m, std::regex("(node|tetrahedron) ([0-9]+):"))) {
+        const YAML::Node list = m[1] == "node" ? nodes : tets;
+        const std::size_t i = std::stoul(m[2]);
+        if (i < list.size())
+          throw std::runtime_error(where(list[i].Mark()) + what);
+      }
+      throw std::runtime_error(m_path + ": " + what);
+    }
+  }
+
+private:
+  YAML::Node load() const {
     if (!std::ifstream(m_path).good())
-      throw std::runtime_error(m_path + ": cannot open the sizing file");
+      throw std::runtime_error(m_path + ": cannot open the file");
     YAML::Node root;
     try {
       root = YAML::LoadFile(m_path);
@@ -40,8 +129,12 @@ public:
       throw std::runtime_error(where(e.mark) + "not a valid YAML file: " + e.msg);
     }
     if (!root.IsMap())
-      throw std::runtime_error(m_path + ": expected keys 'background' and 'sources'");
-    known_keys(root, {"background", "sources"});
+      throw std::runtime_error(m_path + ": expected a map of keys");
+    return root;
+  }
+
+  Sizes read_sources(const YAML::Node& root) const {
+    known_keys(root, {"background", "sources", "background_grid"});
     if (!root["background"])
       throw std::runtime_error(m_path + ": the background size is missing ('background: H')");
     Sizes s(positive(root["background"], "the background size"));
@@ -54,7 +147,6 @@ public:
     return s;
   }
 
-private:
   std::string where(const YAML::Mark& m) const {
     return m_path + ":" + std::to_string(m.line + 1) + ": ";
   }

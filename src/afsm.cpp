@@ -11,6 +11,7 @@
 #include <CGAL/Advancing_front_surface_mesher.h>
 #include <CGAL/Advancing_front_surface_mesher/IO/write_mesh.h>
 #include <CGAL/Advancing_front_surface_mesher/Mesh_quality.h>
+#include <CGAL/Advancing_front_surface_mesher/Sizing/Minimum_mesh_size_3.h>
 #include <CGAL/Polygon_mesh_processing/orientation.h>
 #include <CGAL/Surface_mesh.h>
 
@@ -212,15 +213,24 @@ int run_mesh(const Mesh_options& o) {
     std::cerr << "afsm: " << e.what() << "\n";
     return bad_input;
   }
-  std::optional<Sizing_file_reader<K>::Sizes> sizes;
+  // A sizing file's sources, or their minimum with its background grid.
+  using File_sizes = Sizing_file_reader<K>;
+  std::optional<File_sizes::Sizes> sizes;
+  std::optional<AFSM::Minimum_mesh_size_3<File_sizes::Sizes, File_sizes::Grid>> with_grid;
   if (!o.sizing.empty()) {
     try {
-      sizes.emplace(Sizing_file_reader<K>(o.sizing).read());
+      File_sizes::Result f = File_sizes(o.sizing).read_all();
+      sizes.emplace(f.sources);
+      if (f.grid)
+        with_grid.emplace(f.sources, *f.grid);
     } catch (const std::exception& e) {
       std::cerr << "afsm: " << e.what() << "\n";
       return bad_input;
     }
   }
+  auto target = [&](const K::Point_3& p) {
+    return with_grid ? CGAL::to_double(with_grid->spacing(p)) : CGAL::to_double(sizes->spacing(p));
+  };
   r.sizing = o.sizing;
   r.size = sizes    ? CGAL::to_double(sizes->background())
            : o.size ? *o.size
@@ -238,7 +248,7 @@ int run_mesh(const Mesh_options& o) {
                  ? mesh_with<AFSM::Shortest_side_first>(*brep, size, mesh, o, progress, fp)
                  : mesh_with<AFSM::Old_sides_first>(*brep, size, mesh, o, progress, fp);
     };
-    r.result = sizes ? run(*sizes) : run(r.size);
+    r.result = with_grid ? run(*with_grid) : sizes ? run(*sizes) : run(r.size);
   } catch (const std::length_error& e) {
     std::cerr << "afsm: " << o.input << ": " << e.what() << "\n";
     return usage;
@@ -263,7 +273,7 @@ int run_mesh(const Mesh_options& o) {
   r.quality = AFSM::mesh_quality(
       m.points, m.triangles,
       [&](const std::array<double, 3>& x) {
-        return sizes ? CGAL::to_double(sizes->spacing(K::Point_3(x[0], x[1], x[2]))) : h;
+        return sizes ? target(K::Point_3(x[0], x[1], x[2])) : h;
       },
       false);
   r.solids = check_solids(*brep, r.model.shape, m, r.result, o.self_intersections);

@@ -88,8 +88,12 @@ if(AFSM_WITH_OCCT)
             ARGS --sizing ${sizing_data}/sizing_degenerate.yaml)
   afsm_case(sizing_malformed ${wing} EXIT 2 MESSAGE "sizing_malformed.yaml:2: not a valid YAML file"
             ARGS --sizing ${sizing_data}/sizing_malformed.yaml)
-  afsm_case(sizing_missing ${wing} EXIT 2 MESSAGE "nothere.yaml: cannot open the sizing file"
+  afsm_case(sizing_missing ${wing} EXIT 2 MESSAGE "nothere.yaml: cannot open the file"
             ARGS --sizing ${sizing_data}/nothere.yaml)
+  afsm_case(wing_grid ${wing} CHECK_REPORT ARGS --sizing ${sizing_data}/wing_grid_sizes.yaml)
+  afsm_case(sizing_grid_degenerate ${wing} EXIT 2
+            MESSAGE "grid_degenerate.yaml:7: background grid tetrahedron 0: degenerate"
+            ARGS --sizing ${sizing_data}/sizing_grid_degenerate.yaml)
   afsm_case(sizing_and_size ${wing} EXIT 1 MESSAGE "give --size or --sizing, not both"
             ARGS --sizing ${sizing_data}/wing_sizes.yaml --size 3)
 

@@ -1,0 +1,2 @@
+background: 60
+background_grid: grid_degenerate.yaml
