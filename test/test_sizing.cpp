@@ -390,6 +390,9 @@ TEST_CASE("a Cartesian background is balanced 2:1, gradation-limited and fine in
   CHECK(c.spacing(P(2, 2, 2)) == Approx(0.25)); // outside the domain
   CHECK(c.min_spacing() == Approx(0.01));
   CHECK(c.min_spacing(CGAL::Bbox_3(0.12, 0.12, 0.1, 0.13, 0.13, 0.11)) <= 0.01);
+  CHECK_THROWS_WITH(
+      Cartesian(CGAL::Bbox_3(0, 0, 0, 1, 1, 1), 1, 0.3, {{CGAL::Bbox_3(0, 0, 0, 1, 1, 1), 1e-4}}),
+      Catch::Contains("more than"));
   CHECK_THROWS_WITH(Cartesian(CGAL::Bbox_3(0, 0, 0, 1, 1, 1), -1, 0.3, {}),
                     Catch::Contains("default size"));
   CHECK_THROWS_WITH(Cartesian(CGAL::Bbox_3(0, 0, 0, 1, 1, 1), 1, 0, {}), Catch::Contains("slope"));

@@ -178,6 +178,14 @@ int main(int argc, char** argv) {
              block_grid(26, -1.3, 2.6 / 26, h, 1.0), uniform_us);
     mesh_row("tetrahedral grid, size 0.01 stretched 2:1 along x", t,
              block_grid(26, -1.3, 2.6 / 26, h, 2.0), uniform_us);
+    // Cells of 0.08 around the sphere (about 20 000 leaves), size 0.01 at every corner.
+    const AFSM::Cartesian_background_mesh_size_3<K> cartesian(
+        CGAL::Bbox_3(-1.3, -1.3, -1.3, 1.3, 1.3, 1.3), h, 0.2,
+        {{CGAL::Bbox_3(-1.1, -1.1, -1.1, 1.1, 1.1, 1.1), 0.1}});
+    char name[128];
+    std::snprintf(name, sizeof name, "Cartesian background, %zu leaves, size 0.01 everywhere",
+                  cartesian.number_of_leaves());
+    mesh_row(name, t, cartesian, uniform_us);
     mesh_row("minimum of the uniform size and the 1000 sources", t,
              AFSM::Minimum_mesh_size_3<AFSM::Uniform_mesh_size_3<K>, AFSM::Source_mesh_size_3<K>>(
                  AFSM::Uniform_mesh_size_3<K>(h), sources),

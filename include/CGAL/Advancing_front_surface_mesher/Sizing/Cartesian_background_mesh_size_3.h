@@ -134,6 +134,7 @@ public:
 
 private:
   static constexpr int max_level = 20;
+  static constexpr std::size_t max_cells = std::size_t(1) << 24; // about 0.5 GB with the corners
   struct Cell {
     std::int32_t child; // the first of eight children, -1 for a leaf
     std::uint8_t level;
@@ -151,6 +152,10 @@ private:
   }
 
   void split(std::size_t c) {
+    if (m_cells.size() + 8 > max_cells)
+      throw std::length_error("Cartesian background: the boxes ask for more than " +
+                              std::to_string(max_cells) +
+                              " cells (a size far smaller than the domain over a large box)");
     const Cell parent = m_cells[c];
     m_cells[c].child = std::int32_t(m_cells.size());
     for (int v = 0; v < 8; ++v)
