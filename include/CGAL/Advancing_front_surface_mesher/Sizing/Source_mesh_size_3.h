@@ -7,6 +7,8 @@
 
 #include <CGAL/Advancing_front_surface_mesher/internal/Box_grid.h>
 
+#include <CGAL/Advancing_front_surface_mesher/internal/Change_log.h>
+
 #include <CGAL/Bbox_3.h>
 #include <CGAL/number_utils.h>
 #include <CGAL/Kernel/global_functions_3.h>
@@ -52,7 +54,7 @@ public:
       throw std::invalid_argument("sources: the background size must be a positive number");
   }
   Source_mesh_size_3(const Source_mesh_size_3& o)
-      : m_bg(o.m_bg), m_sources(o.m_sources), m_version(o.m_version), m_log(o.m_log) {}
+      : m_bg(o.m_bg), m_sources(o.m_sources), m_changes(o.m_changes) {}
 
   /// \name Sources
   /// @{
@@ -112,16 +114,10 @@ public:
   /// \name Changes
   /// @{
   /// Increases with every change.
-  std::size_t version() const { return m_version; }
+  std::size_t version() const { return m_changes.version(); }
   /// The box holding every point whose size changed after `version` (an empty box, with
   /// min > max, when nothing changed).
-  CGAL::Bbox_3 changed_since(std::size_t version) const {
-    CGAL::Bbox_3 b = empty_box();
-    for (const auto& [v, box] : m_log)
-      if (v > version)
-        b += box;
-    return b;
-  }
+  CGAL::Bbox_3 changed_since(std::size_t version) const { return m_changes.changed_since(version); }
   /// @}
 
   FT spacing(const Point_3& p) const {
@@ -171,10 +167,7 @@ private:
       throw std::invalid_argument("source: the radii must satisfy 0 <= r1 < r2, got r1 = " +
                                   std::to_string(a) + ", r2 = " + std::to_string(b));
   }
-  static CGAL::Bbox_3 empty_box() {
-    const double inf = std::numeric_limits<double>::infinity();
-    return CGAL::Bbox_3(inf, inf, inf, -inf, -inf, -inf);
-  }
+  static CGAL::Bbox_3 empty_box() { return internal::Change_log::empty_box(); }
   static CGAL::Bbox_3 everywhere() {
     const double inf = std::numeric_limits<double>::infinity();
     return CGAL::Bbox_3(-inf, -inf, -inf, inf, inf, inf);
@@ -237,7 +230,7 @@ private:
   }
   void touched(const Source& s) { record(grown(s.box, s.reach)); }
   void record(const CGAL::Bbox_3& b) {
-    m_log.push_back({++m_version, b});
+    m_changes.record(b);
     m_dirty.store(true, std::memory_order_release);
   }
 
@@ -258,8 +251,7 @@ private:
 
   double m_bg;
   std::vector<Source> m_sources;
-  std::size_t m_version = 0;
-  std::vector<std::pair<std::size_t, CGAL::Bbox_3>> m_log; // (version, region) per change
+  internal::Change_log m_changes;
   mutable internal::Box_grid m_index;
   mutable std::atomic<bool> m_dirty{true};
   mutable std::mutex m_mutex;

@@ -7,6 +7,8 @@
 
 #include <CGAL/Advancing_front_surface_mesher/internal/Box_grid.h>
 
+#include <CGAL/Advancing_front_surface_mesher/internal/Change_log.h>
+
 #include <CGAL/Bbox_3.h>
 #include <CGAL/number_utils.h>
 
@@ -68,8 +70,7 @@ public:
   Tetrahedral_background_mesh_size_3(const Tetrahedral_background_mesh_size_3& o)
       : m_outside(o.m_outside), m_nodes(o.m_nodes), m_tets(o.m_tets), m_inverse(o.m_inverse),
         m_box(o.m_box), m_neighbour(o.m_neighbour), m_grid(o.m_grid), m_domain(o.m_domain),
-        m_cell(o.m_cell), m_cells(o.m_cells), m_start(o.m_start), m_version(o.m_version),
-        m_log(o.m_log) {}
+        m_cell(o.m_cell), m_cells(o.m_cells), m_start(o.m_start), m_changes(o.m_changes) {}
 
   /// \name Changes
   /// @{
@@ -83,16 +84,10 @@ public:
     for (std::size_t t = 0; t < m_tets.size(); ++t)
       if (std::find(m_tets[t].begin(), m_tets[t].end(), i) != m_tets[t].end())
         b += m_box[t];
-    m_log.push_back({++m_version, b});
+    m_changes.record(b);
   }
-  std::size_t version() const { return m_version; }
-  CGAL::Bbox_3 changed_since(std::size_t version) const {
-    CGAL::Bbox_3 b = empty_box();
-    for (const auto& [v, box] : m_log)
-      if (v > version)
-        b += box;
-    return b;
-  }
+  std::size_t version() const { return m_changes.version(); }
+  CGAL::Bbox_3 changed_since(std::size_t version) const { return m_changes.changed_since(version); }
   /// @}
 
   FT spacing(const Point_3& p) const {
@@ -140,10 +135,7 @@ private:
     Eigen::Matrix3d m; // the metric
   };
 
-  static CGAL::Bbox_3 empty_box() {
-    const double inf = std::numeric_limits<double>::infinity();
-    return CGAL::Bbox_3(inf, inf, inf, -inf, -inf, -inf);
-  }
+  static CGAL::Bbox_3 empty_box() { return internal::Change_log::empty_box(); }
 
   static Stored prepared(const Node& n, std::size_t i) {
     const std::string at = "background grid node " + std::to_string(i) + ": ";
@@ -323,8 +315,7 @@ private:
   std::array<std::size_t, 3> m_cells{0, 0, 0};
   std::vector<std::size_t> m_start; // a tetrahedron near each start cell's centre
   mutable std::atomic<std::size_t> m_hint{0};
-  std::size_t m_version = 0;
-  std::vector<std::pair<std::size_t, CGAL::Bbox_3>> m_log;
+  internal::Change_log m_changes;
 };
 
 } // namespace Advancing_front_surface_mesher
