@@ -10,6 +10,7 @@
 // triangle sources, and a tetrahedral background grid in a file of its own. Every error names
 // the file, the line and what is wrong.
 
+#include <CGAL/Advancing_front_surface_mesher/Sizing/Cartesian_background_mesh_size_3.h>
 #include <CGAL/Advancing_front_surface_mesher/Sizing/Source_mesh_size_3.h>
 #include <CGAL/Advancing_front_surface_mesher/Sizing/Tetrahedral_background_mesh_size_3.h>
 
@@ -31,6 +32,7 @@ class Sizing_file_reader {
 public:
   using Sizes = CGAL::Advancing_front_surface_mesher::Source_mesh_size_3<Kernel>;
   using Grid = CGAL::Advancing_front_surface_mesher::Tetrahedral_background_mesh_size_3<Kernel>;
+  using Cartesian = CGAL::Advancing_front_surface_mesher::Cartesian_background_mesh_size_3<Kernel>;
   using Point_3 = typename Kernel::Point_3;
 
   explicit Sizing_file_reader(std::string path) : m_path(std::move(path)) {}
@@ -40,11 +42,14 @@ public:
   struct Result {
     Sizes sources;
     std::optional<Grid> grid;
+    std::optional<Cartesian> cartesian;
   };
 
   Result read_all() const {
     const YAML::Node root = load();
-    Result r{read_sources(root), std::nullopt};
+    Result r{read_sources(root), std::nullopt, std::nullopt};
+    if (const YAML::Node c = root["cartesian_background"])
+      r.cartesian.emplace(read_cartesian(c, CGAL::to_double(r.sources.background())));
     if (const YAML::Node g = root["background_grid"]) {
       std::string path;
       try {
@@ -118,7 +123,46 @@ public:
     }
   }
 
+  /// `cartesian_background: {domain: [[x0, y0, z0], [x1, y1, z1]], slope: s, boxes: [{box:
+  /// [[..], [..]], size: h}, ...]}`, its default size the background.
+  Cartesian read_cartesian(const YAML::Node& c, double default_size) const {
+    if (!c.IsMap())
+      throw std::runtime_error(where(c.Mark()) +
+                               "'cartesian_background' has 'domain', 'slope' and 'boxes'");
+    known_keys(c, {"domain", "slope", "boxes"});
+    for (const char* k : {"domain", "slope"})
+      if (!c[k])
+        throw std::runtime_error(where(c.Mark()) + "the Cartesian background has no '" + k + "'");
+    const CGAL::Bbox_3 domain = box(c["domain"], "the domain");
+    const double slope = positive(c["slope"], "the slope");
+    std::vector<typename Cartesian::Sized_box> boxes;
+    if (const YAML::Node list = c["boxes"]) {
+      if (!list.IsSequence())
+        throw std::runtime_error(where(list.Mark()) + "'boxes' must be a list");
+      for (const YAML::Node& b : list) {
+        if (!b.IsMap())
+          throw std::runtime_error(where(b.Mark()) + "a box has 'box' and 'size'");
+        known_keys(b, {"box", "size"});
+        if (!b["box"] || !b["size"])
+          throw std::runtime_error(where(b.Mark()) + "a box has 'box' and 'size'");
+        boxes.push_back({box(b["box"], "a box"), positive(b["size"], "the box size")});
+      }
+    }
+    try {
+      return Cartesian(domain, default_size, slope, boxes);
+    } catch (const std::exception& e) {
+      throw std::runtime_error(where(c.Mark()) + e.what());
+    }
+  }
+
 private:
+  CGAL::Bbox_3 box(const YAML::Node& n, const std::string& what) const {
+    const auto p = points(n, 2, what);
+    return CGAL::Bbox_3(CGAL::to_double(p[0].x()), CGAL::to_double(p[0].y()),
+                        CGAL::to_double(p[0].z()), CGAL::to_double(p[1].x()),
+                        CGAL::to_double(p[1].y()), CGAL::to_double(p[1].z()));
+  }
+
   YAML::Node load() const {
     if (!std::ifstream(m_path).good())
       throw std::runtime_error(m_path + ": cannot open the file");
@@ -134,7 +178,7 @@ private:
   }
 
   Sizes read_sources(const YAML::Node& root) const {
-    known_keys(root, {"background", "sources", "background_grid"});
+    known_keys(root, {"background", "sources", "background_grid", "cartesian_background"});
     if (!root["background"])
       throw std::runtime_error(m_path + ": the background size is missing ('background: H')");
     Sizes s(positive(root["background"], "the background size"));

@@ -216,13 +216,21 @@ int run_mesh(const Mesh_options& o) {
   // A sizing file's sources, or their minimum with its background grid.
   using File_sizes = Sizing_file_reader<K>;
   std::optional<File_sizes::Sizes> sizes;
-  std::optional<AFSM::Minimum_mesh_size_3<File_sizes::Sizes, File_sizes::Grid>> with_grid;
+  // With a background, the three together (the ones not given are their empty versions, the
+  // background size everywhere): one more instantiation of the mesher, not four.
+  std::optional<
+      AFSM::Minimum_mesh_size_3<File_sizes::Sizes, File_sizes::Grid, File_sizes::Cartesian>>
+      with_grid;
   if (!o.sizing.empty()) {
     try {
       File_sizes::Result f = File_sizes(o.sizing).read_all();
       sizes.emplace(f.sources);
-      if (f.grid)
-        with_grid.emplace(f.sources, *f.grid);
+      const double bg = CGAL::to_double(f.sources.background());
+      if (f.grid || f.cartesian)
+        with_grid.emplace(f.sources, f.grid ? *f.grid : File_sizes::Grid({}, {}, bg),
+                          f.cartesian
+                              ? *f.cartesian
+                              : File_sizes::Cartesian(CGAL::Bbox_3(0, 0, 0, 1, 1, 1), bg, 1.0, {}));
     } catch (const std::exception& e) {
       std::cerr << "afsm: " << e.what() << "\n";
       return bad_input;

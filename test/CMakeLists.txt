@@ -94,6 +94,11 @@ if(AFSM_WITH_OCCT)
   afsm_case(sizing_grid_degenerate ${wing} EXIT 2
             MESSAGE "grid_degenerate.yaml:7: background grid tetrahedron 0: degenerate"
             ARGS --sizing ${sizing_data}/sizing_grid_degenerate.yaml)
+  afsm_case(wing_cartesian ${wing} CHECK_REPORT MIN_CONFORMITY 0.85 ARGS --sizing
+            ${sizing_data}/wing_cartesian_sizes.yaml)
+  afsm_case(sizing_cartesian_slope ${wing} EXIT 2
+            MESSAGE "sizing_cartesian_slope.yaml:4: the slope must be positive"
+            ARGS --sizing ${sizing_data}/sizing_cartesian_slope.yaml)
   afsm_case(sizing_and_size ${wing} EXIT 1 MESSAGE "give --size or --sizing, not both"
             ARGS --sizing ${sizing_data}/wing_sizes.yaml --size 3)
 

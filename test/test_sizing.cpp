@@ -402,3 +402,24 @@ TEST_CASE("a Cartesian background is balanced 2:1, gradation-limited and fine in
       Cartesian(CGAL::Bbox_3(0, 0, 0, 1, 1, 1), 1, 0.3, {{CGAL::Bbox_3(0, 0, 0, 1, 1, 1), -2}}),
       Catch::Contains("box 0"));
 }
+
+TEST_CASE("a Cartesian background's boxes change at run time, with their regions", "[sizing]") {
+  using Cartesian = AFSM::Cartesian_background_mesh_size_3<K>;
+  Cartesian c(CGAL::Bbox_3(0, 0, 0, 1, 1, 1), 0.2, 0.5, {});
+  CHECK(c.spacing(P(0.5, 0.5, 0.5)) == Approx(0.2));
+  const std::size_t v = c.version();
+  const auto id = c.insert_box({CGAL::Bbox_3(0.4, 0.4, 0.4, 0.6, 0.6, 0.6), 0.05});
+  CHECK(c.spacing(P(0.5, 0.5, 0.5)) <= 0.05);
+  // The region reaches as far as the slope takes the size back to the default: 0.3.
+  const CGAL::Bbox_3 r = c.changed_since(v);
+  CHECK(r.xmin() == Approx(0.1));
+  CHECK(r.xmax() == Approx(0.9));
+  c.change_box(id, {CGAL::Bbox_3(0.0, 0.0, 0.0, 0.1, 0.1, 0.1), 0.05});
+  CHECK(c.spacing(P(0.5, 0.5, 0.5)) > 0.05);
+  CHECK(c.spacing(P(0.05, 0.05, 0.05)) <= 0.05);
+  const std::size_t v2 = c.version();
+  c.remove_box(id);
+  CHECK(c.spacing(P(0.05, 0.05, 0.05)) == Approx(0.2));
+  CHECK(c.changed_since(v2).xmin() == Approx(-0.3));
+  CHECK_THROWS_WITH(c.remove_box(id), Catch::Contains("no box 0"));
+}

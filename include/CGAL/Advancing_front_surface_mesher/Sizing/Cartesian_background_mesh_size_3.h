@@ -5,6 +5,8 @@
 #ifndef CGAL_ADVANCING_FRONT_SURFACE_MESHER_SIZING_CARTESIAN_BACKGROUND_MESH_SIZE_3_H
 #define CGAL_ADVANCING_FRONT_SURFACE_MESHER_SIZING_CARTESIAN_BACKGROUND_MESH_SIZE_3_H
 
+#include <CGAL/Advancing_front_surface_mesher/internal/Change_log.h>
+
 #include <CGAL/Bbox_3.h>
 #include <CGAL/number_utils.h>
 
@@ -33,7 +35,8 @@ namespace Advancing_front_surface_mesher {
 /// tree is balanced 2:1 (neighbouring leaves, across faces, edges and corners, differ by one
 /// level at most), and the sizes are prolonged through the whole domain with the gradation
 /// `slope`: no corner's size exceeds a neighbour's by more than slope times their distance, nor
-/// the default size. Outside the domain the default size applies.
+/// the default size. Outside the domain the default size applies. Boxes can be inserted,
+/// changed and removed; `version()` and `changed_since()` give the region that changed.
 /// \cgalModels{MeshSizeSpecification_3}
 template <class Kernel>
 class Cartesian_background_mesh_size_3 {
@@ -60,18 +63,42 @@ public:
       side = std::max(side, domain.max(k) - domain.min(k));
     }
     for (std::size_t i = 0; i < boxes.size(); ++i)
-      if (!(boxes[i].size > 0) || !std::isfinite(boxes[i].size))
-        throw std::invalid_argument("Cartesian background: box " + std::to_string(i) +
-                                    " has a size that is not a positive number");
+      check(boxes[i], i);
     m_origin = {domain.xmin(), domain.ymin(), domain.zmin()};
     m_side = side;
-    m_cells.push_back({-1, 0, 0, 0, 0});
-    refine(boxes);
-    balance();
-    number_corners();
-    set_sizes(boxes);
-    grade();
+    m_boxes = boxes;
+    build();
   }
+
+  /// \name Changes
+  /// Each rebuilds the tree; the changed region is the box grown by the distance over which
+  /// the slope brings its size back to the default.
+  /// @{
+  std::size_t insert_box(const Sized_box& b) {
+    check(b, m_boxes.size());
+    m_boxes.push_back(b);
+    build();
+    m_changes.record(reach(b));
+    return m_boxes.size() - 1;
+  }
+  void change_box(std::size_t id, const Sized_box& b) {
+    existing(id);
+    check(b, id);
+    const CGAL::Bbox_3 before = reach(m_boxes[id]);
+    m_boxes[id] = b;
+    build();
+    m_changes.record(before + reach(b));
+  }
+  void remove_box(std::size_t id) {
+    existing(id);
+    const CGAL::Bbox_3 before = reach(m_boxes[id]);
+    m_boxes[id].size = std::numeric_limits<double>::infinity(); // a hole keeps the ids
+    build();
+    m_changes.record(before);
+  }
+  std::size_t version() const { return m_changes.version(); }
+  CGAL::Bbox_3 changed_since(std::size_t version) const { return m_changes.changed_since(version); }
+  /// @}
 
   FT spacing(const Point_3& p) const {
     const std::array<double, 3> x{CGAL::to_double(p.x()), CGAL::to_double(p.y()),
@@ -149,6 +176,35 @@ private:
     return CGAL::Bbox_3(m_origin[0] + c.i * s, m_origin[1] + c.j * s, m_origin[2] + c.k * s,
                         m_origin[0] + (c.i + 1) * s, m_origin[1] + (c.j + 1) * s,
                         m_origin[2] + (c.k + 1) * s);
+  }
+
+  static void check(const Sized_box& b, std::size_t i) {
+    if (!(b.size > 0) || !std::isfinite(b.size))
+      throw std::invalid_argument("Cartesian background: box " + std::to_string(i) +
+                                  " has a size that is not a positive number");
+  }
+  void existing(std::size_t id) const {
+    if (id >= m_boxes.size() || !std::isfinite(m_boxes[id].size))
+      throw std::invalid_argument("Cartesian background: there is no box " + std::to_string(id));
+  }
+  CGAL::Bbox_3 reach(const Sized_box& b) const {
+    const double r = std::max(0.0, (m_default - b.size) / m_slope);
+    return CGAL::Bbox_3(b.box.xmin() - r, b.box.ymin() - r, b.box.zmin() - r, b.box.xmax() + r,
+                        b.box.ymax() + r, b.box.zmax() + r);
+  }
+  void build() {
+    std::vector<Sized_box> live;
+    for (const Sized_box& b : m_boxes)
+      if (std::isfinite(b.size))
+        live.push_back(b);
+    m_cells.assign(1, Cell{-1, 0, 0, 0, 0});
+    m_corners.clear();
+    m_points.clear();
+    refine(live);
+    balance();
+    number_corners();
+    set_sizes(live);
+    grade();
   }
 
   void split(std::size_t c) {
@@ -318,6 +374,8 @@ private:
   }
 
   double m_default, m_slope;
+  std::vector<Sized_box> m_boxes; // removed ones have an infinite size
+  internal::Change_log m_changes;
   std::array<double, 3> m_origin{0, 0, 0};
   double m_side = 1;
   std::vector<Cell> m_cells;
