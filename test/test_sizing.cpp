@@ -423,3 +423,29 @@ TEST_CASE("a Cartesian background's boxes change at run time, with their regions
   CHECK(c.changed_since(v2).xmin() == Approx(-0.3));
   CHECK_THROWS_WITH(c.remove_box(id), Catch::Contains("no box 0"));
 }
+
+TEST_CASE("a Cartesian background's size grows with the distance to its box at the slope",
+          "[sizing]") {
+  // One box of size 0.02: away from it, the size is the box's plus the slope times the
+  // distance, up to the default; the graph distance along cell edges is at most sqrt(3) times
+  // the straight one, and interpolation blurs by a cell.
+  using Cartesian = AFSM::Cartesian_background_mesh_size_3<K>;
+  const CGAL::Bbox_3 box(0.45, 0.45, 0.45, 0.55, 0.55, 0.55);
+  const double s = 0.02, slope = 0.25, dflt = 0.3;
+  const Cartesian c(CGAL::Bbox_3(0, 0, 0, 1, 1, 1), dflt, slope, {{box, s}});
+  CGAL::Random rnd(13);
+  for (int q = 0; q < 3000; ++q) {
+    const P p(rnd.get_double(0, 1), rnd.get_double(0, 1), rnd.get_double(0, 1));
+    double d2 = 0;
+    for (int k = 0; k < 3; ++k) {
+      const double x = k == 0 ? p.x() : (k == 1 ? p.y() : p.z());
+      const double g = std::max({0.0, box.min(k) - x, x - box.max(k)});
+      d2 += g * g;
+    }
+    const double d = std::sqrt(d2);
+    const double cell = 1.0 / double(1 << c.level_at(p));
+    const double h = c.spacing(p);
+    REQUIRE(h >= std::min(dflt, s + slope * (d - std::sqrt(3.0) * cell)) - 1e-12);
+    REQUIRE(h <= std::min(dflt, s + std::sqrt(3.0) * slope * (d + std::sqrt(3.0) * cell)) + 1e-12);
+  }
+}

@@ -68,7 +68,7 @@ public:
   }
 
   Tetrahedral_background_mesh_size_3(const Tetrahedral_background_mesh_size_3& o)
-      : m_outside(o.m_outside), m_nodes(o.m_nodes), m_tets(o.m_tets), m_inverse(o.m_inverse),
+      : m_outside(o.m_outside), m_nodes(o.m_nodes), m_tets(o.m_tets), m_frame(o.m_frame),
         m_box(o.m_box), m_neighbour(o.m_neighbour), m_grid(o.m_grid), m_domain(o.m_domain),
         m_cell(o.m_cell), m_cells(o.m_cells), m_start(o.m_start), m_changes(o.m_changes) {}
 
@@ -181,7 +181,7 @@ private:
     const double scale = std::max({e.col(0).norm(), e.col(1).norm(), e.col(2).norm()});
     if (!(std::abs(vol) > 1e-12 * scale * scale * scale))
       throw std::invalid_argument(at + "degenerate (its corners are coplanar)");
-    m_inverse.push_back(e.inverse());
+    m_frame.push_back({e.inverse(), a});
     CGAL::Bbox_3 b(a.x(), a.y(), a.z(), a.x(), a.y(), a.z());
     for (int k = 1; k < 4; ++k) {
       const Eigen::Vector3d& q = m_nodes[m_tets[t][k]].p;
@@ -232,13 +232,13 @@ private:
     m_grid.build(std::move(boxes));
     if (m_box.empty())
       return;
-    // Start cells: about one per tetrahedron, each holding the tetrahedron at its centre.
+    // Start cells: about four per tetrahedron, each holding the tetrahedron at its centre.
     m_domain = m_box[0];
     for (const CGAL::Bbox_3& b : m_box)
       m_domain += b;
     const double volume = (m_domain.xmax() - m_domain.xmin()) *
                           (m_domain.ymax() - m_domain.ymin()) * (m_domain.zmax() - m_domain.zmin());
-    m_cell = std::cbrt(std::max(volume, 1e-300) / double(m_box.size()));
+    m_cell = std::cbrt(std::max(volume, 1e-300) / double(4 * m_box.size()));
     std::size_t total = 1;
     for (int k = 0; k < 3; ++k) {
       m_cells[k] = std::max<std::size_t>(
@@ -278,7 +278,8 @@ private:
 
   // Barycentric coordinates of x in t; true when all are >= -eps.
   bool inside(std::size_t t, const Eigen::Vector3d& x, std::array<double, 4>& w) const {
-    const Eigen::Vector3d l = m_inverse[t] * (x - m_nodes[m_tets[t][0]].p);
+    const Frame& f = m_frame[t];
+    const Eigen::Vector3d l = f.inverse * (x - f.origin);
     w = {1 - l.x() - l.y() - l.z(), l.x(), l.y(), l.z()};
     constexpr double eps = 1e-12;
     return w[0] >= -eps && w[1] >= -eps && w[2] >= -eps && w[3] >= -eps;
@@ -306,7 +307,12 @@ private:
   double m_outside;
   std::vector<Stored> m_nodes;
   std::vector<std::array<std::size_t, 4>> m_tets;
-  std::vector<Eigen::Matrix3d> m_inverse; // edge matrix inverse per tetrahedron
+  // What the barycentric test needs, in one place (a walk step touches one cache line pair).
+  struct Frame {
+    Eigen::Matrix3d inverse; // of the edge matrix
+    Eigen::Vector3d origin;  // the first corner
+  };
+  std::vector<Frame> m_frame;
   std::vector<CGAL::Bbox_3> m_box;
   std::vector<std::size_t> m_neighbour; // 4 per tetrahedron
   internal::Box_grid m_grid;
