@@ -217,32 +217,10 @@ TEST_CASE("line and triangle sources grade a mesh that stays valid", "[sizing][m
 namespace {
 using Grid = AFSM::Tetrahedral_background_mesh_size_3<K>;
 
-// An n x n x n block of unit cubes from `lo`, each cut into six tetrahedra around its
-// diagonal (Kuhn), with the node values given by `node`.
+// An n x n x n block of cubes of side `cell` from the origin, six tetrahedra each.
 template <class F>
 Grid block_grid(int n, double cell, F node, double outside) {
-  std::vector<Grid::Node> nodes;
-  auto id = [n](int i, int j, int k) { return std::size_t((k * (n + 1) + j) * (n + 1) + i); };
-  for (int k = 0; k <= n; ++k)
-    for (int j = 0; j <= n; ++j)
-      for (int i = 0; i <= n; ++i)
-        nodes.push_back(node(P(i * cell, j * cell, k * cell)));
-  std::vector<std::array<std::size_t, 4>> tets;
-  const int perms[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
-  for (int k = 0; k < n; ++k)
-    for (int j = 0; j < n; ++j)
-      for (int i = 0; i < n; ++i)
-        for (const auto& pm : perms) {
-          std::array<int, 3> c{i, j, k};
-          std::array<std::size_t, 4> t;
-          t[0] = id(c[0], c[1], c[2]);
-          for (int s = 0; s < 3; ++s) {
-            ++c[pm[s]];
-            t[s + 1] = id(c[0], c[1], c[2]);
-          }
-          tets.push_back(t);
-        }
-  return Grid(nodes, tets, outside);
+  return Grid::block(P(0, 0, 0), cell, n, node, outside);
 }
 } // namespace
 

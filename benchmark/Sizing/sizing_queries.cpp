@@ -41,32 +41,15 @@ double ns_per_query(const Size& s, const std::vector<P>& q, double& sink) {
 AFSM::Tetrahedral_background_mesh_size_3<K> block_grid(int n, double lo, double cell, double h,
                                                        double stretch) {
   using Grid = AFSM::Tetrahedral_background_mesh_size_3<K>;
-  std::vector<Grid::Node> nodes;
-  auto id = [n](int i, int j, int k) { return std::size_t((k * (n + 1) + j) * (n + 1) + i); };
-  for (int k = 0; k <= n; ++k)
-    for (int j = 0; j <= n; ++j)
-      for (int i = 0; i <= n; ++i) {
-        Grid::Node node{P(lo + i * cell, lo + j * cell, lo + k * cell), h, {}};
+  return Grid::block(
+      P(lo, lo, lo), cell, n,
+      [&](const P& p) {
+        Grid::Node node{p, h, {}};
         if (stretch > 1)
           node.stretching.push_back({K::Vector_3(1, 0, 0), stretch});
-        nodes.push_back(node);
-      }
-  std::vector<std::array<std::size_t, 4>> tets;
-  const int perms[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
-  for (int k = 0; k < n; ++k)
-    for (int j = 0; j < n; ++j)
-      for (int i = 0; i < n; ++i)
-        for (const auto& pm : perms) {
-          std::array<int, 3> c{i, j, k};
-          std::array<std::size_t, 4> t;
-          t[0] = id(c[0], c[1], c[2]);
-          for (int s = 0; s < 3; ++s) {
-            ++c[pm[s]];
-            t[s + 1] = id(c[0], c[1], c[2]);
-          }
-          tets.push_back(t);
-        }
-  return Grid(nodes, tets, h);
+        return node;
+      },
+      h);
 }
 
 template <class Size>

@@ -53,6 +53,41 @@ public:
     std::vector<std::pair<Vector_3, double>> stretching;
   };
 
+  /// A block of n^3 cubes of side `cell` from `origin`, each cut into six tetrahedra around its
+  /// main diagonal (a conforming Kuhn subdivision); `node(p)` gives the node at each grid
+  /// point p.
+  template <class NodeAt>
+  static Tetrahedral_background_mesh_size_3 block(const Point_3& origin, double cell, int n,
+                                                  NodeAt node, FT outside_size) {
+    if (!(n > 0) || !(cell > 0))
+      throw std::invalid_argument("background grid block: n and the cell must be positive");
+    const double x0 = CGAL::to_double(origin.x()), y0 = CGAL::to_double(origin.y()),
+                 z0 = CGAL::to_double(origin.z());
+    std::vector<Node> nodes;
+    auto id = [n](int i, int j, int k) { return std::size_t((k * (n + 1) + j) * (n + 1) + i); };
+    for (int k = 0; k <= n; ++k)
+      for (int j = 0; j <= n; ++j)
+        for (int i = 0; i <= n; ++i)
+          nodes.push_back(node(Point_3(x0 + i * cell, y0 + j * cell, z0 + k * cell)));
+    std::vector<std::array<std::size_t, 4>> tets;
+    const int order[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
+    for (int k = 0; k < n; ++k)
+      for (int j = 0; j < n; ++j)
+        for (int i = 0; i < n; ++i)
+          for (const auto& axes : order) {
+            // From the cube's lowest corner to its highest, one axis at a time.
+            std::array<int, 3> c{i, j, k};
+            std::array<std::size_t, 4> t;
+            t[0] = id(c[0], c[1], c[2]);
+            for (int s = 0; s < 3; ++s) {
+              ++c[axes[s]];
+              t[s + 1] = id(c[0], c[1], c[2]);
+            }
+            tets.push_back(t);
+          }
+    return Tetrahedral_background_mesh_size_3(std::move(nodes), std::move(tets), outside_size);
+  }
+
   Tetrahedral_background_mesh_size_3(std::vector<Node> nodes,
                                      std::vector<std::array<std::size_t, 4>> tetrahedra,
                                      FT outside_size)
