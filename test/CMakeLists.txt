@@ -5,7 +5,7 @@ include(Catch)
 # One executable keeps the number of heavy translation units (Eigen, CGAL, Catch2) small.
 add_executable(afsm_tests test_main.cpp test_curves.cpp test_surfaces.cpp test_brep.cpp
                           test_policies.cpp
-                          test_mesher.cpp test_metric.cpp test_sizing.cpp)
+                          test_mesher.cpp test_metric.cpp test_sizing.cpp test_rasterization.cpp)
 target_link_libraries(afsm_tests PRIVATE CGAL::Advancing_front_surface_mesher Catch2::Catch2)
 target_compile_options(afsm_tests PRIVATE ${AFSM_WARNING_FLAGS})
 catch_discover_tests(afsm_tests)

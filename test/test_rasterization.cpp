@@ -1,0 +1,117 @@
+// Copyright (c) 2026 The Advancing_front_surface_mesher authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Curve rasterization (paper section 6.1): the sampling criteria on curves of known curvature.
+
+#include "test_support.h"
+
+#include <CGAL/Advancing_front_surface_mesher.h>
+#include <CGAL/Advancing_front_surface_mesher/Rasterization/Curve_rasterization.h>
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <vector>
+
+namespace AFSM = CGAL::Advancing_front_surface_mesher;
+using Traits = AFSM::Native_brep_traits_3<>;
+using AFSM::Vec3;
+
+namespace {
+
+// Every segment: within Lmax; at least Lmin but for the last one; its end tangents within
+// alpha_max when it is longer than Lmin (but for a last one that took a rest shorter than Lmin);
+// the pieces cover the curve.
+void check_criteria(const Traits& t, Traits::Edge_index e, const AFSM::Rasterization_parameters& p,
+                    const std::vector<AFSM::Raster_segment>& r) {
+  REQUIRE(!r.empty());
+  const auto range = t.parameter_range(e);
+  CHECK(r.front().t0 == Approx(range.first));
+  CHECK(r.back().t1 == Approx(range.second));
+  double sum = 0;
+  for (std::size_t i = 0; i < r.size(); ++i) {
+    const AFSM::Raster_segment& s = r[i];
+    if (i > 0)
+      REQUIRE(s.t0 == r[i - 1].t1);
+    REQUIRE(s.length <= p.max_length * (1 + 1e-9));
+    if (i + 1 < r.size())
+      REQUIRE(s.length >= p.min_length * (1 - 1e-9));
+    const bool last_rest = i + 1 == r.size() && s.length < 2 * p.min_length;
+    if (s.length > p.min_length * (1 + 1e-9) && !last_rest) {
+      const Vec3 a = AFSM::internal::unit_tangent(t, e, s.t0);
+      const Vec3 b = AFSM::internal::unit_tangent(t, e, s.t1);
+      REQUIRE(AFSM::internal::turning(a, b) <= p.max_angle * (1 + 1e-6));
+    }
+    // The raster box holds the straight piece.
+    for (const Vec3& q : {s.a, s.b})
+      REQUIRE((q.x() >= s.box.xmin() && q.x() <= s.box.xmax() && q.y() >= s.box.ymin() &&
+               q.y() <= s.box.ymax() && q.z() >= s.box.zmin() && q.z() <= s.box.zmax()));
+    sum += s.length;
+  }
+  CHECK(sum == Approx(t.arc_length(e, range.first, range.second)).epsilon(1e-9));
+}
+
+} // namespace
+
+TEST_CASE("curve rasterization obeys Lmin, Lmax and alpha_max on a circle", "[rasterization]") {
+  AFSM::Brep_3 b;
+  const auto v = b.add_vertex(Vec3(2, 0, 0));
+  const auto e =
+      b.add_edge(AFSM::Circle_arc<3>(Vec3::Zero(), Vec3::UnitX(), Vec3::UnitY(), 2.0), v, v);
+  const Traits t(b);
+  const double pi = AFSM::internal::pi;
+  // The angle decides: 10 degrees of a circle of radius 2 is 0.349 long.
+  const AFSM::Rasterization_parameters by_angle{0.01, 5.0, 10 * pi / 180};
+  const auto r = AFSM::rasterize_curve(t, e, by_angle);
+  check_criteria(t, e, by_angle, r);
+  CHECK(r.size() == 36);
+  CHECK(r[0].length == Approx(2 * 10 * pi / 180).epsilon(1e-6));
+  // Lmax decides.
+  const AFSM::Rasterization_parameters by_length{0.01, 0.1, pi};
+  const auto r2 = AFSM::rasterize_curve(t, e, by_length);
+  check_criteria(t, e, by_length, r2);
+  CHECK(r2.size() == std::size_t(std::ceil(4 * pi / 0.1)));
+  // Lmin above the angle's length: the angle is not applied, segments are Lmin long.
+  const AFSM::Rasterization_parameters by_min{1.0, 5.0, 1 * pi / 180};
+  const auto r3 = AFSM::rasterize_curve(t, e, by_min);
+  check_criteria(t, e, by_min, r3);
+  for (std::size_t i = 0; i + 1 < r3.size(); ++i)
+    CHECK(r3[i].length == Approx(1.0).epsilon(1e-6));
+}
+
+TEST_CASE("curve rasterization on a helix-like NURBS and a short curve", "[rasterization]") {
+  // A cubic B-spline winding around the z axis while rising.
+  std::vector<Vec3> cps;
+  for (int i = 0; i < 12; ++i)
+    cps.push_back(Vec3(std::cos(0.8 * i), std::sin(0.8 * i), 0.3 * i));
+  std::vector<double> knots{0, 0, 0, 0};
+  for (int i = 1; i <= 8; ++i)
+    knots.push_back(i / 9.0);
+  for (int i = 0; i < 4; ++i)
+    knots.push_back(1);
+  AFSM::Brep_3 b;
+  const AFSM::Nurbs_curve<3> helix(3, knots, cps);
+  const auto v0 = b.add_vertex(helix.evaluate(0.0, 0).point);
+  const auto v1 = b.add_vertex(helix.evaluate(1.0, 0).point);
+  const auto e = b.add_edge(helix, v0, v1);
+  const Traits t(b);
+  const AFSM::Rasterization_parameters p{0.05, 0.5, 0.2};
+  const auto r = AFSM::rasterize_curve(t, e, p);
+  check_criteria(t, e, p, r);
+  CHECK(r.size() > 10);
+  // A curve shorter than Lmin is one segment: the sample length is the curve's.
+  AFSM::Brep_3 c;
+  const auto a0 = c.add_vertex(Vec3(0, 0, 0)), a1 = c.add_vertex(Vec3(0.3, 0, 0));
+  const auto s = c.add_edge(AFSM::Line_segment<3>(Vec3(0, 0, 0), Vec3(0.3, 0, 0), 0, 0.3), a0, a1);
+  const Traits ts(c);
+  const auto rs = AFSM::rasterize_curve(ts, s, {1.0, 2.0, 0.1});
+  REQUIRE(rs.size() == 1);
+  CHECK(rs[0].length == Approx(0.3));
+}
+
+TEST_CASE("bad rasterization parameters are refused", "[rasterization][errors]") {
+  using P = AFSM::Rasterization_parameters;
+  CHECK_THROWS_WITH(P({2.0, 1.0, 0.1}).check(), Catch::Contains("Lmax must be at least Lmin"));
+  CHECK_THROWS_WITH(P({0.0, 1.0, 0.1}).check(), Catch::Contains("Lmin must be a positive"));
+  CHECK_THROWS_WITH(P({0.1, 1.0, 0.0}).check(), Catch::Contains("alpha_max must be a positive"));
+  CHECK_THROWS_WITH(P({0.1, 1.0, -1.0}).check(), Catch::Contains("alpha_max"));
+}
