@@ -6,6 +6,7 @@
 
 #include <CGAL/Advancing_front_surface_mesher.h>
 #include <CGAL/Advancing_front_surface_mesher/Rasterization/Curve_rasterization.h>
+#include <CGAL/Advancing_front_surface_mesher/Sizing/Cartesian_background_mesh_size_3.h>
 
 #include <catch2/catch.hpp>
 
@@ -114,4 +115,23 @@ TEST_CASE("bad rasterization parameters are refused", "[rasterization][errors]")
   CHECK_THROWS_WITH(P({0.0, 1.0, 0.1}).check(), Catch::Contains("Lmin must be a positive"));
   CHECK_THROWS_WITH(P({0.1, 1.0, 0.0}).check(), Catch::Contains("alpha_max must be a positive"));
   CHECK_THROWS_WITH(P({0.1, 1.0, -1.0}).check(), Catch::Contains("alpha_max"));
+}
+
+TEST_CASE("the raster boxes of a model's curves refine a Cartesian background",
+          "[rasterization][sizing]") {
+  // A cylinder of radius 0.1 and height 2: its circles ask for 10-degree pieces (0.017 long),
+  // its seam for Lmax; the background is fine at the circles and coarse midway up the seam.
+  const AFSM::Brep_3 b = AFSM::make_cylinder(0.1, 2);
+  const Traits t(b);
+  const AFSM::Rasterization_parameters p{0.005, 0.5, 10 * AFSM::internal::pi / 180};
+  const std::vector<AFSM::Raster_segment> r = AFSM::rasterize_curves(t, p);
+  std::vector<AFSM::Cartesian_background_mesh_size_3<CGAL::Epick>::Sized_box> boxes;
+  for (const AFSM::Raster_segment& s : r)
+    boxes.push_back({s.box, s.length});
+  const AFSM::Cartesian_background_mesh_size_3<CGAL::Epick> c(
+      CGAL::Bbox_3(-0.2, -0.2, -0.1, 0.2, 0.2, 2.1), p.max_length, 0.3, boxes);
+  const double arc = 0.1 * 10 * AFSM::internal::pi / 180;
+  CHECK(c.spacing(CGAL::Epick::Point_3(0.1, 0, 0)) <= arc * (1 + 1e-6));
+  CHECK(c.spacing(CGAL::Epick::Point_3(0, 0.1, 2)) <= arc * (1 + 1e-6));
+  CHECK(c.spacing(CGAL::Epick::Point_3(0.1, 0, 1)) > 5 * arc);
 }

@@ -123,6 +123,17 @@ std::vector<Raster_segment> rasterize_curve(const Traits& tr, typename Traits::E
   return out;
 }
 
+/// The raster segments of every edge of `tr`, edge by edge in id order.
+template <class Traits>
+std::vector<Raster_segment> rasterize_curves(const Traits& tr, const Rasterization_parameters& p) {
+  std::vector<Raster_segment> out;
+  for (auto e : tr.edges()) {
+    const std::vector<Raster_segment> r = rasterize_curve(tr, e, p);
+    out.insert(out.end(), r.begin(), r.end());
+  }
+  return out;
+}
+
 } // namespace Advancing_front_surface_mesher
 } // namespace CGAL
 
