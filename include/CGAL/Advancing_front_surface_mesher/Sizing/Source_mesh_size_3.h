@@ -167,7 +167,6 @@ private:
       throw std::invalid_argument("source: the radii must satisfy 0 <= r1 < r2, got r1 = " +
                                   std::to_string(a) + ", r2 = " + std::to_string(b));
   }
-  static CGAL::Bbox_3 empty_box() { return internal::Change_log::empty_box(); }
   static CGAL::Bbox_3 everywhere() {
     const double inf = std::numeric_limits<double>::infinity();
     return CGAL::Bbox_3(-inf, -inf, -inf, inf, inf, inf);

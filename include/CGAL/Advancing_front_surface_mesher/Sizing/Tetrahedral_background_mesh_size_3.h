@@ -115,7 +115,7 @@ public:
     Stored s = prepared(n, i);
     s.p = m_nodes[i].p; // nodes do not move: the tetrahedra stay valid
     m_nodes[i] = s;
-    CGAL::Bbox_3 b = empty_box();
+    CGAL::Bbox_3 b = internal::Change_log::empty_box();
     for (std::size_t t = 0; t < m_tets.size(); ++t)
       if (std::find(m_tets[t].begin(), m_tets[t].end(), i) != m_tets[t].end())
         b += m_box[t];
@@ -169,8 +169,6 @@ private:
     double h;          // the smallest target length at the node
     Eigen::Matrix3d m; // the metric
   };
-
-  static CGAL::Bbox_3 empty_box() { return internal::Change_log::empty_box(); }
 
   static Stored prepared(const Node& n, std::size_t i) {
     const std::string at = "background grid node " + std::to_string(i) + ": ";

@@ -56,15 +56,21 @@ Eigen::Matrix<double, N, N> metric_intersection(const Eigen::Matrix<double, N, N
   return vi.transpose() * l.asDiagonal() * vi;
 }
 
+/// The second fundamental form, against the unit normal Su x Sv.
+inline Eigen::Matrix2d second_fundamental_form(const Surface_derivatives& e) {
+  const Vec3 n = e.du.cross(e.dv).normalized();
+  Eigen::Matrix2d second;
+  second << e.duu.dot(n), e.duv.dot(n), e.duv.dot(n), e.dvv.dot(n);
+  return second;
+}
+
 /// The curvature metric in parameter space: along each principal direction, one target length
 /// per `angle` of turning (zero where the surface is flat). Curvatures are clamped to
 /// `max_curvature` (a cone's grows without bound towards its apex) and the largest one seen
 /// is returned in `curvature`.
 inline Eigen::Matrix2d curvature_metric(const Surface_derivatives& e, const Eigen::Matrix2d& g,
                                         double angle, double max_curvature, double& curvature) {
-  const Vec3 n = e.du.cross(e.dv).normalized();
-  Eigen::Matrix2d second;
-  second << e.duu.dot(n), e.duv.dot(n), e.duv.dot(n), e.dvv.dot(n);
+  const Eigen::Matrix2d second = second_fundamental_form(e);
   const Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::Matrix2d> es(second, g);
   curvature = 0;
   if (es.info() != Eigen::Success || !second.allFinite())
@@ -83,9 +89,7 @@ inline Eigen::Matrix2d curvature_metric(const Surface_derivatives& e, const Eige
 /// An upper bound of the principal curvatures' magnitude, without solving for them:
 /// k1^2 + k2^2 = trace(S^2) for the shape operator S = G^-1 II.
 inline double curvature_bound(const Surface_derivatives& e, const Eigen::Matrix2d& g) {
-  const Vec3 n = e.du.cross(e.dv).normalized();
-  Eigen::Matrix2d second;
-  second << e.duu.dot(n), e.duv.dot(n), e.duv.dot(n), e.dvv.dot(n);
+  const Eigen::Matrix2d second = second_fundamental_form(e);
   const Eigen::Matrix2d s = g.inverse() * second;
   return std::sqrt(std::max((s * s).trace(), 0.0));
 }
