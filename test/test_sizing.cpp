@@ -381,6 +381,30 @@ TEST_CASE("a Cartesian background is balanced 2:1, gradation-limited and fine in
       Catch::Contains("box 0"));
 }
 
+TEST_CASE("a Cartesian background interpolates linear sizes exactly, with their gradient",
+          "[sizing]") {
+  using Cartesian = AFSM::Cartesian_background_mesh_size_3<K>;
+  // Refined around a box, so that leaves of several levels (and hanging corners) are queried.
+  Cartesian c(CGAL::Bbox_3(0, 0, 0, 1, 1, 1), 0.5, 0.3,
+              {{CGAL::Bbox_3(0.3, 0.3, 0.3, 0.35, 0.4, 0.32), 0.02}});
+  REQUIRE(c.number_of_leaves() > 100);
+  const auto linear = [](double x, double y, double z) {
+    return 0.1 + 0.2 * x - 0.05 * y + 0.3 * z;
+  };
+  c.assign_sizes(linear);
+  CGAL::Random rnd(5);
+  for (int q = 0; q < 2000; ++q) {
+    const P p(rnd.get_double(), rnd.get_double(), rnd.get_double());
+    REQUIRE(c.spacing(p) == Approx(linear(p.x(), p.y(), p.z())).epsilon(1e-12));
+    const K::Vector_3 g = c.gradient(p);
+    REQUIRE(g.x() == Approx(0.2).epsilon(1e-9));
+    REQUIRE(g.y() == Approx(-0.05).epsilon(1e-9));
+    REQUIRE(g.z() == Approx(0.3).epsilon(1e-9));
+  }
+  CHECK_THROWS_WITH(c.assign_sizes([](double, double, double) { return -1.0; }),
+                    Catch::Contains("not positive"));
+}
+
 TEST_CASE("a Cartesian background's boxes change at run time, with their regions", "[sizing]") {
   using Cartesian = AFSM::Cartesian_background_mesh_size_3<K>;
   Cartesian c(CGAL::Bbox_3(0, 0, 0, 1, 1, 1), 0.2, 0.5, {});

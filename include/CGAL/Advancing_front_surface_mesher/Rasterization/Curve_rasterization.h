@@ -67,6 +67,66 @@ inline double turning(const Vec3& a, const Vec3& b) {
 
 } // namespace internal
 
+namespace internal {
+
+/// A piece of an arc split by the sampling criteria: arc lengths and parameters of its ends.
+struct Arc_piece {
+  double s0, s1, t0, t1;
+};
+
+/// Splits an arc of length `total` by the criteria of `p`. `parameter_at(s)` gives the
+/// parameter at arc length s, `direction(t)` the unit vector whose turning is limited (the
+/// tangent of a curve, the normal of a surface along an iso-curve); bisection stops at
+/// `resolution` (arc length).
+template <class Parameter_at, class Direction>
+std::vector<Arc_piece> split_arc(double total, double t_begin, double t_end,
+                                 const Parameter_at& parameter_at, const Direction& direction,
+                                 const Rasterization_parameters& p, double resolution) {
+  std::vector<Arc_piece> out;
+  if (!(total > 0))
+    return out;
+  auto at = [&](double s) { return s >= total ? t_end : parameter_at(s); };
+  double s0 = 0, t0 = t_begin;
+  while (s0 < total) {
+    const Vec3 d0 = direction(t0);
+    // The slack absorbs the bisection's resolution, so that a circle of whole segments ends in
+    // one piece rather than a sliver.
+    auto fits = [&](double s) {
+      return s - s0 <= p.min_length || turning(d0, direction(at(s))) <= p.max_angle * (1 + 1e-7);
+    };
+    double s1 = std::min(total, s0 + p.max_length);
+    if (!fits(s1)) {
+      // The longest piece whose end direction is within alpha_max, by bisection above Lmin.
+      double lo = std::min(total, s0 + p.min_length), hi = s1;
+      for (int it = 0; it < 60 && hi - lo > resolution; ++it) {
+        const double mid = 0.5 * (lo + hi);
+        (fits(mid) ? lo : hi) = mid;
+      }
+      s1 = lo;
+    }
+    // No piece left shorter than Lmin: the rest is shared with this one, or joins it (as does
+    // a rest within what bisection loses over the curve).
+    const double rest = total - s1;
+    if (rest > 0 && rest < p.min_length)
+      s1 = rest <= std::max(16 * resolution, 0.01 * (s1 - s0)) ||
+                   (total - s0 <= p.max_length && total - s0 < 2 * p.min_length)
+               ? total
+               : std::max(s0 + p.min_length, total - p.min_length);
+    const double t1 = at(s1);
+    out.push_back({s0, s1, t0, t1});
+    s0 = s1;
+    t0 = t1;
+  }
+  return out;
+}
+
+inline CGAL::Bbox_3 segment_box(const Vec3& a, const Vec3& b) {
+  return CGAL::Bbox_3(std::min(a.x(), b.x()), std::min(a.y(), b.y()), std::min(a.z(), b.z()),
+                      std::max(a.x(), b.x()), std::max(a.y(), b.y()), std::max(a.z(), b.z()));
+}
+
+} // namespace internal
+
 /// Splits edge `e` of `tr` by the sampling criteria of `p`.
 template <class Traits>
 std::vector<Raster_segment> rasterize_curve(const Traits& tr, typename Traits::Edge_index e,
@@ -78,47 +138,19 @@ std::vector<Raster_segment> rasterize_curve(const Traits& tr, typename Traits::E
   const auto range = tr.parameter_range(e);
   const double t_begin = CGAL::to_double(range.first), t_end = CGAL::to_double(range.second);
   const double total = CGAL::to_double(tr.arc_length(e, range.first, range.second));
-  auto at = [&](double s) {
-    return s >= total ? t_end : CGAL::to_double(tr.parameter_at_arc_length(e, t_begin, s));
-  };
-  double s0 = 0, t0 = t_begin;
-  while (s0 < total) {
-    const Vec3 tan0 = internal::unit_tangent(tr, e, t0);
-    // The slack absorbs the bisection's resolution, so that a circle of whole segments ends in
-    // one piece rather than a sliver.
-    auto fits = [&](double s) {
-      return s - s0 <= p.min_length ||
-             internal::turning(tan0, internal::unit_tangent(tr, e, at(s))) <=
-                 p.max_angle * (1 + 1e-7);
-    };
-    double s1 = std::min(total, s0 + p.max_length);
-    if (!fits(s1)) {
-      // The longest piece whose end tangent is within alpha_max, by bisection above Lmin.
-      double lo = std::min(total, s0 + p.min_length), hi = s1;
-      for (int it = 0; it < 50 && hi - lo > 1e-9 * total; ++it) {
-        const double mid = 0.5 * (lo + hi);
-        (fits(mid) ? lo : hi) = mid;
-      }
-      s1 = lo;
-    }
-    // No piece left shorter than Lmin: the rest is shared with this one, or joins it.
-    if (total - s1 > 0 && total - s1 < p.min_length)
-      s1 = total - s0 <= p.max_length && total - s0 < 2 * p.min_length
-               ? total
-               : std::max(s0 + p.min_length, total - p.min_length);
-    const double t1 = at(s1);
+  const auto pieces = internal::split_arc(
+      total, t_begin, t_end,
+      [&](double s) { return CGAL::to_double(tr.parameter_at_arc_length(e, t_begin, s)); },
+      [&](double t) { return internal::unit_tangent(tr, e, t); }, p, 1e-9 * total);
+  for (const internal::Arc_piece& q : pieces) {
     Raster_segment r;
-    r.t0 = t0;
-    r.t1 = t1;
-    r.a = internal::to_vec3(tr.point(e, t0));
-    r.b = internal::to_vec3(tr.point(e, t1));
-    r.length = s1 - s0;
-    r.box = CGAL::Bbox_3(std::min(r.a.x(), r.b.x()), std::min(r.a.y(), r.b.y()),
-                         std::min(r.a.z(), r.b.z()), std::max(r.a.x(), r.b.x()),
-                         std::max(r.a.y(), r.b.y()), std::max(r.a.z(), r.b.z()));
+    r.t0 = q.t0;
+    r.t1 = q.t1;
+    r.a = internal::to_vec3(tr.point(e, q.t0));
+    r.b = internal::to_vec3(tr.point(e, q.t1));
+    r.length = q.s1 - q.s0;
+    r.box = internal::segment_box(r.a, r.b);
     out.push_back(r);
-    s0 = s1;
-    t0 = t1;
   }
   return out;
 }

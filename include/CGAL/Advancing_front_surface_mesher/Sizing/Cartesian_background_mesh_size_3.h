@@ -101,25 +101,33 @@ public:
   /// @}
 
   FT spacing(const Point_3& p) const {
-    const std::array<double, 3> x{CGAL::to_double(p.x()), CGAL::to_double(p.y()),
-                                  CGAL::to_double(p.z())};
-    const std::int32_t c = leaf_at(x);
-    if (c < 0)
-      return FT(m_default);
-    const Cell& l = m_cells[std::size_t(c)];
-    const double size = cell_side(l.level);
-    std::array<double, 3> t;
-    for (int k = 0; k < 3; ++k)
-      t[k] = std::clamp((x[k] - m_origin[k]) / size - double(coord(l, k)), 0.0, 1.0);
-    const auto& corner = m_corners[std::size_t(l.leaf)];
     double h = 0;
-    for (int v = 0; v < 8; ++v) {
-      double w = 1;
-      for (int k = 0; k < 3; ++k)
-        w *= (v >> k & 1) ? t[k] : 1 - t[k];
-      h += w * m_size[corner[v]];
-    }
+    if (!interpolate(p, [&](std::size_t c, double w) { h += w * m_size[c]; }))
+      return FT(m_default);
     return FT(h);
+  }
+  /// The size's gradient: the least-squares gradients at the leaf's corners, interpolated
+  /// (zero outside the domain).
+  typename Kernel::Vector_3 gradient(const Point_3& p) const {
+    std::array<double, 3> g{0, 0, 0};
+    interpolate(p, [&](std::size_t c, double w) {
+      for (int k = 0; k < 3; ++k)
+        g[k] += w * m_gradient[c][k];
+    });
+    return typename Kernel::Vector_3(g[0], g[1], g[2]);
+  }
+  /// Replaces every corner's size by `f(x, y, z)` at the corner (sizes from another estimate
+  /// on the same cells); no grading.
+  template <class F>
+  void assign_sizes(F f) {
+    for (std::size_t v = 0; v < m_points.size(); ++v) {
+      const double h = f(m_points[v][0], m_points[v][1], m_points[v][2]);
+      if (!(h > 0) || !std::isfinite(h))
+        throw std::invalid_argument("Cartesian background: an assigned size is not positive");
+      m_size[v] = h;
+    }
+    compute_gradients();
+    m_changes.record(domain());
   }
   FT min_spacing() const {
     return FT(std::min(m_default, *std::min_element(m_size.begin(), m_size.end())));
@@ -158,6 +166,14 @@ public:
     return c < 0 ? -1 : int(m_cells[std::size_t(c)].level);
   }
   double slope() const { return m_slope; }
+  double default_size() const { return m_default; }
+  /// The cube the octree covers.
+  CGAL::Bbox_3 domain() const {
+    return CGAL::Bbox_3(m_origin[0], m_origin[1], m_origin[2], m_origin[0] + m_side,
+                        m_origin[1] + m_side, m_origin[2] + m_side);
+  }
+  /// The boxes it was built from (a removed one has an infinite size).
+  const std::vector<Sized_box>& boxes() const { return m_boxes; }
 
 private:
   static constexpr int max_level = 20;
@@ -203,8 +219,10 @@ private:
     refine(live);
     balance();
     number_corners();
+    build_adjacency();
     set_sizes(live);
     grade();
+    compute_gradients();
   }
 
   void split(std::size_t c) {
@@ -220,25 +238,60 @@ private:
   }
 
   void refine(const std::vector<Sized_box>& boxes) {
-    // Depth first from the root: a cell is split while a box it meets asks for a smaller one.
-    std::vector<std::size_t> todo{0};
-    while (!todo.empty()) {
-      const std::size_t c = todo.back();
-      todo.pop_back();
+    // Depth first from the root, each cell with the boxes meeting it that ask for a smaller
+    // cell: a cell is split while there is one.
+    struct Item {
+      std::size_t cell;
+      std::vector<std::uint32_t> boxes;
+    };
+    auto asking = [&](std::size_t c, const std::vector<std::uint32_t>& from) {
+      std::vector<std::uint32_t> out;
       const CGAL::Bbox_3 b = box_of(m_cells[c]);
       const double side = cell_side(m_cells[c].level);
-      bool needs = false;
-      for (const Sized_box& s : boxes)
-        if (s.size < side && CGAL::do_overlap(s.box, b)) {
-          needs = true;
-          break;
-        }
-      if (!needs || m_cells[c].level >= max_level)
+      for (std::uint32_t i : from)
+        if (boxes[i].size < side && CGAL::do_overlap(boxes[i].box, b))
+          out.push_back(i);
+      return out;
+    };
+    std::vector<std::uint32_t> all(boxes.size());
+    for (std::size_t i = 0; i < boxes.size(); ++i)
+      all[i] = std::uint32_t(i);
+    std::vector<Item> todo;
+    todo.push_back({0, asking(0, all)});
+    while (!todo.empty()) {
+      Item it = std::move(todo.back());
+      todo.pop_back();
+      if (it.boxes.empty() || m_cells[it.cell].level >= max_level)
         continue;
-      split(c);
-      for (int v = 0; v < 8; ++v)
-        todo.push_back(std::size_t(m_cells[c].child) + v);
+      split(it.cell);
+      for (int v = 0; v < 8; ++v) {
+        const std::size_t ch = std::size_t(m_cells[it.cell].child) + v;
+        todo.push_back({ch, asking(ch, it.boxes)});
+      }
     }
+  }
+
+  // Calls f(corner, weight) for the trilinear weights of the leaf holding p; false outside.
+  template <class F>
+  bool interpolate(const Point_3& p, F f) const {
+    const std::array<double, 3> x{CGAL::to_double(p.x()), CGAL::to_double(p.y()),
+                                  CGAL::to_double(p.z())};
+    const std::int32_t c = leaf_at(x);
+    if (c < 0)
+      return false;
+    const Cell& l = m_cells[std::size_t(c)];
+    const double size = cell_side(l.level);
+    std::array<double, 3> t;
+    for (int k = 0; k < 3; ++k)
+      t[k] = std::clamp((x[k] - m_origin[k]) / size - double(coord(l, k)), 0.0, 1.0);
+    const auto& corner = m_corners[std::size_t(l.leaf)];
+    for (int v = 0; v < 8; ++v) {
+      double w = 1;
+      for (int k = 0; k < 3; ++k)
+        w *= (v >> k & 1) ? t[k] : 1 - t[k];
+      f(corner[v], w);
+    }
+    return true;
   }
 
   // The leaf holding x, or -1 outside the domain.
@@ -341,35 +394,81 @@ private:
     }
   }
 
-  // Prolongation with the slope: Dijkstra from the smallest sizes along the leaves' edges.
-  void grade() {
-    std::vector<std::vector<std::size_t>> adj(m_points.size());
+  // The corners joined by a leaf edge, each pair once, as adjacency lists (CSR).
+  void build_adjacency() {
     static constexpr int edges[12][2] = {{0, 1}, {2, 3}, {4, 5}, {6, 7}, {0, 2}, {1, 3},
                                          {4, 6}, {5, 7}, {0, 4}, {1, 5}, {2, 6}, {3, 7}};
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;
+    pairs.reserve(24 * m_corners.size());
     for (const auto& c : m_corners)
       for (const auto& e : edges) {
-        adj[c[e[0]]].push_back(c[e[1]]);
-        adj[c[e[1]]].push_back(c[e[0]]);
+        pairs.push_back({std::uint32_t(c[e[0]]), std::uint32_t(c[e[1]])});
+        pairs.push_back({std::uint32_t(c[e[1]]), std::uint32_t(c[e[0]])});
       }
+    std::sort(pairs.begin(), pairs.end());
+    pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+    m_adjacency_start.assign(m_points.size() + 1, 0);
+    for (const auto& pr : pairs)
+      ++m_adjacency_start[pr.first + 1];
+    for (std::size_t v = 0; v < m_points.size(); ++v)
+      m_adjacency_start[v + 1] += m_adjacency_start[v];
+    m_adjacency.resize(pairs.size());
+    for (std::size_t i = 0; i < pairs.size(); ++i)
+      m_adjacency[i] = pairs[i].second;
+  }
+  template <class F>
+  void for_each_neighbour(std::size_t v, F f) const {
+    for (std::size_t i = m_adjacency_start[v]; i < m_adjacency_start[v + 1]; ++i)
+      f(std::size_t(m_adjacency[i]));
+  }
+  double distance(std::size_t v, std::size_t w) const {
+    double d2 = 0;
+    for (int k = 0; k < 3; ++k)
+      d2 += (m_points[v][k] - m_points[w][k]) * (m_points[v][k] - m_points[w][k]);
+    return std::sqrt(d2);
+  }
+
+  // Prolongation with the slope: Dijkstra from the smallest sizes along the leaves' edges.
+  void grade() {
     using Item = std::pair<double, std::size_t>;
     std::priority_queue<Item, std::vector<Item>, std::greater<Item>> q;
     for (std::size_t v = 0; v < m_size.size(); ++v)
-      q.push({m_size[v], v});
+      if (m_size[v] < m_default)
+        q.push({m_size[v], v});
     while (!q.empty()) {
       const auto [h, v] = q.top();
       q.pop();
       if (h > m_size[v])
         continue;
-      for (std::size_t w : adj[v]) {
-        double d2 = 0;
-        for (int k = 0; k < 3; ++k)
-          d2 += (m_points[v][k] - m_points[w][k]) * (m_points[v][k] - m_points[w][k]);
-        const double hw = h + m_slope * std::sqrt(d2);
+      for_each_neighbour(v, [&](std::size_t w) {
+        const double hw = h + m_slope * distance(v, w);
         if (hw < m_size[w]) {
           m_size[w] = hw;
           q.push({hw, w});
         }
-      }
+      });
+    }
+  }
+
+  // The gradient at every corner by least squares over its neighbours along leaf edges:
+  // exact where the sizes are linear.
+  void compute_gradients() {
+    m_gradient.assign(m_points.size(), {0, 0, 0});
+    for (std::size_t v = 0; v < m_points.size(); ++v) {
+      double a[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}}, r[3] = {0, 0, 0};
+      for_each_neighbour(v, [&](std::size_t w) {
+        double d[3];
+        for (int k = 0; k < 3; ++k)
+          d[k] = m_points[w][k] - m_points[v][k];
+        for (int i = 0; i < 3; ++i) {
+          r[i] += d[i] * (m_size[w] - m_size[v]);
+          for (int j = 0; j < 3; ++j)
+            a[i][j] += d[i] * d[j];
+        }
+      });
+      // Leaf edges are axis-aligned, so the normal matrix is diagonal.
+      for (int k = 0; k < 3; ++k)
+        m_gradient[v][k] = a[k][k] > 0 ? r[k] / a[k][k] : 0.0;
     }
   }
 
@@ -382,6 +481,9 @@ private:
   std::vector<std::array<std::size_t, 8>> m_corners; // per leaf
   std::vector<std::array<double, 3>> m_points;       // per corner
   std::vector<double> m_size;                        // per corner
+  std::vector<std::array<double, 3>> m_gradient;     // per corner
+  std::vector<std::size_t> m_adjacency_start;        // per corner, into m_adjacency
+  std::vector<std::uint32_t> m_adjacency;
 };
 
 } // namespace Advancing_front_surface_mesher
