@@ -62,7 +62,7 @@ if(AFSM_WITH_OCCT)
   else()
     # What the adapter and the readers need: geometry, topology, healing, STEP and IGES.
     set(AFSM_OCCT_LIBRARIES TKernel TKMath TKG2d TKG3d TKGeomBase TKBRep TKGeomAlgo TKTopAlgo
-                            TKShHealing TKXSBase TKSTEP TKIGES)
+                            TKShHealing TKXSBase TKSTEPBase TKSTEP TKIGES)
   endif()
 endif()
 if(AFSM_WITH_MPI)

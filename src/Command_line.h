@@ -29,6 +29,16 @@ struct Usage_error : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// The automatic size (rasterization) options.
+struct Auto_options {
+  bool enabled = false;
+  std::optional<double> lmin, lmax;
+  double angle_degrees = 15; ///< 24 elements per full turn
+  double slope = 0.3;
+  std::vector<std::string> groups;
+  std::string boxes_vtk, cells_vtk;
+};
+
 struct Mesh_options {
   std::string input, output, report;
   std::string sizing; ///< a size-specification file (background and sources) instead of a size
@@ -43,6 +53,7 @@ struct Mesh_options {
   bool quiet = false, verbose = false;
   double max_triangles = 5e7;
   AFSM::Cad_read_options read;
+  Auto_options automatic;
 };
 
 // "3,5,7-9" -> 3 5 7 8 9
@@ -95,12 +106,48 @@ Examples:
   afsm mesh part.step -o part.msh                     # size: bounding-box diagonal / 50
   afsm mesh part.step -o part.vtk --size 2.5 --report part.json
   afsm mesh part.step -o part.msh --sizing sizes.yaml   # background size and sources
+  afsm mesh part.step -o part.msh --auto                # size from curvature and features
   afsm mesh wing.igs -o wing.stl --heal --faces 0-3,7
 )";
 }
 
-inline po::options_description mesh_option_descriptions(Mesh_options& o, std::string& faces,
+// How the model is read: shared by `afsm mesh` and `afsm rasterize`.
+inline po::options_description read_option_descriptions(AFSM::Cad_read_options& r,
                                                         std::string& solids, std::string& sew) {
+  po::options_description d("Reading");
+  d.add_options()("solids", po::value(&solids), "keep only these solid ids, e.g. 0,2")(
+      "heal", "repair the model with OpenCASCADE's ShapeFix before meshing")(
+      "keep-stray-cavities",
+      "keep the cavities that touch their solid's outer shell (removed by default: their "
+      "mesh overlaps the outer one)")(
+      "sew", po::value(&sew)->default_value("auto"),
+      "sew faces into shells: auto (when the model has free edges), yes or no")(
+      "sewing-tolerance", po::value(&r.sewing_tolerance),
+      "sewing tolerance (default 1e-5 of the diagonal, then 1e-4 if edges stay free)")(
+      "scale", po::value(&r.scale)->default_value(1.0), "scale the model's coordinates");
+  return d;
+}
+
+inline po::options_description auto_option_descriptions(Auto_options& a) {
+  po::options_description d("Automatic size (rasterization of the curves and faces)");
+  d.add_options()("lmin", po::value<double>(),
+                  "smallest sample length: no curve piece shorter, the angle applies above it "
+                  "(default diagonal/2000)")("lmax", po::value<double>(),
+                                             "largest sample length (default diagonal/40)")(
+      "angle", po::value(&a.angle_degrees)->default_value(a.angle_degrees),
+      "largest turn of a piece's tangents (curves) or normals (faces), degrees")(
+      "slope", po::value(&a.slope)->default_value(a.slope, "0.3"),
+      "how fast the size may grow with distance (size change per unit length)")(
+      "group", po::value(&a.groups)->composing(),
+      "faces and edges with their own parameters: 'NAME;faces=0-3;solids=1;names=Wing*;"
+      "edges=5;lmin=0.5;lmax=5;angle=10' (repeatable; names are STEP solid or face names)")(
+      "raster-boxes", po::value(&a.boxes_vtk), "write the raster boxes as VTK (ParaView)")(
+      "raster-cells", po::value(&a.cells_vtk),
+      "write the background mesh's cells and sizes as VTK (ParaView)");
+  return d;
+}
+
+inline po::options_description mesh_option_descriptions(Mesh_options& o, std::string& faces) {
   po::options_description d("Options");
   d.add_options()("help,h", "print this help")("output,o", po::value(&o.output),
                                                "the mesh file to write (format by extension)")(
@@ -112,21 +159,13 @@ inline po::options_description mesh_option_descriptions(Mesh_options& o, std::st
       "sizing", po::value(&o.sizing),
       "a size-specification file (YAML: background size and point, line, triangle sources; "
       "see the manual), instead of --size")(
+      "auto", "the size from the geometry: curves and faces rasterized by --lmin, --lmax, "
+              "--angle, graded by --slope")(
       "faces", po::value(&faces), "mesh only these face ids, e.g. 0,4,7-9 (see `afsm info`)")(
-      "solids", po::value(&solids), "keep only these solid ids, e.g. 0,2")(
       "priority", po::value(&o.priority)->default_value(o.priority),
       "front priority: old-sides-first or shortest-side-first")(
       "ideal-point", po::value(&o.ideal_point)->default_value(o.ideal_point),
       "ideal-point method: improved or standard")("no-enhance", "skip edge swaps and smoothing")(
-      "heal", "repair the model with OpenCASCADE's ShapeFix before meshing")(
-      "keep-stray-cavities",
-      "keep the cavities that touch their solid's outer shell (removed by default: their "
-      "mesh overlaps the outer one)")(
-      "sew", po::value(&sew)->default_value("auto"),
-      "sew faces into shells: auto (when the model has free edges), yes or no")(
-      "sewing-tolerance", po::value(&o.read.sewing_tolerance),
-      "sewing tolerance (default 1e-5 of the diagonal, then 1e-4 if edges stay free)")(
-      "scale", po::value(&o.read.scale)->default_value(1.0), "scale the model's coordinates")(
       "report", po::value(&o.report), "write a JSON report (per face, stages, quality, checks)")(
       "allow-partial", "write the mesh even when faces failed or checks failed")(
       "no-self-intersection-check", "skip the (costly) self-intersection test")(
@@ -136,11 +175,47 @@ inline po::options_description mesh_option_descriptions(Mesh_options& o, std::st
   return d;
 }
 
+// The reading options' checks, after parsing.
+inline void finish_read_options(AFSM::Cad_read_options& r, const po::variables_map& vm,
+                                const std::string& solids, const std::string& sew) {
+  if (sew == "auto")
+    r.sew = AFSM::Cad_read_options::Sewing::automatic;
+  else if (sew == "yes")
+    r.sew = AFSM::Cad_read_options::Sewing::always;
+  else if (sew == "no")
+    r.sew = AFSM::Cad_read_options::Sewing::never;
+  else
+    throw Usage_error("--sew must be auto, yes or no, not '" + sew + "'");
+  if (!(r.scale > 0) || !std::isfinite(r.scale))
+    throw Usage_error("--scale must be a positive number");
+  if (!solids.empty())
+    r.solids = parse_id_list(solids, "solids");
+  r.heal = vm.count("heal") > 0;
+  r.remove_stray_cavities = vm.count("keep-stray-cavities") == 0;
+}
+
+inline void finish_auto_options(Auto_options& a, const po::variables_map& vm) {
+  for (const char* k : {"lmin", "lmax"})
+    if (vm.count(k) && !(vm[k].as<double>() > 0 && std::isfinite(vm[k].as<double>())))
+      throw Usage_error(std::string("--") + k + " must be a positive number");
+  if (vm.count("lmin"))
+    a.lmin = vm["lmin"].as<double>();
+  if (vm.count("lmax"))
+    a.lmax = vm["lmax"].as<double>();
+  if (a.lmin && a.lmax && *a.lmin > *a.lmax)
+    throw Usage_error("--lmin must not exceed --lmax");
+  if (!(a.angle_degrees > 0) || !(a.angle_degrees <= 180))
+    throw Usage_error("--angle must be in (0, 180] degrees");
+  if (!(a.slope > 0) || !std::isfinite(a.slope))
+    throw Usage_error("--slope must be a positive number (the size's growth per unit length)");
+}
+
 /// The options of `afsm mesh`, or nothing when --help was asked (and printed).
 inline std::optional<Mesh_options> parse_mesh_options(const std::vector<std::string>& args) {
   Mesh_options o;
   std::string faces, solids, sew;
-  po::options_description d = mesh_option_descriptions(o, faces, solids, sew);
+  po::options_description d = mesh_option_descriptions(o, faces);
+  d.add(read_option_descriptions(o.read, solids, sew)).add(auto_option_descriptions(o.automatic));
   po::options_description hidden;
   hidden.add_options()("input", po::value(&o.input));
   po::options_description all;
@@ -179,27 +254,85 @@ inline std::optional<Mesh_options> parse_mesh_options(const std::vector<std::str
                       o.priority + "'");
   if (o.ideal_point != "improved" && o.ideal_point != "standard")
     throw Usage_error("--ideal-point must be improved or standard, not '" + o.ideal_point + "'");
-  if (sew == "auto")
-    o.read.sew = AFSM::Cad_read_options::Sewing::automatic;
-  else if (sew == "yes")
-    o.read.sew = AFSM::Cad_read_options::Sewing::always;
-  else if (sew == "no")
-    o.read.sew = AFSM::Cad_read_options::Sewing::never;
-  else
-    throw Usage_error("--sew must be auto, yes or no, not '" + sew + "'");
-  if (!(o.read.scale > 0) || !std::isfinite(o.read.scale))
-    throw Usage_error("--scale must be a positive number");
+  finish_read_options(o.read, vm, solids, sew);
+  finish_auto_options(o.automatic, vm);
+  o.automatic.enabled = vm.count("auto") > 0;
+  if (o.automatic.enabled && (vm.count("size") || vm.count("sizing")))
+    throw Usage_error("give one of --size, --sizing and --auto");
+  const bool auto_options = vm.count("lmin") || vm.count("lmax") || !vm["angle"].defaulted() ||
+                            !vm["slope"].defaulted() || vm.count("group") ||
+                            vm.count("raster-boxes") || vm.count("raster-cells");
+  if (auto_options && !o.automatic.enabled)
+    throw Usage_error("--lmin, --lmax, --angle, --slope, --group, --raster-boxes and "
+                      "--raster-cells go with --auto");
   if (!(o.max_triangles > 0))
     throw Usage_error("--max-triangles must be positive");
   if (!faces.empty())
     o.faces = parse_id_list(faces, "faces");
-  if (!solids.empty())
-    o.read.solids = parse_id_list(solids, "solids");
-  o.read.heal = vm.count("heal") > 0;
-  o.read.remove_stray_cavities = vm.count("keep-stray-cavities") == 0;
   o.enhance = vm.count("no-enhance") == 0;
   o.allow_partial = vm.count("allow-partial") > 0;
   o.self_intersections = vm.count("no-self-intersection-check") == 0;
+  o.quiet = vm.count("quiet") > 0;
+  o.verbose = vm.count("verbose") > 0;
+  return o;
+}
+
+struct Rasterize_options {
+  std::string input, output;
+  bool quiet = false, verbose = false;
+  AFSM::Cad_read_options read;
+  Auto_options automatic;
+};
+
+inline const char* rasterize_usage() {
+  return R"(Usage: afsm rasterize INPUT -o SIZES.yaml [options]
+
+Rasterizes the curves and faces of a CAD model (paper section 6): curves split by Lmin, Lmax
+and the angle between end tangents, faces probed by iso-curves with the angle between end
+normals and scanned inside their trimming loops; the raster boxes refine a Cartesian
+background mesh (octree, balanced 2:1, graded by --slope). SIZES.yaml is a sizing file:
+`afsm mesh INPUT -o OUT --sizing SIZES.yaml` meshes with it, as `--auto` would.
+
+Examples:
+  afsm rasterize wing.step -o wing_sizes.yaml --raster-cells wing_cells.vtk
+  afsm rasterize plane.step -o sizes.yaml --lmin 4 --lmax 50 --group "ADTs;names=ADT*;lmin=0.5;lmax=5"
+)";
+}
+
+/// The options of `afsm rasterize`, or nothing when --help was asked (and printed).
+inline std::optional<Rasterize_options>
+parse_rasterize_options(const std::vector<std::string>& args) {
+  Rasterize_options o;
+  std::string solids, sew;
+  po::options_description d("Options");
+  d.add_options()("help,h", "print this help")("output,o", po::value(&o.output),
+                                               "the sizing file to write (YAML)")(
+      "quiet,q", "print nothing but errors")("verbose,v", "print OpenCASCADE's messages too");
+  d.add(read_option_descriptions(o.read, solids, sew)).add(auto_option_descriptions(o.automatic));
+  po::options_description hidden;
+  hidden.add_options()("input", po::value(&o.input));
+  po::options_description all;
+  all.add(d).add(hidden);
+  po::positional_options_description pos;
+  pos.add("input", 1);
+  po::variables_map vm;
+  try {
+    po::store(po::command_line_parser(args).options(all).positional(pos).run(), vm);
+    po::notify(vm);
+  } catch (const po::error& e) {
+    throw Usage_error(e.what());
+  }
+  if (vm.count("help")) {
+    std::cout << rasterize_usage() << "\n" << d << "\n";
+    return std::nullopt;
+  }
+  if (o.input.empty())
+    throw Usage_error("no INPUT file given");
+  if (o.output.empty())
+    throw Usage_error("no output file given (-o SIZES.yaml)");
+  finish_read_options(o.read, vm, solids, sew);
+  finish_auto_options(o.automatic, vm);
+  o.automatic.enabled = true;
   o.quiet = vm.count("quiet") > 0;
   o.verbose = vm.count("verbose") > 0;
   return o;
@@ -210,6 +343,7 @@ inline const char* general_usage() {
 
 Commands:
   mesh INPUT -o OUTPUT [options]   mesh a CAD model (afsm mesh --help for the options)
+  rasterize INPUT -o SIZES.yaml    the automatic size of a model as a sizing file
   info INPUT [--heal] [--face IDS]  print the model: format, unit, solids, faces and their
                                    surface types, and what validation finds
   --help                           print this help

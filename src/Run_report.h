@@ -29,8 +29,21 @@ namespace afsm_tool {
 
 namespace AFSM = CGAL::Advancing_front_surface_mesher;
 
+/// What the automatic size was made of.
+struct Auto_report {
+  bool used = false;
+  double lmin = 0, lmax = 0, angle_degrees = 0, slope = 0;
+  std::size_t groups = 0, curve_boxes = 0, surface_boxes = 0, leaves = 0, corners = 0;
+  double seconds_rasterize = 0, seconds_octree = 0;
+  /// The side of the leaf holding a raster box's centre over the box's sample length.
+  AFSM::Quantiles cell_over_length;
+};
+
+inline nlohmann::ordered_json auto_json(const Auto_report& a);
+
 struct Run_report {
   std::string input, output;
+  Auto_report automatic;
   AFSM::Cad_model model;
   double size = 0;    ///< the target size, or the background size of a sizing file
   std::string sizing; ///< the sizing file, if one was given
@@ -93,6 +106,8 @@ inline nlohmann::ordered_json to_json(const Run_report& r) {
                 {"area", r.model.area}};
   j["size"] = r.size;
   j["sizing"] = r.sizing;
+  if (r.automatic.used)
+    j["automatic_size"] = auto_json(r.automatic);
   j["requested_faces"] = r.requested_faces;
   j["meshed_faces"] = r.meshed_faces();
   j["failed_faces"] = r.result.failed_faces();
@@ -173,6 +188,33 @@ inline std::string describe_stray_cavities(const AFSM::Cad_model& m) {
   return os.str();
 }
 
+inline nlohmann::ordered_json auto_json(const Auto_report& a) {
+  return {{"lmin", a.lmin},
+          {"lmax", a.lmax},
+          {"angle_degrees", a.angle_degrees},
+          {"slope", a.slope},
+          {"groups", a.groups},
+          {"curve_boxes", a.curve_boxes},
+          {"surface_boxes", a.surface_boxes},
+          {"leaves", a.leaves},
+          {"corners", a.corners},
+          {"seconds_rasterize", a.seconds_rasterize},
+          {"seconds_octree", a.seconds_octree},
+          {"cell_over_sample_length", quantiles_json(a.cell_over_length)}};
+}
+
+inline void print_auto_summary(std::ostream& os, const Auto_report& a) {
+  char line[512];
+  std::snprintf(line, sizeof line,
+                "  automatic size: Lmin %.4g, Lmax %.4g, angle %.3g deg, slope %.3g, %zu groups\n"
+                "  rasterized: %zu curve and %zu surface boxes in %.2f s; background %zu cells "
+                "in %.2f s, cell / sample length median %.2f (p5 %.2f, max %.2f)\n",
+                a.lmin, a.lmax, a.angle_degrees, a.slope, a.groups, a.curve_boxes, a.surface_boxes,
+                a.seconds_rasterize, a.leaves, a.seconds_octree, a.cell_over_length.median,
+                a.cell_over_length.p5, a.cell_over_length.max);
+  os << line;
+}
+
 inline void print_summary(std::ostream& os, const Run_report& r) {
   char line[512];
   const auto& q = r.quality;
@@ -182,6 +224,8 @@ inline void print_summary(std::ostream& os, const Run_report& r) {
   os << "): " << r.model.solids << " solids, " << r.model.faces << " faces"
      << (r.model.healed ? ", healed" : "") << (r.model.sewn ? ", sewn" : "") << "\n"
      << describe_stray_cavities(r.model);
+  if (r.automatic.used)
+    print_auto_summary(os, r.automatic);
   std::snprintf(line, sizeof line,
                 "  faces: %zu meshed, %zu failed of %zu requested; target size %.4g\n"
                 "  mesh: %zu vertices, %zu triangles, %zu boundary edges, %zu non-manifold edges\n"

@@ -18,6 +18,7 @@
 #include <CGAL/Advancing_front_surface_mesher/OCCT/OCCT_brep_traits.h>
 #include <CGAL/Advancing_front_surface_mesher/OCCT/read_cad.h>
 
+#include "Auto_sizing.h"
 #include "Command_line.h"
 #include "Progress_visitor.h"
 #include "Run_report.h"
@@ -236,6 +237,26 @@ int run_mesh(const Mesh_options& o) {
       return bad_input;
     }
   }
+  if (o.automatic.enabled) {
+    try {
+      using Cartesian = File_sizes::Cartesian;
+      Cartesian c = automatic_size<K>(r.model, *brep, o.automatic, r.automatic);
+      const double lmax = c.default_size();
+      sizes.emplace(lmax);
+      with_grid.emplace(*sizes, File_sizes::Grid({}, {}, lmax), std::move(c));
+      r.seconds.emplace_back("rasterize",
+                             r.automatic.seconds_rasterize + r.automatic.seconds_octree);
+      clock.lap();
+    } catch (const Usage_error&) {
+      throw;
+    } catch (const std::length_error& e) {
+      std::cerr << "afsm: " << o.input << ": " << e.what() << " (raise --lmin)\n";
+      return usage;
+    } catch (const std::exception& e) {
+      std::cerr << "afsm: " << o.input << ": " << e.what() << "\n";
+      return bad_input;
+    }
+  }
   auto target = [&](const K::Point_3& p) {
     return with_grid ? CGAL::to_double(with_grid->spacing(p)) : CGAL::to_double(sizes->spacing(p));
   };
@@ -300,6 +321,36 @@ int run_mesh(const Mesh_options& o) {
     r.seconds.emplace_back("write", clock.lap());
   }
   return finish(r, o, r.success ? ok : failed);
+}
+
+int run_rasterize(const Rasterize_options& o) {
+  if (!o.verbose)
+    silence_opencascade();
+  Stopwatch clock;
+  try {
+    const AFSM::Cad_model m = AFSM::read_cad_model(o.input, o.read);
+    const double read = clock.lap();
+    const Traits brep(m.shape);
+    Auto_report a;
+    const auto c = automatic_size<K>(m, brep, o.automatic, a);
+    write_atomically(o.output, "sizing file",
+                     [&](std::ostream& os) { write_sizing_file(os, c, o.input); });
+    if (!o.quiet) {
+      std::cout << "afsm: " << o.input << " (" << m.format << "): " << m.faces << " faces, "
+                << brep.number_of_edges() << " edges, read in " << read << " s\n";
+      print_auto_summary(std::cout, a);
+      std::cout << "  wrote " << o.output << "\n";
+    }
+    return ok;
+  } catch (const Usage_error&) {
+    throw;
+  } catch (const std::length_error& e) {
+    std::cerr << "afsm: " << o.input << ": " << e.what() << " (raise --lmin)\n";
+    return usage;
+  } catch (const std::exception& e) {
+    std::cerr << "afsm: " << e.what() << "\n";
+    return bad_input;
+  }
 }
 
 // One face as the mesher sees it: surface, parameter box, and each loop's coedges.
@@ -403,10 +454,14 @@ int main(int argc, char** argv) {
     }
     if (command == "info")
       return run_info(args);
+    if (command == "rasterize") {
+      const std::optional<Rasterize_options> o = parse_rasterize_options(args);
+      return o ? run_rasterize(*o) : ok;
+    }
     throw Usage_error("unknown command '" + command + "'");
   } catch (const Usage_error& e) {
-    std::cerr << "afsm: " << e.what() << " (see afsm " << (command == "mesh" ? "mesh " : "")
-              << "--help)\n";
+    std::cerr << "afsm: " << e.what() << " (see afsm "
+              << (command == "mesh" || command == "rasterize" ? command + " " : "") << "--help)\n";
     return usage;
   }
 }

@@ -25,6 +25,9 @@
 #include <IGESData_GlobalSection.hxx>
 #include <IGESData_IGESModel.hxx>
 #include <STEPControl_Reader.hxx>
+#include <StepRepr_RepresentationItem.hxx>
+#include <XSControl_TransferReader.hxx>
+#include <XSControl_WorkSession.hxx>
 #include <ShapeFix_Shape.hxx>
 #include <Standard_Failure.hxx>
 #include <TColStd_SequenceOfAsciiString.hxx>
@@ -87,6 +90,16 @@ struct Cad_model {
   double sewing_tolerance = 0; ///< the one that gave the shape, when sewn
   double diagonal = 0;         ///< of the bounding box, in the shape's units
   double area = 0;             ///< of all faces, in the shape's units squared
+  /// The names a STEP file gives its solids and faces (representation items), in the order of
+  /// `TopExp::MapShapes`; "" where none. Empty when preparation changed how many there are.
+  std::vector<std::string> solid_names, face_names;
+  std::size_t named_entities() const {
+    std::size_t n = 0;
+    for (const auto* v : {&solid_names, &face_names})
+      for (const std::string& x : *v)
+        n += !x.empty();
+    return n;
+  }
 };
 
 namespace internal {
@@ -151,7 +164,23 @@ inline TopoDS_Shape read_step(const std::string& path, Cad_model& m) {
     m.file_unit = lengths.First().ToCString();
   if (r.TransferRoots() == 0)
     throw std::runtime_error(path + ": the STEP file holds no shape OpenCASCADE can transfer");
-  return r.OneShape();
+  const TopoDS_Shape shape = r.OneShape();
+  const Handle(XSControl_TransferReader) tr = r.WS()->TransferReader();
+  auto names = [&](TopAbs_ShapeEnum type) {
+    TopTools_IndexedMapOfShape map;
+    TopExp::MapShapes(shape, type, map);
+    std::vector<std::string> out(std::size_t(map.Extent()));
+    for (int i = 1; i <= map.Extent(); ++i) {
+      const Handle(StepRepr_RepresentationItem) item =
+          Handle(StepRepr_RepresentationItem)::DownCast(tr->EntityFromShapeResult(map(i), 1));
+      if (!item.IsNull() && !item->Name().IsNull())
+        out[std::size_t(i - 1)] = item->Name()->ToCString();
+    }
+    return out;
+  };
+  m.solid_names = names(TopAbs_SOLID);
+  m.face_names = names(TopAbs_FACE);
+  return shape;
 }
 
 inline TopoDS_Shape read_iges(const std::string& path, Cad_model& m) {
@@ -270,6 +299,10 @@ inline Cad_model read_cad_model(const std::string& path, const Cad_read_options&
   m.solids = internal::count(m.shape, TopAbs_SOLID);
   m.shells = internal::count(m.shape, TopAbs_SHELL);
   m.faces = internal::count(m.shape, TopAbs_FACE);
+  if (m.solid_names.size() != m.solids || !options.solids.empty())
+    m.solid_names.clear();
+  if (m.face_names.size() != m.faces || !options.solids.empty())
+    m.face_names.clear();
   m.free_edges = internal::free_edges(m.shape);
   m.diagonal = internal::diagonal(m.shape);
   GProp_GProps props;

@@ -74,45 +74,53 @@ struct Arc_piece {
   double s0, s1, t0, t1;
 };
 
-/// Splits an arc of length `total` by the criteria of `p`. `parameter_at(s)` gives the
-/// parameter at arc length s, `direction(t)` the unit vector whose turning is limited (the
-/// tangent of a curve, the normal of a surface along an iso-curve); bisection stops at
-/// `resolution` (arc length).
-template <class Parameter_at, class Direction>
+/// Splits an arc of length `total` by the criteria of `p`. `parameter_at(t0, s0, s)` gives the
+/// parameter at arc length s, knowing that t0 is at s0 <= s (so that the arc is measured from
+/// the piece's start), `length(t0, t1)` the arc length between two parameters, `direction(t)`
+/// the unit tangent. The end of a piece that turns too much is found by bisection on the
+/// parameter, which needs tangents only; arc lengths are computed three times per piece.
+template <class Parameter_at, class Length, class Direction>
 std::vector<Arc_piece> split_arc(double total, double t_begin, double t_end,
-                                 const Parameter_at& parameter_at, const Direction& direction,
-                                 const Rasterization_parameters& p, double resolution) {
+                                 const Parameter_at& parameter_at, const Length& length,
+                                 const Direction& direction, const Rasterization_parameters& p) {
   std::vector<Arc_piece> out;
   if (!(total > 0))
     return out;
-  auto at = [&](double s) { return s >= total ? t_end : parameter_at(s); };
   double s0 = 0, t0 = t_begin;
+  auto at = [&](double s) { return s >= total ? t_end : parameter_at(t0, s0, s); };
+  const double resolution = 1e-12 * std::abs(t_end - t_begin);
   while (s0 < total) {
     const Vec3 d0 = direction(t0);
     // The slack absorbs the bisection's resolution, so that a circle of whole segments ends in
     // one piece rather than a sliver.
-    auto fits = [&](double s) {
-      return s - s0 <= p.min_length || turning(d0, direction(at(s))) <= p.max_angle * (1 + 1e-7);
-    };
+    auto fits = [&](double t) { return turning(d0, direction(t)) <= p.max_angle * (1 + 1e-7); };
     double s1 = std::min(total, s0 + p.max_length);
-    if (!fits(s1)) {
-      // The longest piece whose end direction is within alpha_max, by bisection above Lmin.
-      double lo = std::min(total, s0 + p.min_length), hi = s1;
-      for (int it = 0; it < 60 && hi - lo > resolution; ++it) {
-        const double mid = 0.5 * (lo + hi);
-        (fits(mid) ? lo : hi) = mid;
+    double t1 = at(s1);
+    if (!fits(t1)) {
+      // The longest piece whose end direction is within alpha_max, but at least Lmin.
+      const double s_min = std::min(total, s0 + p.min_length);
+      double lo = at(s_min), hi = t1;
+      if (fits(lo)) {
+        for (int it = 0; it < 80 && std::abs(hi - lo) > resolution; ++it) {
+          const double mid = 0.5 * (lo + hi);
+          (fits(mid) ? lo : hi) = mid;
+        }
+        t1 = lo;
+        s1 = std::min(total, s0 + length(t0, lo));
+      } else {
+        t1 = lo;
+        s1 = s_min;
       }
-      s1 = lo;
     }
     // No piece left shorter than Lmin: the rest is shared with this one, or joins it (as does
     // a rest within what bisection loses over the curve).
     const double rest = total - s1;
-    if (rest > 0 && rest < p.min_length)
-      s1 = rest <= std::max(16 * resolution, 0.01 * (s1 - s0)) ||
-                   (total - s0 <= p.max_length && total - s0 < 2 * p.min_length)
+    if (rest > 0 && rest < p.min_length) {
+      s1 = rest <= 0.01 * (s1 - s0) || (total - s0 <= p.max_length && total - s0 < 2 * p.min_length)
                ? total
                : std::max(s0 + p.min_length, total - p.min_length);
-    const double t1 = at(s1);
+      t1 = at(s1);
+    }
     out.push_back({s0, s1, t0, t1});
     s0 = s1;
     t0 = t1;
@@ -140,8 +148,11 @@ std::vector<Raster_segment> rasterize_curve(const Traits& tr, typename Traits::E
   const double total = CGAL::to_double(tr.arc_length(e, range.first, range.second));
   const auto pieces = internal::split_arc(
       total, t_begin, t_end,
-      [&](double s) { return CGAL::to_double(tr.parameter_at_arc_length(e, t_begin, s)); },
-      [&](double t) { return internal::unit_tangent(tr, e, t); }, p, 1e-9 * total);
+      [&](double t0, double s0, double s) {
+        return CGAL::to_double(tr.parameter_at_arc_length(e, t0, s - s0));
+      },
+      [&](double t0, double t1) { return CGAL::to_double(tr.arc_length(e, t0, t1)); },
+      [&](double t) { return internal::unit_tangent(tr, e, t); }, p);
   for (const internal::Arc_piece& q : pieces) {
     Raster_segment r;
     r.t0 = q.t0;

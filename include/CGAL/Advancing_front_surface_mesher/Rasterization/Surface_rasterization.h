@@ -150,32 +150,112 @@ private:
     return polys;
   }
 
-  // The iso-curve `coordinate 1-k == c`, coordinate k running over [a, b], split by the
-  // criteria with the normals' turning, on a polyline of `samples` pieces for the arc length.
-  std::vector<Arc_piece> split_iso(int k, double c, double a, double b, std::size_t samples) const {
-    auto uv = [&](double t) {
-      Vec2 x;
-      x[k] = t;
-      x[1 - k] = c;
-      return x;
+  struct Sample {
+    double t;
+    Vec3 point, normal;
+  };
+
+  // Point and unit normal (up to orientation, which the angles between normals ignore) in one
+  // evaluation; the limit normal where the parametrization is singular.
+  Sample sample(int k, double c, double t) const {
+    Vec2 uv;
+    uv[k] = t;
+    uv[1 - k] = c;
+    const auto ev = m_tr.evaluate(m_f, typename Traits::Point_2(uv.x(), uv.y()), 1);
+    const Vec3 du = to_vec3(ev.du), dv = to_vec3(ev.dv);
+    Vec3 n = du.cross(dv);
+    const double len = n.norm();
+    n = len > 1e-12 * du.norm() * dv.norm() && len > 0 ? Vec3(n / len) : normal(uv);
+    return {t, to_vec3(ev.point), n};
+  }
+
+  // Splits the iso-curve `coordinate 1-k == c` through the samples `x` (in increasing t): the
+  // pieces grow sample by sample while they fit the criteria (normals' turning above Lmin);
+  // the end of a piece is found by bisection between the last sample that fits and the first
+  // that does not. Lengths are those of the polyline through the samples.
+  std::vector<Arc_piece> walk_iso(int k, double c, const std::vector<Sample>& x) const {
+    std::vector<Arc_piece> out;
+    if (x.size() < 2)
+      return out;
+    Sample start = x[0], last = x[0];
+    double s_start = 0, s_last = 0; // arc length at the piece's start and at `last`
+    auto fits = [&](const Sample& q, double len) {
+      return len <= m_p.max_length &&
+             (len <= m_p.min_length || turning(start.normal, q.normal) <= m_p.max_angle);
     };
-    std::vector<double> s(samples + 1, 0.0);
-    Vec3 prev = point(uv(a));
-    for (std::size_t i = 1; i <= samples; ++i) {
-      const Vec3 q = point(uv(a + (b - a) * double(i) / double(samples)));
-      s[i] = s[i - 1] + (q - prev).norm();
-      prev = q;
+    for (std::size_t i = 1; i < x.size();) {
+      const double len = s_last - s_start + (x[i].point - last.point).norm();
+      if (fits(x[i], len)) {
+        s_last = s_start + len;
+        last = x[i++];
+        continue;
+      }
+      Sample lo = last, hi = x[i];
+      double lo_len = s_last - s_start;
+      for (int it = 0; it < 8; ++it) {
+        const Sample mid = sample(k, c, 0.5 * (lo.t + hi.t));
+        const double mid_len = s_last - s_start + (mid.point - last.point).norm();
+        if (fits(mid, mid_len)) {
+          lo = mid;
+          lo_len = mid_len;
+        } else {
+          hi = mid;
+        }
+      }
+      if (!(lo.t > start.t)) { // not even a sliver fits: take the first bisection point
+        lo = hi;
+        lo_len = s_last - s_start + (hi.point - last.point).norm();
+      }
+      out.push_back({s_start, s_start + lo_len, start.t, lo.t});
+      s_start = s_last = s_start + lo_len;
+      start = last = lo;
     }
-    const double total = s.back();
-    auto parameter_at = [&](double x) {
-      const std::size_t i = std::min<std::size_t>(
-          samples - 1, std::size_t(std::upper_bound(s.begin(), s.end(), x) - s.begin() - 1));
-      const double w = s[i + 1] > s[i] ? (x - s[i]) / (s[i + 1] - s[i]) : 0.0;
-      return a + (b - a) * (double(i) + std::clamp(w, 0.0, 1.0)) / double(samples);
+    const double rest = s_last - s_start;
+    if (rest > 0)
+      out.push_back({s_start, s_last, start.t, last.t});
+    join_short_rest(out);
+    return out;
+  }
+
+  // A last piece shorter than Lmin joins the one before, or the two share their length.
+  void join_short_rest(std::vector<Arc_piece>& out) const {
+    if (out.size() < 2)
+      return;
+    Arc_piece& b = out.back();
+    Arc_piece& a = out[out.size() - 2];
+    if (b.s1 - b.s0 >= m_p.min_length)
+      return;
+    if (b.s1 - a.s0 <= m_p.max_length || b.s1 - b.s0 <= 0.01 * (a.s1 - a.s0)) {
+      a.s1 = b.s1;
+      a.t1 = b.t1;
+      out.pop_back();
+      return;
+    }
+    a.s1 = b.s0 = 0.5 * (a.s0 + b.s1);
+    a.t1 = b.t0 = 0.5 * (a.t0 + b.t1); // the parameter halfway stands for half the length
+  }
+
+  // The samples of an iso-curve from a to b: the given values, and `between` more in each
+  // interval.
+  template <class At>
+  std::vector<Sample> samples(int k, double c, double a, double b, const std::vector<double>& at,
+                              int between, const At& cached) const {
+    std::vector<Sample> x;
+    x.reserve((at.size() + 1) * std::size_t(between + 1) + 1);
+    double prev = a;
+    x.push_back(sample(k, c, a));
+    auto fill = [&](double to) {
+      for (int q = 1; q <= between; ++q)
+        x.push_back(sample(k, c, prev + (to - prev) * q / (between + 1)));
     };
-    return split_arc(
-        total, a, b, parameter_at, [&](double t) { return normal(uv(t)); }, m_p,
-        1e-3 * m_p.min_length);
+    for (std::size_t i = 0; i < at.size(); ++i) {
+      fill(at[i]);
+      x.push_back(cached(i));
+      prev = at[i];
+    }
+    fill(b);
+    x.push_back(sample(k, c, b));
+    return x;
   }
 
   // Probe breakpoints merged: a value is kept when it is at least half the local parameter
@@ -187,7 +267,9 @@ private:
     std::vector<std::pair<double, double>> cand; // value, its piece's parameter step
     for (int j = 0; j < m_o.probes; ++j) {
       const double c = m_lo[1 - k] + (m_hi[1 - k] - m_lo[1 - k]) * (j + 0.5) / m_o.probes;
-      for (const Arc_piece& q : split_iso(k, c, a, b, 64)) {
+      const std::vector<Sample> x =
+          samples(k, c, a, b, {}, 63, [&](std::size_t) { return Sample{}; });
+      for (const Arc_piece& q : walk_iso(k, c, x)) {
         cand.push_back({q.t0, q.t1 - q.t0});
         cand.push_back({q.t1, q.t1 - q.t0});
       }
@@ -215,6 +297,18 @@ private:
   // the stencil points on them given the length of the piece through them.
   void scan(Face_rasterization& r) const {
     const std::size_t nu = r.u.size(), nv = r.v.size();
+    // Each stencil point is evaluated once, by the first scan line through it.
+    std::vector<Sample> grid(nu * nv);
+    std::vector<char> evaluated(nu * nv, 0);
+    auto at_grid = [&](std::size_t id, int k, double c, double t) {
+      if (!evaluated[id]) {
+        grid[id] = sample(k, c, t);
+        evaluated[id] = 1;
+      }
+      Sample q = grid[id];
+      q.t = t;
+      return q;
+    };
     std::vector<double> length[2];
     std::vector<char> inside[2];
     for (int k = 0; k < 2; ++k) {
@@ -224,21 +318,24 @@ private:
       const std::vector<double>& lines = k == 0 ? r.v : r.u;
       for (std::size_t j = 0; j < lines.size(); ++j)
         for (const auto& [a, b] : inside_intervals(r.polygons, 1 - k, lines[j])) {
-          const auto first = std::lower_bound(along.begin(), along.end(), a);
-          const auto last = std::upper_bound(along.begin(), along.end(), b);
-          const std::size_t inner = std::size_t(last - first);
+          const std::size_t first =
+              std::size_t(std::upper_bound(along.begin(), along.end(), a) - along.begin());
+          const std::size_t last =
+              std::size_t(std::lower_bound(along.begin(), along.end(), b) - along.begin());
+          const std::vector<double> inner(along.begin() + first, along.begin() + last);
+          auto id_of = [&](std::size_t i) { return k == 0 ? j * nu + i : i * nu + j; };
           const std::vector<Arc_piece> pieces =
-              split_iso(k, lines[j], a, b, std::min<std::size_t>(1024, 16 + 4 * inner));
+              walk_iso(k, lines[j], samples(k, lines[j], a, b, inner, 1, [&](std::size_t q) {
+                         return at_grid(id_of(first + q), k, lines[j], inner[q]);
+                       }));
           box_pieces(k, lines[j], pieces, r.boxes);
           std::size_t q = 0;
-          for (auto it = first; it != last; ++it) {
-            while (q + 1 < pieces.size() && pieces[q].t1 < *it)
+          for (std::size_t i = first; i < last; ++i) {
+            while (q + 1 < pieces.size() && pieces[q].t1 < along[i])
               ++q;
-            const std::size_t i = std::size_t(it - along.begin());
-            const std::size_t id = k == 0 ? j * nu + i : i * nu + j;
-            inside[k][id] = 1;
+            inside[k][id_of(i)] = 1;
             if (q < pieces.size())
-              length[k][id] = pieces[q].s1 - pieces[q].s0;
+              length[k][id_of(i)] = pieces[q].s1 - pieces[q].s0;
           }
         }
     }
@@ -250,7 +347,7 @@ private:
         s.uv = Vec2(r.u[i], r.v[j]);
         s.inside = inside[0][id] && inside[1][id];
         s.length = std::min(length[0][id], length[1][id]);
-        s.point = s.inside ? point(s.uv) : Vec3::Zero();
+        s.point = s.inside ? at_grid(id, 0, r.v[j], r.u[i]).point : Vec3::Zero();
         if (s.inside && std::isfinite(s.length)) {
           const Vec3 h = Vec3::Constant(0.5 * s.length);
           r.boxes.push_back({segment_box(s.point - h, s.point + h), s.length});

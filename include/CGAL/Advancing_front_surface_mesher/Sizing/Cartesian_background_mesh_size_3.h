@@ -316,9 +316,14 @@ private:
   // outside a leaf's faces, edges and corners are split until they are at most one level
   // coarser.
   void balance() {
+    // The leaves by level; the splits below only add leaves coarser than the level at hand.
+    std::vector<std::vector<std::size_t>> by_level(max_level + 1);
+    for (std::size_t c = 0; c < m_cells.size(); ++c)
+      if (m_cells[c].child < 0)
+        by_level[m_cells[c].level].push_back(c);
     for (int level = max_level; level >= 2; --level) {
-      for (std::size_t c = 0; c < m_cells.size(); ++c) {
-        if (m_cells[c].child >= 0 || m_cells[c].level != level)
+      for (std::size_t c : by_level[level]) {
+        if (m_cells[c].child >= 0)
           continue;
         const CGAL::Bbox_3 b = box_of(m_cells[c]);
         const double eps = 0.25 * cell_side(level);
@@ -334,6 +339,9 @@ private:
                 if (n < 0 || m_cells[std::size_t(n)].level >= level - 1)
                   break;
                 split(std::size_t(n));
+                const std::size_t first = std::size_t(m_cells[std::size_t(n)].child);
+                for (std::size_t ch = first; ch < first + 8; ++ch)
+                  by_level[m_cells[ch].level].push_back(ch);
               }
             }
       }
