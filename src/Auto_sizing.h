@@ -34,10 +34,10 @@
 
 namespace afsm_tool {
 
-/// Lmax = diagonal / 40 and Lmin = diagonal / 2000 unless given.
+/// Lmax = diagonal / 40 and Lmin = diagonal / 500 unless given.
 inline AFSM::Rasterization_parameters rasterization_parameters(const Auto_options& o,
                                                                double diagonal) {
-  AFSM::Rasterization_parameters p{o.lmin.value_or(diagonal / 2000), o.lmax.value_or(diagonal / 40),
+  AFSM::Rasterization_parameters p{o.lmin.value_or(diagonal / 500), o.lmax.value_or(diagonal / 40),
                                    o.angle_degrees * M_PI / 180};
   if (o.lmin && !o.lmax && p.max_length < p.min_length)
     p.max_length = p.min_length;

@@ -132,7 +132,7 @@ inline po::options_description auto_option_descriptions(Auto_options& a) {
   po::options_description d("Automatic size (rasterization of the curves and faces)");
   d.add_options()("lmin", po::value<double>(),
                   "smallest sample length: no curve piece shorter, the angle applies above it "
-                  "(default diagonal/2000)")("lmax", po::value<double>(),
+                  "(default diagonal/500)")("lmax", po::value<double>(),
                                              "largest sample length (default diagonal/40)")(
       "angle", po::value(&a.angle_degrees)->default_value(a.angle_degrees),
       "largest turn of a piece's tangents (curves) or normals (faces), degrees")(

@@ -37,6 +37,8 @@ struct Auto_report {
   double seconds_rasterize = 0, seconds_octree = 0;
   /// The side of the leaf holding a raster box's centre over the box's sample length.
   AFSM::Quantiles cell_over_length;
+  /// |h(a) - h(b)| / |a - b| over the mesh's edges (the gradation the mesh saw).
+  AFSM::Quantiles size_slope;
 };
 
 inline nlohmann::ordered_json auto_json(const Auto_report& a);
@@ -200,7 +202,8 @@ inline nlohmann::ordered_json auto_json(const Auto_report& a) {
           {"corners", a.corners},
           {"seconds_rasterize", a.seconds_rasterize},
           {"seconds_octree", a.seconds_octree},
-          {"cell_over_sample_length", quantiles_json(a.cell_over_length)}};
+          {"cell_over_sample_length", quantiles_json(a.cell_over_length)},
+          {"size_slope_along_edges", quantiles_json(a.size_slope)}};
 }
 
 inline void print_auto_summary(std::ostream& os, const Auto_report& a) {

@@ -158,6 +158,28 @@ void orient_closed_shells(std::vector<Solid_check>& checks, Mesh& mesh,
   }
 }
 
+// How fast the size changes along the mesh's edges: |h(a) - h(b)| / |a - b|.
+template <class Size>
+AFSM::Quantiles observed_slope(const Indexed_triangles& m, const Size& size) {
+  std::vector<double> h(m.points.size());
+  for (std::size_t v = 0; v < m.points.size(); ++v)
+    h[v] = size(K::Point_3(m.points[v][0], m.points[v][1], m.points[v][2]));
+  std::vector<double> slope;
+  slope.reserve(3 * m.triangles.size());
+  for (const auto& t : m.triangles)
+    for (int i = 0; i < 3; ++i) {
+      const std::size_t a = t[i], b = t[(i + 1) % 3];
+      if (a > b)
+        continue; // each inner edge once (from the triangle that runs it upward)
+      double d2 = 0;
+      for (int k = 0; k < 3; ++k)
+        d2 += (m.points[a][k] - m.points[b][k]) * (m.points[a][k] - m.points[b][k]);
+      if (d2 > 0)
+        slope.push_back(std::abs(h[a] - h[b]) / std::sqrt(d2));
+    }
+  return AFSM::internal::quantiles_of(slope);
+}
+
 template <class Priority, class Sizing>
 AFSM::Mesher_result mesh_with(const Traits& brep, const Sizing& size, Mesh& mesh,
                               const Mesh_options& o, Progress_visitor& progress,
@@ -305,6 +327,8 @@ int run_mesh(const Mesh_options& o) {
         return sizes ? target(K::Point_3(x[0], x[1], x[2])) : h;
       },
       false);
+  if (r.automatic.used)
+    r.automatic.size_slope = observed_slope(m, target);
   r.solids = check_solids(*brep, r.model.shape, m, r.result, o.self_intersections);
   orient_closed_shells(r.solids, mesh, fp);
   r.seconds.emplace_back("check", clock.lap());

@@ -80,10 +80,10 @@ V& mutable_visitor(const V& v, std::optional<V>& copy) {
 // Defects of the CAD smaller than this fraction of the smallest mesh size are accepted.
 constexpr double defect_acceptance = 0.01;
 
-template <class BRepTraits, class FaceIndex>
+template <class BRepTraits, class FaceIndex, class Acceptance>
 Brep_validation_report validate_faces(const BRepTraits& brep, const std::vector<FaceIndex>& faces,
-                                      double acceptance) {
-  Brep_validation_report all = validate_brep(brep, acceptance), r;
+                                      const Acceptance& acceptance) {
+  Brep_validation_report all = validate_brep_locally(brep, acceptance), r;
   std::vector<bool> wanted(brep.number_of_faces(), false);
   for (FaceIndex f : faces)
     wanted[f.id()] = true;
@@ -192,8 +192,14 @@ Mesher_result advancing_front_surface_mesh(const BRepTraits& brep, const Sizing&
   }
 
   internal::check_sizing(sizing);
-  Brep_validation_report validation = internal::validate_faces(
-      brep, faces, internal::defect_acceptance * CGAL::to_double(sizing.min_spacing()));
+  // A defect is accepted where it is below a fraction of the smallest size around it.
+  Brep_validation_report validation =
+      internal::validate_faces(brep, faces, [&](const typename BRepTraits::Point_3& p) {
+        const double x = CGAL::to_double(p.x()), y = CGAL::to_double(p.y()),
+                     z = CGAL::to_double(p.z());
+        return internal::defect_acceptance *
+               CGAL::to_double(internal::min_spacing_in(sizing, CGAL::Bbox_3(x, y, z, x, y, z)));
+      });
   const bool skip_invalid =
       choose_parameter(get_parameter(np, internal_np::skip_invalid_faces), false);
   if (!validation.is_valid() && !skip_invalid)

@@ -20,6 +20,7 @@
 #include <map>
 #include <sstream>
 #include <stdexcept>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -106,7 +107,9 @@ public:
   using Coedge_index = typename Traits::Coedge_index;
   using Point_2 = typename Traits::Point_2;
 
-  Brep_validator(const Traits& t, double acceptance) : m_t(t), m_accept(acceptance) {}
+  /// `acceptance(p)`: the deviation that cannot show in the mesh near point p.
+  Brep_validator(const Traits& t, std::function<double(const typename Traits::Point_3&)> acceptance)
+      : m_t(t), m_accept_at(std::move(acceptance)) {}
 
   Brep_validation_report run() {
     for (Edge_index e : m_t.edges())
@@ -163,8 +166,10 @@ private:
     const double tol = CGAL::to_double(m_t.tolerance(e));
     const double d0 = dist(m_t.point(e, t0), m_t.point(m_t.source(e)));
     const double d1 = dist(m_t.point(e, t1), m_t.point(m_t.target(e)));
-    const double tv0 = std::max({tol, CGAL::to_double(m_t.tolerance(m_t.source(e))), m_accept});
-    const double tv1 = std::max({tol, CGAL::to_double(m_t.tolerance(m_t.target(e))), m_accept});
+    const double tv0 = std::max({tol, CGAL::to_double(m_t.tolerance(m_t.source(e))),
+                                 m_accept_at(m_t.point(m_t.source(e)))});
+    const double tv1 = std::max({tol, CGAL::to_double(m_t.tolerance(m_t.target(e))),
+                                 m_accept_at(m_t.point(m_t.target(e)))});
     if (d0 > tv0)
       add(Brep_error::vertex_off_curve, name("edge", e.id()),
           "starts " + num(d0) + " from its source vertex " + std::to_string(m_t.source(e).id()) +
@@ -223,7 +228,8 @@ private:
       // counts as well as the face's and both edges'.
       const double tol3 = std::max({ftol, CGAL::to_double(m_t.tolerance(e)),
                                     CGAL::to_double(m_t.tolerance(m_t.edge(next))),
-                                    CGAL::to_double(m_t.tolerance(m_t.end_vertex(c))), m_accept});
+                                    CGAL::to_double(m_t.tolerance(m_t.end_vertex(c))),
+                                    m_accept_at(m_t.point(m_t.end_vertex(c)))});
       const double g3 = dist(m_t.point(f, a), m_t.point(f, b));
       const double g2 = dist2d(a, b);
       if (g3 > tol3 || g2 > parameter_gap * uv_diag)
@@ -263,15 +269,18 @@ private:
   void check_parameter_curve(Face_index f, Coedge_index c, const std::string& where, double ftol) {
     const Edge_index e = m_t.edge(c);
     const auto [t0, t1] = m_t.parameter_range(e);
-    const double tol = std::max(
-        curve_tolerance_factor * std::max(ftol, CGAL::to_double(m_t.tolerance(e))), m_accept);
-    double worst = 0, worst_t = t0;
+    const double base = curve_tolerance_factor * std::max(ftol, CGAL::to_double(m_t.tolerance(e)));
+    double worst = 0, worst_t = t0, tol = base;
+    // The deviation that matters is the largest one above what is acceptable where it is.
     for (int k = 0; k <= samples; ++k) {
       const double t = t0 + (t1 - t0) * k / samples;
-      const double d = dist(m_t.point(f, m_t.parameter_point(c, t)), m_t.point(e, t));
-      if (d > worst) {
+      const auto q = m_t.point(e, t);
+      const double d = dist(m_t.point(f, m_t.parameter_point(c, t)), q);
+      const double allowed = std::max(base, m_accept_at(q));
+      if (d - allowed > worst - tol) {
         worst = d;
         worst_t = t;
+        tol = allowed;
       }
     }
     if (worst > tol)
@@ -282,7 +291,7 @@ private:
   }
 
   const Traits& m_t;
-  double m_accept; // a 3D deviation below this cannot be seen in the mesh
+  std::function<double(const typename Traits::Point_3&)> m_accept_at; // invisible in the mesh
   Brep_validation_report m_r;
 };
 
@@ -294,6 +303,15 @@ private:
 /// smallest mesh size, below which a defect of the CAD cannot show in the mesh.
 template <class BRepTraits>
 Brep_validation_report validate_brep(const BRepTraits& traits, double acceptance = 0) {
+  return internal::Brep_validator<BRepTraits>(
+             traits, [acceptance](const typename BRepTraits::Point_3&) { return acceptance; })
+      .run();
+}
+
+/// As above, with an acceptance that depends on where the defect is (a fraction of the local
+/// mesh size, for a size that varies).
+template <class BRepTraits, class Acceptance>
+Brep_validation_report validate_brep_locally(const BRepTraits& traits, const Acceptance& acceptance) {
   return internal::Brep_validator<BRepTraits>(traits, acceptance).run();
 }
 
