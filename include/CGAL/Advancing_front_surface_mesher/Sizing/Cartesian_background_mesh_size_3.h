@@ -126,6 +126,8 @@ public:
         throw std::invalid_argument("Cartesian background: an assigned size is not positive");
       m_size[v] = h;
     }
+    for (const Hanging& hc : m_hanging)
+      m_size[hc.node] = interpolated(hc);
     compute_gradients();
     m_changes.record(domain());
   }
@@ -178,6 +180,13 @@ public:
 private:
   static constexpr int max_level = 20;
   static constexpr std::size_t max_cells = std::size_t(1) << 24; // about 0.5 GB with the corners
+  struct Hanging {
+    std::size_t node;
+    int level; // of the coarse leaf whose face or edge holds it
+    std::array<std::size_t, 4> parent;
+    std::array<double, 4> weight;
+    int n;
+  };
   struct Cell {
     std::int32_t child; // the first of eight children, -1 for a leaf
     std::uint8_t level;
@@ -216,10 +225,12 @@ private:
     m_cells.assign(1, Cell{-1, 0, 0, 0, 0});
     m_corners.clear();
     m_points.clear();
+    m_ipoints.clear();
     refine(live);
     balance();
     number_corners();
     build_adjacency();
+    find_hanging();
     set_sizes(live);
     grade();
     compute_gradients();
@@ -366,6 +377,7 @@ private:
         const std::uint64_t key = (i << 42) | (j << 21) | k;
         const auto [it, fresh] = id.emplace(key, m_points.size());
         if (fresh) {
+          m_ipoints.push_back({std::uint32_t(i), std::uint32_t(j), std::uint32_t(k)});
           const double unit = cell_side(max_level);
           m_points.push_back({m_origin[0] + double(i) * unit, m_origin[1] + double(j) * unit,
                               m_origin[2] + double(k) * unit});
@@ -383,6 +395,68 @@ private:
         for (std::size_t v : m_corners[std::size_t(l.leaf)])
           m_size[v] = std::min(m_size[v], s.size);
       });
+    // A hanging corner takes its coarse leaf's value: that leaf's corners ask for no more.
+    for (auto h = m_hanging.rbegin(); h != m_hanging.rend(); ++h)
+      for (int q = 0; q < h->n; ++q)
+        m_size[h->parent[q]] = std::min(m_size[h->parent[q]], m_size[h->node]);
+  }
+
+  // A corner inside a face or an edge of a coarser leaf (a hanging corner) must take that
+  // leaf's interpolated value, or the size jumps across the face. Found by probing the eight
+  // octants around each corner; sorted coarse first, so that a parent that hangs itself is
+  // settled before its children.
+  void find_hanging() {
+    m_hanging.clear();
+    const double unit = cell_side(max_level);
+    for (std::size_t v = 0; v < m_ipoints.size(); ++v) {
+      Hanging best;
+      best.level = max_level + 1;
+      for (int o = 0; o < 8; ++o) {
+        std::array<double, 3> x;
+        for (int k = 0; k < 3; ++k)
+          x[k] = m_origin[k] + (double(m_ipoints[v][k]) + ((o >> k & 1) ? 0.5 : -0.5)) * unit;
+        const std::int32_t c = leaf_at(x);
+        if (c < 0)
+          continue;
+        const Cell& l = m_cells[std::size_t(c)];
+        if (l.level >= best.level)
+          continue;
+        const std::uint64_t scale = std::uint64_t(1) << (max_level - l.level);
+        std::array<double, 3> t;
+        bool corner = true;
+        for (int k = 0; k < 3; ++k) {
+          const std::uint64_t lo = std::uint64_t(coord(l, k)) * scale;
+          t[k] = double(m_ipoints[v][k] - lo) / double(scale);
+          corner = corner && (t[k] == 0 || t[k] == 1);
+        }
+        if (corner)
+          continue;
+        Hanging h;
+        h.node = v;
+        h.level = l.level;
+        h.n = 0;
+        for (int q = 0; q < 8; ++q) {
+          double w = 1;
+          for (int k = 0; k < 3; ++k)
+            w *= (q >> k & 1) ? t[k] : 1 - t[k];
+          if (w > 0 && h.n < 4) {
+            h.parent[h.n] = m_corners[std::size_t(l.leaf)][q];
+            h.weight[h.n++] = w;
+          }
+        }
+        best = h;
+      }
+      if (best.level <= max_level)
+        m_hanging.push_back(best);
+    }
+    std::stable_sort(m_hanging.begin(), m_hanging.end(),
+                     [](const Hanging& a, const Hanging& b) { return a.level < b.level; });
+  }
+  double interpolated(const Hanging& h) const {
+    double a = 0;
+    for (int q = 0; q < h.n; ++q)
+      a += h.weight[q] * m_size[h.parent[q]];
+    return a;
   }
 
   template <class F>
@@ -436,13 +510,42 @@ private:
     return std::sqrt(d2);
   }
 
-  // Prolongation with the slope: Dijkstra from the smallest sizes along the leaves' edges.
+  // Prolongation with the slope: Dijkstra from the smallest sizes along the leaves' edges,
+  // alternated with continuity at the hanging corners (a hanging corner below its coarse
+  // leaf's value lowers that leaf's corners to it, one above is lowered to the value) until
+  // neither changes anything: then the size is continuous and, along every leaf edge, changes
+  // by at most the slope times the edge's length.
   void grade() {
-    using Item = std::pair<double, std::size_t>;
-    std::priority_queue<Item, std::vector<Item>, std::greater<Item>> q;
+    std::vector<std::size_t> seeds;
     for (std::size_t v = 0; v < m_size.size(); ++v)
       if (m_size[v] < m_default)
-        q.push({m_size[v], v});
+        seeds.push_back(v);
+    for (int round = 0; round < 64 && !seeds.empty(); ++round) {
+      relax(seeds);
+      seeds.clear();
+      for (const Hanging& h : m_hanging) {
+        const double a = interpolated(h), hm = m_size[h.node];
+        if (hm < a * (1 - 1e-12)) {
+          for (int q = 0; q < h.n; ++q)
+            if (m_size[h.parent[q]] > hm) {
+              m_size[h.parent[q]] = hm;
+              seeds.push_back(h.parent[q]);
+            }
+        } else if (hm > a * (1 + 1e-12)) {
+          m_size[h.node] = a;
+          seeds.push_back(h.node);
+        }
+      }
+    }
+    for (const Hanging& h : m_hanging) // what rounding left
+      m_size[h.node] = interpolated(h);
+  }
+
+  void relax(const std::vector<std::size_t>& seeds) {
+    using Item = std::pair<double, std::size_t>;
+    std::priority_queue<Item, std::vector<Item>, std::greater<Item>> q;
+    for (std::size_t v : seeds)
+      q.push({m_size[v], v});
     while (!q.empty()) {
       const auto [h, v] = q.top();
       q.pop();
@@ -488,6 +591,8 @@ private:
   std::vector<Cell> m_cells;
   std::vector<std::array<std::size_t, 8>> m_corners; // per leaf
   std::vector<std::array<double, 3>> m_points;       // per corner
+  std::vector<std::array<std::uint32_t, 3>> m_ipoints; // per corner, in finest-level units
+  std::vector<Hanging> m_hanging;
   std::vector<double> m_size;                        // per corner
   std::vector<std::array<double, 3>> m_gradient;     // per corner
   std::vector<std::size_t> m_adjacency_start;        // per corner, into m_adjacency
