@@ -8,6 +8,7 @@
 // The options of the `afsm` tool, parsed with Boost.Program_options. A bad option is a
 // Usage_error whose message says what is wrong and points to --help.
 
+#include <CGAL/Advancing_front_surface_mesher/IO/write_mesh.h>
 #include <CGAL/Advancing_front_surface_mesher/OCCT/read_cad.h>
 
 #include <boost/program_options.hpp>
@@ -133,7 +134,7 @@ inline po::options_description auto_option_descriptions(Auto_options& a) {
   d.add_options()("lmin", po::value<double>(),
                   "smallest sample length: no curve piece shorter, the angle applies above it "
                   "(default diagonal/500)")("lmax", po::value<double>(),
-                                             "largest sample length (default diagonal/40)")(
+                                            "largest sample length (default diagonal/40)")(
       "angle", po::value(&a.angle_degrees)->default_value(a.angle_degrees),
       "largest turn of a piece's tangents (curves) or normals (faces), degrees")(
       "slope", po::value(&a.slope)->default_value(a.slope, "0.3"),

@@ -37,8 +37,13 @@ if(AFSM_WITH_OCCT)
   set(case_dir ${CMAKE_CURRENT_BINARY_DIR}/afsm_cases)
   file(MAKE_DIRECTORY ${case_dir})
   function(afsm_case name input)
-    cmake_parse_arguments(C "NEEDS_FILE;CHECK_REPORT" "EXIT;MESSAGE;OUTPUT;MIN_CONFORMITY" "ARGS"
+    cmake_parse_arguments(C "NEEDS_FILE;CHECK_REPORT"
+                          "EXIT;MESSAGE;OUTPUT;MIN_CONFORMITY;MAX_SLOPE;COMMAND" "ARGS;EXPECT_FILES"
                           ${ARGN})
+    if(NOT C_COMMAND)
+      set(C_COMMAND mesh)
+    endif()
+    string(REPLACE ";" " " expect_files "${C_EXPECT_FILES}")
     if(NOT C_EXIT)
       set(C_EXIT 0)
     endif()
@@ -51,7 +56,8 @@ if(AFSM_WITH_OCCT)
                      -DOUTPUT=${case_dir}/${C_OUTPUT} -DREPORT=${case_dir}/${name}.json
                      -DEXPECT_EXIT=${C_EXIT} -DEXPECT_MESSAGE=${C_MESSAGE} -DNEEDS_FILE=${C_NEEDS_FILE}
                      -DCHECK_REPORT=${C_CHECK_REPORT} -DMIN_CONFORMITY=${C_MIN_CONFORMITY}
-                     -DARGS=${args} -P ${case_script})
+                     -DMAX_SLOPE=${C_MAX_SLOPE} -DSUBCOMMAND=${C_COMMAND}
+                     "-DEXPECT_FILES=${expect_files}" -DARGS=${args} -P ${case_script})
     set_tests_properties(afsm_${name} PROPERTIES SKIP_REGULAR_EXPRESSION "SKIPPED:")
   endfunction()
 
@@ -102,6 +108,32 @@ if(AFSM_WITH_OCCT)
   afsm_case(sizing_and_size ${wing} EXIT 1 MESSAGE "give --size or --sizing, not both"
             ARGS --sizing ${sizing_data}/wing_sizes.yaml --size 3)
 
+  # The automatic size (rasterization): a checked mesh graded by the slope, the VTK views, the
+  # sizing file of `afsm rasterize` read back to the same mesh, and the parameters' errors.
+  afsm_case(wing_auto ${wing} CHECK_REPORT MIN_CONFORMITY 0.9 MAX_SLOPE 0.5197
+            EXPECT_FILES ${case_dir}/wing_boxes.vtk ${case_dir}/wing_cells.vtk
+            ARGS --auto --raster-boxes ${case_dir}/wing_boxes.vtk
+                 --raster-cells ${case_dir}/wing_cells.vtk)
+  afsm_case(wing_rasterize ${wing} COMMAND rasterize OUTPUT wing_sizes.yaml CHECK_REPORT
+            ARGS --lmax 60 --angle 20)
+  afsm_case(two_parts_auto ${data}/two_parts.step CHECK_REPORT MAX_SLOPE 0.1733
+            ARGS --auto --slope 0.1)
+  afsm_case(auto_lmin_above_lmax ${wing} EXIT 1 MESSAGE "--lmin must not exceed --lmax"
+            ARGS --auto --lmin 50 --lmax 10)
+  afsm_case(auto_bad_slope ${wing} EXIT 1 MESSAGE "--slope must be a positive number"
+            ARGS --auto --slope 0)
+  afsm_case(auto_bad_angle ${wing} EXIT 1 MESSAGE "--angle must be in" ARGS --auto --angle -5)
+  afsm_case(auto_and_size ${wing} EXIT 1 MESSAGE "give one of --size, --sizing and --auto"
+            ARGS --auto --size 3)
+  afsm_case(auto_options_alone ${wing} EXIT 1 MESSAGE "go with --auto" ARGS --lmax 3)
+  afsm_case(auto_group_no_face ${wing} EXIT 1 MESSAGE "no face 99" ARGS --auto --group faces=99)
+  afsm_case(auto_group_no_name ${data}/two_parts.step EXIT 1
+            MESSAGE "no solid or face is named 'Wheel[*]'" ARGS --auto --group names=Wheel*)
+  afsm_case(rasterize_bad_angle ${wing} COMMAND rasterize OUTPUT bad.yaml EXIT 1
+            MESSAGE "--angle must be in" ARGS --angle 0)
+  afsm_case(rasterize_missing_file ${data}/no_such_file.step COMMAND rasterize OUTPUT none.yaml
+            EXIT 2 MESSAGE "no_such_file.step: cannot open")
+
   # afsm info describes the model and a face loop by loop; a face that does not exist is named.
   add_test(NAME afsm_info_wing COMMAND afsm info ${wing} --face 0)
   set_tests_properties(afsm_info_wing PROPERTIES PASS_REGULAR_EXPRESSION
@@ -130,4 +162,15 @@ if(AFSM_WITH_OCCT)
             ARGS --sizing ${CMAKE_CURRENT_SOURCE_DIR}/data/onera_m6_sizes.yaml)
   afsm_case(corpus_inventor_11752.stp ${cad}/inventor_11752.stp NEEDS_FILE CHECK_REPORT
             ARGS --size 16.8)
+  # The automatic size on the corpus: every face meshed, every solid checked, the size graded
+  # (sqrt(3) * slope along any segment); a STEP solid name selects a group.
+  foreach(model screw.step cone.brep torus.brep kurbelwelle.stp nist_ctc_01.stp pump_carter.stp
+                as1_oc_214.stp model1.igs sunglasses_lens.igs hemisphere_cylinder.stp onera_m6.stp
+                bottle.brep hammer.iges t106_blade.step fusee.stp problem_sphere.brep motor_c.brep
+                block.stp wing_fuselage.step)
+    afsm_case(corpus_auto_${model} ${cad}/${model} NEEDS_FILE CHECK_REPORT MAX_SLOPE 0.5197
+              ARGS --auto)
+  endforeach()
+  afsm_case(corpus_auto_group_kurbelwelle ${cad}/kurbelwelle.stp NEEDS_FILE CHECK_REPORT
+            ARGS --auto --group names=PartBody)
 endif()

@@ -6,6 +6,12 @@
 #   CHECK_REPORT    the report must show every face meshed and every solid checked and passed
 #   MIN_CONFORMITY  with CHECK_REPORT: the least share of edges within [0.707, 1.414] of the local
 #                   target size
+#   MAX_SLOPE       with CHECK_REPORT and --auto: the largest change of the size per unit length
+#                   along the mesh's edges
+#   EXPECT_FILES    files the run must have written (the VTK of --raster-boxes, --raster-cells)
+#   SUBCOMMAND      mesh (default) or rasterize: `afsm rasterize INPUT -o OUTPUT ARGS`, then the
+#                   sizing file it wrote is meshed (`--sizing OUTPUT`) and must give the mesh
+#                   `--auto ARGS` gives
 cmake_minimum_required(VERSION 3.20)
 if(NOT DEFINED EXPECT_EXIT)
   set(EXPECT_EXIT 0)
@@ -16,9 +22,15 @@ if(NEEDS_FILE AND NOT EXISTS "${INPUT}")
   return()
 endif()
 separate_arguments(extra UNIX_COMMAND "${ARGS}")
-file(REMOVE "${OUTPUT}" "${REPORT}")
-execute_process(COMMAND "${AFSM}" mesh "${INPUT}" -o "${OUTPUT}" --report "${REPORT}" ${extra}
-                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+separate_arguments(expect_files UNIX_COMMAND "${EXPECT_FILES}")
+file(REMOVE "${OUTPUT}" "${REPORT}" ${expect_files})
+if(SUBCOMMAND STREQUAL "rasterize")
+  execute_process(COMMAND "${AFSM}" rasterize "${INPUT}" -o "${OUTPUT}" ${extra}
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+else()
+  execute_process(COMMAND "${AFSM}" mesh "${INPUT}" -o "${OUTPUT}" --report "${REPORT}" ${extra}
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+endif()
 message("${out}")
 if(NOT rc EQUAL EXPECT_EXIT)
   message(FATAL_ERROR "afsm exited with ${rc}, expected ${EXPECT_EXIT}:\n${err}")
@@ -33,7 +45,32 @@ if(NOT EXPECT_EXIT EQUAL 0)
   return()
 endif()
 if(NOT EXISTS "${OUTPUT}")
-  message(FATAL_ERROR "no mesh written to ${OUTPUT}")
+  message(FATAL_ERROR "nothing written to ${OUTPUT}")
+endif()
+foreach(f ${expect_files})
+  if(NOT EXISTS "${f}")
+    message(FATAL_ERROR "${f} was not written")
+  endif()
+endforeach()
+if(SUBCOMMAND STREQUAL "rasterize")
+  # The sizing file read back gives the mesh of --auto with the same parameters.
+  set(sizes "${OUTPUT}")
+  set(OUTPUT "${OUTPUT}.msh")
+  file(REMOVE "${OUTPUT}" "${REPORT}" "${REPORT}.auto.json")
+  execute_process(COMMAND "${AFSM}" mesh "${INPUT}" -o "${OUTPUT}" --report "${REPORT}" --sizing
+                          "${sizes}" RESULT_VARIABLE rc ERROR_VARIABLE err)
+  execute_process(COMMAND "${AFSM}" mesh "${INPUT}" -o "${OUTPUT}.auto.msh" --report
+                          "${REPORT}.auto.json" --auto ${extra} RESULT_VARIABLE rc_auto)
+  if(NOT rc EQUAL 0 OR NOT rc_auto EQUAL 0)
+    message(FATAL_ERROR "meshing with ${sizes} exited with ${rc}, with --auto ${rc_auto}:\n${err}")
+  endif()
+  file(READ "${REPORT}" json)
+  file(READ "${REPORT}.auto.json" json_auto)
+  string(JSON t GET "${json}" triangles)
+  string(JSON t_auto GET "${json_auto}" triangles)
+  if(NOT t EQUAL t_auto)
+    message(FATAL_ERROR "${sizes} gives ${t} triangles, --auto ${t_auto}")
+  endif()
 endif()
 if(CHECK_REPORT)
   file(READ "${REPORT}" json)
@@ -46,6 +83,13 @@ if(CHECK_REPORT)
     string(JSON conformity GET "${json}" quality size_conformity)
     if(conformity LESS MIN_CONFORMITY)
       message(FATAL_ERROR "size conformity ${conformity}, below ${MIN_CONFORMITY}")
+    endif()
+  endif()
+  if(MAX_SLOPE)
+    string(JSON slope GET "${json}" automatic_size size_slope_along_edges max)
+    if(slope GREATER MAX_SLOPE)
+      message(FATAL_ERROR "the size changes by ${slope} per unit length along an edge, more than "
+                          "${MAX_SLOPE}")
     endif()
   endif()
   string(JSON nsolids LENGTH "${json}" solids)

@@ -7,6 +7,7 @@
 #include <CGAL/Advancing_front_surface_mesher.h>
 #include <CGAL/Advancing_front_surface_mesher/OCCT/OCCT_brep_traits.h>
 #include <CGAL/Advancing_front_surface_mesher/OCCT/read_cad.h>
+#include <CGAL/Advancing_front_surface_mesher/Rasterization/Rasterize_brep.h>
 
 #include <CGAL/Polygon_mesh_processing/orientation.h>
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
@@ -27,8 +28,11 @@
 #include <TopoDS_Solid.hxx>
 #include <gp_Pnt.hxx>
 
+#include "../src/Auto_sizing.h"
+
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -251,4 +255,41 @@ TEST_CASE("a face without a surface is named", "[occt][errors]") {
   b.MakeCompound(c);
   b.Add(c, f);
   CHECK_THROWS_WITH(Traits(c), Catch::Contains("face 0: no surface"));
+}
+
+TEST_CASE("rasterization groups by STEP names, solids and faces, with their own lengths",
+          "[occt][rasterization]") {
+  // Two solids named Housing (a box, one face named Housing_bottom) and Sensor_probe.
+  const AFSM::Cad_model m =
+      AFSM::read_cad_model(std::string(AFSM_SOURCE_DIR) + "/test/data/two_parts.step");
+  REQUIRE(m.solid_names == std::vector<std::string>{"Housing", "Sensor_probe"});
+  CHECK(std::count(m.face_names.begin(), m.face_names.end(), "Housing_bottom") == 1);
+  const Traits brep(m.shape);
+  const AFSM::Rasterization_parameters p{0.5, 10, 0.3};
+  using afsm_tool::resolve_groups;
+  const auto probe = resolve_groups({"probe;names=Sensor*;lmax=1"}, m, brep, p);
+  REQUIRE(probe.size() == 1);
+  CHECK(probe[0].name == "probe");
+  CHECK(probe[0].faces.size() == 3);
+  CHECK(probe[0].parameters.max_length == 1);
+  CHECK(probe[0].parameters.min_length == 0.5);
+  CHECK(resolve_groups({"solids=0"}, m, brep, p)[0].faces.size() == 6);
+  CHECK(resolve_groups({"names=Housing_bottom"}, m, brep, p)[0].faces.size() == 1);
+  CHECK(resolve_groups({"e;edges=0-2;angle=5"}, m, brep, p)[0].edges.size() == 3);
+  using E = afsm_tool::Usage_error;
+  CHECK_THROWS_MATCHES(resolve_groups({"x;faces=1;color=red"}, m, brep, p), E,
+                       Catch::Message("--group 'x;faces=1;color=red': unknown key 'color' "
+                                      "(faces, edges, solids, names, lmin, lmax, angle)"));
+  CHECK_THROWS_WITH(resolve_groups({"x"}, m, brep, p), Catch::Contains("selects nothing"));
+  CHECK_THROWS_WITH(resolve_groups({"names=Nope"}, m, brep, p),
+                    Catch::Contains("no solid or face is named 'Nope'"));
+  CHECK_THROWS_WITH(resolve_groups({"solids=5"}, m, brep, p), Catch::Contains("no solid 5"));
+  CHECK_THROWS_WITH(resolve_groups({"faces=0;lmin=-1"}, m, brep, p),
+                    Catch::Contains("lmin must be a positive number"));
+  CHECK_THROWS_WITH(resolve_groups({"faces=0;lmin=5;lmax=2"}, m, brep, p),
+                    Catch::Contains("Lmax must be at least Lmin"));
+  // The group's lengths reach the background: fine on the probe, coarse on the housing.
+  const auto c = AFSM::make_cartesian_background<K>(AFSM::rasterize_brep(brep, p, probe), 10, 0.3);
+  CHECK(c.spacing(K::Point_3(64, 10, 15)) <= 1 + 1e-9);
+  CHECK(c.spacing(K::Point_3(20, 10, 10)) > 3);
 }

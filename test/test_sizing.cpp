@@ -362,7 +362,8 @@ TEST_CASE("a Cartesian background is balanced 2:1, gradation-limited and fine in
       auto near = [&](double x) { return std::clamp(x + pairs.get_double(-0.01, 0.01), 0.0, 1.0); };
       const P b(near(a.x()), near(a.y()), near(a.z())); // inside the domain
       const double d = std::sqrt(CGAL::squared_distance(a, b));
-      REQUIRE(std::abs(c.spacing(a) - c.spacing(b)) <= std::sqrt(3.0) * slope * d * (1 + 1e-9) + 1e-14);
+      REQUIRE(std::abs(c.spacing(a) - c.spacing(b)) <=
+              std::sqrt(3.0) * slope * d * (1 + 1e-9) + 1e-14);
     }
   }
   // Inside each box: cells no larger than its size, and the size at most the box's.

@@ -311,7 +311,8 @@ Brep_validation_report validate_brep(const BRepTraits& traits, double acceptance
 /// As above, with an acceptance that depends on where the defect is (a fraction of the local
 /// mesh size, for a size that varies).
 template <class BRepTraits, class Acceptance>
-Brep_validation_report validate_brep_locally(const BRepTraits& traits, const Acceptance& acceptance) {
+Brep_validation_report validate_brep_locally(const BRepTraits& traits,
+                                             const Acceptance& acceptance) {
   return internal::Brep_validator<BRepTraits>(traits, acceptance).run();
 }
 

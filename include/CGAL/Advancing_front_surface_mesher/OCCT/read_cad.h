@@ -26,6 +26,9 @@
 #include <IGESData_IGESModel.hxx>
 #include <STEPControl_Reader.hxx>
 #include <StepRepr_RepresentationItem.hxx>
+#include <Interface_InterfaceModel.hxx>
+#include <TransferBRep.hxx>
+#include <Transfer_TransientProcess.hxx>
 #include <XSControl_TransferReader.hxx>
 #include <XSControl_WorkSession.hxx>
 #include <ShapeFix_Shape.hxx>
@@ -39,12 +42,14 @@
 #include <TopoDS.hxx>
 #include <TopoDS_Compound.hxx>
 #include <TopoDS_Shape.hxx>
+#include <TopoDS_TShape.hxx>
 #include <gp_Trsf.hxx>
 
 #include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <fstream>
+#include <map>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -165,16 +170,31 @@ inline TopoDS_Shape read_step(const std::string& path, Cad_model& m) {
   if (r.TransferRoots() == 0)
     throw std::runtime_error(path + ": the STEP file holds no shape OpenCASCADE can transfer");
   const TopoDS_Shape shape = r.OneShape();
-  const Handle(XSControl_TransferReader) tr = r.WS()->TransferReader();
+  // The names of the representation items (MANIFOLD_SOLID_BREP, ADVANCED_FACE ...) whose
+  // transfer gave a solid or a face of the shape.
+  const Handle(Transfer_TransientProcess) tp = r.WS()->TransferReader()->TransientProcess();
+  const Handle(Interface_InterfaceModel) model = r.WS()->Model();
   auto names = [&](TopAbs_ShapeEnum type) {
     TopTools_IndexedMapOfShape map;
     TopExp::MapShapes(shape, type, map);
     std::vector<std::string> out(std::size_t(map.Extent()));
-    for (int i = 1; i <= map.Extent(); ++i) {
+    if (tp.IsNull() || model.IsNull())
+      return out;
+    // By the underlying shape: the item's result may sit in the assembly under a location.
+    std::map<const TopoDS_TShape*, std::size_t> index;
+    for (int k = 1; k <= map.Extent(); ++k)
+      index.emplace(map(k).TShape().get(), std::size_t(k - 1));
+    for (int i = 1; i <= model->NbEntities(); ++i) {
       const Handle(StepRepr_RepresentationItem) item =
-          Handle(StepRepr_RepresentationItem)::DownCast(tr->EntityFromShapeResult(map(i), 1));
-      if (!item.IsNull() && !item->Name().IsNull())
-        out[std::size_t(i - 1)] = item->Name()->ToCString();
+          Handle(StepRepr_RepresentationItem)::DownCast(model->Value(i));
+      if (item.IsNull() || item->Name().IsNull() || item->Name()->Length() == 0)
+        continue;
+      const TopoDS_Shape s = TransferBRep::ShapeResult(tp, item);
+      if (s.IsNull() || s.ShapeType() != type)
+        continue;
+      const auto k = index.find(s.TShape().get());
+      if (k != index.end())
+        out[k->second] = item->Name()->ToCString();
     }
     return out;
   };

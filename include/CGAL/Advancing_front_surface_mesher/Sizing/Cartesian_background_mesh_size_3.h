@@ -589,13 +589,13 @@ private:
   std::array<double, 3> m_origin{0, 0, 0};
   double m_side = 1;
   std::vector<Cell> m_cells;
-  std::vector<std::array<std::size_t, 8>> m_corners; // per leaf
-  std::vector<std::array<double, 3>> m_points;       // per corner
+  std::vector<std::array<std::size_t, 8>> m_corners;   // per leaf
+  std::vector<std::array<double, 3>> m_points;         // per corner
   std::vector<std::array<std::uint32_t, 3>> m_ipoints; // per corner, in finest-level units
   std::vector<Hanging> m_hanging;
-  std::vector<double> m_size;                        // per corner
-  std::vector<std::array<double, 3>> m_gradient;     // per corner
-  std::vector<std::size_t> m_adjacency_start;        // per corner, into m_adjacency
+  std::vector<double> m_size;                    // per corner
+  std::vector<std::array<double, 3>> m_gradient; // per corner
+  std::vector<std::size_t> m_adjacency_start;    // per corner, into m_adjacency
   std::vector<std::uint32_t> m_adjacency;
 };
 
