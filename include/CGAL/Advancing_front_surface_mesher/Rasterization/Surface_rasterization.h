@@ -311,6 +311,13 @@ private:
     };
     std::vector<double> length[2];
     std::vector<char> inside[2];
+    struct Line_part { // the pieces of one inner part of a scan line, and its stencil points
+      int k;
+      double c;
+      std::vector<Arc_piece> pieces;
+      std::vector<std::pair<double, std::size_t>> stencil; // parameter, stencil id
+    };
+    std::vector<Line_part> parts;
     for (int k = 0; k < 2; ++k) {
       length[k].assign(nu * nv, std::numeric_limits<double>::infinity());
       inside[k].assign(nu * nv, 0);
@@ -324,20 +331,41 @@ private:
               std::size_t(std::lower_bound(along.begin(), along.end(), b) - along.begin());
           const std::vector<double> inner(along.begin() + first, along.begin() + last);
           auto id_of = [&](std::size_t i) { return k == 0 ? j * nu + i : i * nu + j; };
-          const std::vector<Arc_piece> pieces =
+          Line_part part{k, lines[j], {}, {}};
+          part.pieces =
               walk_iso(k, lines[j], samples(k, lines[j], a, b, inner, 1, [&](std::size_t q) {
                          return at_grid(id_of(first + q), k, lines[j], inner[q]);
                        }));
-          box_pieces(k, lines[j], pieces, r.boxes);
           std::size_t q = 0;
           for (std::size_t i = first; i < last; ++i) {
-            while (q + 1 < pieces.size() && pieces[q].t1 < along[i])
+            while (q + 1 < part.pieces.size() && part.pieces[q].t1 < along[i])
               ++q;
             inside[k][id_of(i)] = 1;
-            if (q < pieces.size())
-              length[k][id_of(i)] = pieces[q].s1 - pieces[q].s0;
+            if (q < part.pieces.size())
+              length[k][id_of(i)] = part.pieces[q].s1 - part.pieces[q].s0;
+            part.stencil.push_back({along[i], id_of(i)});
           }
+          parts.push_back(std::move(part));
         }
+    }
+    // A piece's box asks for its own length, and for no more than the lengths across it at the
+    // stencil points it spans or lies between: where neighbouring stencil points are farther
+    // apart than their sample lengths (along a cylinder, whose probes are Lmax apart), the
+    // boxes between them hold those lengths.
+    for (const Line_part& part : parts) {
+      const std::vector<double>& across = length[1 - part.k];
+      std::size_t lo = 0;
+      for (const Arc_piece& q : part.pieces) {
+        double h = q.s1 - q.s0;
+        while (lo + 1 < part.stencil.size() && part.stencil[lo + 1].first <= q.t0)
+          ++lo;
+        for (std::size_t i = lo; i < part.stencil.size(); ++i) {
+          h = std::min(h, across[part.stencil[i].second]);
+          if (part.stencil[i].first >= q.t1)
+            break;
+        }
+        box_piece(part.k, part.c, q, h, r.boxes);
+      }
     }
     r.stencil.reserve(nu * nv);
     for (std::size_t j = 0; j < nv; ++j)
@@ -356,15 +384,13 @@ private:
       }
   }
 
-  void box_pieces(int k, double c, const std::vector<Arc_piece>& pieces,
-                  std::vector<Raster_box>& out) const {
-    for (const Arc_piece& q : pieces) {
-      Vec2 a, b;
-      a[k] = q.t0;
-      b[k] = q.t1;
-      a[1 - k] = b[1 - k] = c;
-      out.push_back({segment_box(point(a), point(b)), q.s1 - q.s0});
-    }
+  void box_piece(int k, double c, const Arc_piece& q, double length,
+                 std::vector<Raster_box>& out) const {
+    Vec2 a, b;
+    a[k] = q.t0;
+    b[k] = q.t1;
+    a[1 - k] = b[1 - k] = c;
+    out.push_back({segment_box(point(a), point(b)), length});
   }
 
   const Traits& m_tr;
