@@ -25,9 +25,11 @@ namespace internal {
 /// direction of strongest curvature: as on curves, ten elements around a full cylinder, so that a
 /// tube thinner than the size is still a closed prism whose triangles face outwards.
 constexpr double max_surface_angle = 2 * 3.14159265358979323846 / 10;
-/// The turning within one target length beyond which an isotropic size gives way to the
-/// curvature: fewer than four elements around a full cylinder cannot close it.
-constexpr double curvature_trigger = 3.14159265358979323846 / 2;
+/// The turning within one target length (radians, about 57 degrees) beyond which an isotropic
+/// size gives way to the curvature. At 90 degrees the chords of a thin-walled tube, meshed at
+/// a size that varies about the trigger, cut through the other wall (a chord turning by 90
+/// degrees sinks 0.29 radii below the surface).
+constexpr double curvature_trigger = 1.0;
 /// How much longer than across the curvature an element may be along it, when the size
 /// specification is isotropic and only the curvature asks for a smaller size; also how much
 /// smaller than the specified size the curvature may make it.
