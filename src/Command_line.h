@@ -211,14 +211,11 @@ inline void finish_auto_options(Auto_options& a, const po::variables_map& vm) {
     throw Usage_error("--slope must be a positive number (the size's growth per unit length)");
 }
 
-/// The options of `afsm mesh`, or nothing when --help was asked (and printed).
-inline std::optional<Mesh_options> parse_mesh_options(const std::vector<std::string>& args) {
-  Mesh_options o;
-  std::string faces, solids, sew;
-  po::options_description d = mesh_option_descriptions(o, faces);
-  d.add(read_option_descriptions(o.read, solids, sew)).add(auto_option_descriptions(o.automatic));
+// `args` by `d`, the one positional argument going to `input`.
+inline po::variables_map parse_command(const std::vector<std::string>& args,
+                                       const po::options_description& d, std::string& input) {
   po::options_description hidden;
-  hidden.add_options()("input", po::value(&o.input));
+  hidden.add_options()("input", po::value(&input));
   po::options_description all;
   all.add(d).add(hidden);
   po::positional_options_description pos;
@@ -230,6 +227,16 @@ inline std::optional<Mesh_options> parse_mesh_options(const std::vector<std::str
   } catch (const po::error& e) {
     throw Usage_error(e.what());
   }
+  return vm;
+}
+
+/// The options of `afsm mesh`, or nothing when --help was asked (and printed).
+inline std::optional<Mesh_options> parse_mesh_options(const std::vector<std::string>& args) {
+  Mesh_options o;
+  std::string faces, solids, sew;
+  po::options_description d = mesh_option_descriptions(o, faces);
+  d.add(read_option_descriptions(o.read, solids, sew)).add(auto_option_descriptions(o.automatic));
+  const po::variables_map vm = parse_command(args, d, o.input);
   if (vm.count("help")) {
     std::cout << mesh_usage() << "\n" << d << "\n";
     return std::nullopt;
@@ -310,19 +317,7 @@ parse_rasterize_options(const std::vector<std::string>& args) {
                                                "the sizing file to write (YAML)")(
       "quiet,q", "print nothing but errors")("verbose,v", "print OpenCASCADE's messages too");
   d.add(read_option_descriptions(o.read, solids, sew)).add(auto_option_descriptions(o.automatic));
-  po::options_description hidden;
-  hidden.add_options()("input", po::value(&o.input));
-  po::options_description all;
-  all.add(d).add(hidden);
-  po::positional_options_description pos;
-  pos.add("input", 1);
-  po::variables_map vm;
-  try {
-    po::store(po::command_line_parser(args).options(all).positional(pos).run(), vm);
-    po::notify(vm);
-  } catch (const po::error& e) {
-    throw Usage_error(e.what());
-  }
+  const po::variables_map vm = parse_command(args, d, o.input);
   if (vm.count("help")) {
     std::cout << rasterize_usage() << "\n" << d << "\n";
     return std::nullopt;
