@@ -38,6 +38,7 @@
 #include <iostream>
 #include <map>
 #include <set>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -377,6 +378,31 @@ int run_rasterize(const Rasterize_options& o) {
   }
 }
 
+// The STEP names of solids and faces (what `--group names=...` matches), the first 20 of each.
+std::string describe_names(const AFSM::Cad_model& m) {
+  std::ostringstream os;
+  for (const auto& [kind, names] :
+       {std::pair<const char*, const std::vector<std::string>*>{"solid", &m.solid_names},
+        {"face", &m.face_names}}) {
+    std::size_t shown = 0, named = 0;
+    for (std::size_t i = 0; i < names->size(); ++i) {
+      if ((*names)[i].empty())
+        continue;
+      if (named++ == 0)
+        os << "  " << kind << " names:";
+      if (shown < 20) {
+        os << " " << i << " '" << (*names)[i] << "'";
+        ++shown;
+      }
+    }
+    if (named > shown)
+      os << " ... (" << named << " named)";
+    if (named > 0)
+      os << "\n";
+  }
+  return os.str();
+}
+
 // One face as the mesher sees it: surface, parameter box, and each loop's coedges.
 void print_face(const Traits& brep, std::size_t id) {
   if (id >= brep.number_of_faces())
@@ -440,7 +466,7 @@ int run_info(const std::vector<std::string>& args) {
               << "\n  surfaces:";
     for (const auto& [t, n] : types)
       std::cout << " " << t << " " << n;
-    std::cout << "\n" << describe_stray_cavities(m);
+    std::cout << "\n" << describe_stray_cavities(m) << describe_names(m);
     const AFSM::Brep_validation_report v = AFSM::validate_brep(brep);
     std::cout << "  validation: " << v.issues.size() << " issues\n";
     for (std::size_t i = 0; i < v.issues.size() && i < 20; ++i)

@@ -138,6 +138,9 @@ if(AFSM_WITH_OCCT)
   add_test(NAME afsm_info_wing COMMAND afsm info ${wing} --face 0)
   set_tests_properties(afsm_info_wing PROPERTIES PASS_REGULAR_EXPRESSION
                        "1 solids, 1 shells, 4 faces.*validation: 0 issues.*face 0: bspline.*loop 0 \\(outer\\)")
+  add_test(NAME afsm_info_names COMMAND afsm info ${data}/two_parts.step)
+  set_tests_properties(afsm_info_names PROPERTIES PASS_REGULAR_EXPRESSION
+                       "solid names: 0 'Housing' 1 'Sensor_probe'.*face names: [0-9]+ 'Housing_bottom'")
   add_test(NAME afsm_info_no_such_face COMMAND afsm info ${wing} --face 7)
   set_tests_properties(afsm_info_no_such_face PROPERTIES PASS_REGULAR_EXPRESSION
                        "no face 7 \\(the model has 4\\)")
