@@ -130,7 +130,8 @@ private:
         std::vector<double> t;
         if (m_tr.is_degenerate(e)) {
           const auto range = m_tr.parameter_range(e);
-          t = {CGAL::to_double(range.first), CGAL::to_double(range.second)};
+          t.push_back(CGAL::to_double(range.first)); // (assigning a list trips GCC 12's -Wnonnull)
+          t.push_back(CGAL::to_double(range.second));
         } else {
           for (const Raster_segment& s : edge_segments(e))
             for (int k = 0; k < 4; ++k)
