@@ -87,12 +87,13 @@ inline std::vector<std::size_t> parse_id_list(const std::string& text, const cha
 }
 
 inline const char* mesh_usage() {
-  return R"(Usage: afsm mesh INPUT -o OUTPUT [options]
+  return R"(Usage: afsm mesh INPUT [-o OUTPUT] [options]
 
 Meshes the faces of a CAD model (STEP .step/.stp, IGES .iges/.igs, OpenCASCADE .brep)
 into a conforming triangle surface mesh by the advancing-front method.
 
-The output format follows the extension of OUTPUT:
+OUTPUT defaults to INPUT's name with .msh, in the current folder. Its format follows its
+extension:
   .msh (Gmsh 4.1, one physical group per CAD face), .vtk, .vtu (cell data: CAD face),
   .mesh (Medit, reference = CAD face + 1), .off, .stl, .obj, .ply
 The mesh is written to OUTPUT.part and renamed: an interrupted run leaves no partial file.
@@ -150,8 +151,9 @@ inline po::options_description auto_option_descriptions(Auto_options& a) {
 
 inline po::options_description mesh_option_descriptions(Mesh_options& o, std::string& faces) {
   po::options_description d("Options");
-  d.add_options()("help,h", "print this help")("output,o", po::value(&o.output),
-                                               "the mesh file to write (format by extension)")(
+  d.add_options()("help,h", "print this help")(
+      "output,o", po::value(&o.output),
+      "the mesh file to write (format by extension; default INPUT's name with .msh)")(
       "size,s", po::value<double>(),
       "target edge length, in the model's units (millimetres for "
       "STEP and IGES)")(
@@ -211,6 +213,16 @@ inline void finish_auto_options(Auto_options& a, const po::variables_map& vm) {
     throw Usage_error("--slope must be a positive number (the size's growth per unit length)");
 }
 
+// Without -o: the input's name with another ending, in the current folder.
+inline std::string default_output(const std::string& input, const std::string& ending) {
+  std::string name =
+      input.substr(input.find_last_of('/') == std::string::npos ? 0 : input.find_last_of('/') + 1);
+  const auto dot = name.find_last_of('.');
+  if (dot != std::string::npos && dot > 0)
+    name.resize(dot);
+  return name + ending;
+}
+
 // `args` by `d`, the one positional argument going to `input`.
 inline po::variables_map parse_command(const std::vector<std::string>& args,
                                        const po::options_description& d, std::string& input) {
@@ -244,7 +256,7 @@ inline std::optional<Mesh_options> parse_mesh_options(const std::vector<std::str
   if (o.input.empty())
     throw Usage_error("no INPUT file given");
   if (o.output.empty())
-    throw Usage_error("no output file given (-o OUTPUT)");
+    o.output = default_output(o.input, ".msh");
   if (!AFSM::is_supported_mesh_format(o.output))
     throw Usage_error(o.output + ": unknown mesh format (use .msh, .vtk, .vtu, .mesh, .off, .stl, "
                                  ".obj or .ply)");
@@ -293,12 +305,13 @@ struct Rasterize_options {
 };
 
 inline const char* rasterize_usage() {
-  return R"(Usage: afsm rasterize INPUT -o SIZES.yaml [options]
+  return R"(Usage: afsm rasterize INPUT [-o SIZES.yaml] [options]
 
 Rasterizes the curves and faces of a CAD model (paper section 6): curves split by Lmin, Lmax
 and the angle between end tangents, faces probed by iso-curves with the angle between end
 normals and scanned inside their trimming loops; the raster boxes refine a Cartesian
-background mesh (octree, balanced 2:1, graded by --slope). SIZES.yaml is a sizing file:
+background mesh (octree, balanced 2:1, graded by --slope). SIZES.yaml (default: INPUT's name
+with _sizes.yaml, in the current folder) is a sizing file:
 `afsm mesh INPUT -o OUT --sizing SIZES.yaml` meshes with it, as `--auto` would.
 
 Examples:
@@ -325,7 +338,7 @@ parse_rasterize_options(const std::vector<std::string>& args) {
   if (o.input.empty())
     throw Usage_error("no INPUT file given");
   if (o.output.empty())
-    throw Usage_error("no output file given (-o SIZES.yaml)");
+    o.output = default_output(o.input, "_sizes.yaml");
   finish_read_options(o.read, vm, solids, sew);
   finish_auto_options(o.automatic, vm);
   o.automatic.enabled = true;
@@ -338,8 +351,8 @@ inline const char* general_usage() {
   return R"(Usage: afsm COMMAND [options]
 
 Commands:
-  mesh INPUT -o OUTPUT [options]   mesh a CAD model (afsm mesh --help for the options)
-  rasterize INPUT -o SIZES.yaml    the automatic size of a model as a sizing file
+  mesh INPUT [-o OUTPUT] [options] mesh a CAD model (afsm mesh --help for the options)
+  rasterize INPUT [-o SIZES.yaml]  the automatic size of a model as a sizing file
   info INPUT [--heal] [--face IDS]  print the model: format, unit, solids, faces and their
                                    surface types, and what validation finds
   --help                           print this help

@@ -118,6 +118,14 @@ if(AFSM_WITH_OCCT)
             ARGS --lmax 60 --angle 20)
   afsm_case(two_parts_auto ${data}/two_parts.step CHECK_REPORT MAX_SLOPE 0.1733
             ARGS --auto --slope 0.1)
+  # `afsm mesh MODEL --auto` needs no other argument: the mesh goes to MODEL's name with .msh.
+  file(MAKE_DIRECTORY ${case_dir}/default_output)
+  add_test(NAME afsm_auto_default_output COMMAND afsm mesh ${wing} --auto -q
+           WORKING_DIRECTORY ${case_dir}/default_output)
+  set_tests_properties(afsm_auto_default_output PROPERTIES FIXTURES_SETUP default_output)
+  add_test(NAME afsm_auto_default_output_written
+           COMMAND ${CMAKE_COMMAND} -E md5sum ${case_dir}/default_output/wing.msh)
+  set_tests_properties(afsm_auto_default_output_written PROPERTIES FIXTURES_REQUIRED default_output)
   afsm_case(auto_lmin_above_lmax ${wing} EXIT 1 MESSAGE "--lmin must not exceed --lmax"
             ARGS --auto --lmin 50 --lmax 10)
   afsm_case(auto_bad_slope ${wing} EXIT 1 MESSAGE "--slope must be a positive number"
