@@ -7,6 +7,8 @@
 #include "test_support.h"
 
 #include <CGAL/Advancing_front_surface_mesher.h>
+#include <CGAL/Advancing_front_surface_mesher/IO/read_triangle_soup.h>
+#include <CGAL/Advancing_front_surface_mesher/Mesh_quality.h>
 #include <CGAL/Advancing_front_surface_mesher/IO/write_mesh.h>
 
 #include <CGAL/Polygon_mesh_processing/orientation.h>
@@ -371,6 +373,55 @@ TEST_CASE("writers: every format by extension, atomically", "[mesher][io]") {
                     Catch::Contains("unknown mesh format"));
   CHECK_THROWS_WITH(AFSM::write_mesh("/nonexistent-dir/x.off", o.mesh, o.patch),
                     Catch::Contains("cannot write"));
+}
+
+TEST_CASE("any mesher's file reads back as the same triangles", "[mesher][io]") {
+  const AFSM::Brep_3 b = AFSM::make_cylinder(1, 1);
+  const Traits t(b);
+  Output o;
+  mesh_into(t, 0.3, o);
+  REQUIRE(o.result.is_success());
+  const std::size_t nv = o.mesh.number_of_vertices(), nt = o.mesh.number_of_faces();
+  // Gmsh 4.1 (ours), and the CGAL formats; STL repeats the points, merged on reading.
+  for (const char* ext : {"msh", "off", "stl", "obj", "ply"}) {
+    const std::string path = std::string("afsm_test_read.") + ext;
+    AFSM::write_mesh(path, o.mesh, o.patch);
+    const AFSM::Triangle_soup s = AFSM::read_triangle_soup(path);
+    CHECK(s.triangles.size() == nt);
+    CHECK(s.points.size() == nv);
+    CHECK(AFSM::mesh_quality(
+              s.points, s.triangles, [](const auto&) { return 0.0; }, false)
+              .boundary_edges == 0);
+    std::remove(path.c_str());
+  }
+  // Gmsh 2.2 with a quadrangle (split in two), a line element (skipped) and Windows line ends.
+  {
+    std::ofstream f("afsm_test_read22.msh");
+    f << "$MeshFormat\r\n2.2 0 8\r\n$EndMeshFormat\r\n$Nodes\r\n5\r\n1 0 0 0\r\n"
+         "2 1 0 0\r\n3 1 1 0\r\n7 0 1 0\r\n9 2 0 0\r\n$EndNodes\r\n$Elements\r\n3\r\n"
+         "1 1 2 0 1 1 2\r\n2 3 2 0 1 1 2 3 7\r\n3 2 2 0 1 2 9 3\r\n$EndElements\r\n";
+  }
+  const AFSM::Triangle_soup s22 = AFSM::read_triangle_soup("afsm_test_read22.msh");
+  CHECK(s22.points.size() == 5);
+  CHECK(s22.triangles.size() == 3);
+  CHECK(s22.split_polygons == 1);
+  std::remove("afsm_test_read22.msh");
+  // Errors name the file, the line and the reason.
+  {
+    std::ofstream f("afsm_test_bad.msh");
+    f << "$MeshFormat\n4.1 1 8\n$EndMeshFormat\n";
+  }
+  CHECK_THROWS_WITH(AFSM::read_triangle_soup("afsm_test_bad.msh"),
+                    Catch::Contains("afsm_test_bad.msh:2: binary .msh is not read"));
+  {
+    std::ofstream f("afsm_test_bad.msh");
+    f << "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n1\n1 0 0 0\n$EndNodes\n$Elements\n"
+         "1\n1 2 0 1 2 3\n$EndElements\n";
+  }
+  CHECK_THROWS_WITH(AFSM::read_triangle_soup("afsm_test_bad.msh"),
+                    Catch::Contains("afsm_test_bad.msh:10: element refers to node 2"));
+  std::remove("afsm_test_bad.msh");
+  CHECK_THROWS_WITH(AFSM::read_triangle_soup("no_such_mesh.off"), Catch::Contains("cannot open"));
 }
 
 TEST_CASE("a point source grades the mesh and the mesh stays valid", "[mesher][sizing]") {
