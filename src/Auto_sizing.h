@@ -15,6 +15,7 @@
 
 #include "Command_line.h"
 #include "Run_report.h"
+#include "Write_file.h"
 
 #include <TopExp.hxx>
 #include <TopExp_Explorer.hxx>
@@ -23,10 +24,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
-#include <cstdio>
 #include <fnmatch.h>
-#include <fstream>
-#include <functional>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -177,25 +175,6 @@ std::vector<AFSM::Rasterization_group> resolve_groups(const std::vector<std::str
     out.push_back(r);
   }
   return out;
-}
-
-/// Writes through `write(stream)` to `path`.part and renames it; throws naming the file.
-inline void write_atomically(const std::string& path, const std::string& what,
-                             const std::function<void(std::ostream&)>& write) {
-  const std::string tmp = path + ".part";
-  {
-    std::ofstream os(tmp);
-    if (os)
-      write(os);
-    if (!os) {
-      std::remove(tmp.c_str());
-      throw std::runtime_error(path + ": cannot write the " + what);
-    }
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    throw std::runtime_error(path + ": cannot write the " + what);
-  }
 }
 
 /// The background as a sizing file (`afsm mesh --sizing` reads it back): its default size as

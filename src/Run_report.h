@@ -9,6 +9,7 @@
 // script reads (nlohmann::ordered_json, written to a temporary file and renamed).
 
 #include "Solid_checks.h"
+#include "Write_file.h"
 
 #include <CGAL/Advancing_front_surface_mesher/Mesh_quality.h>
 #include <CGAL/Advancing_front_surface_mesher/Mesher_result.h>
@@ -162,17 +163,7 @@ inline nlohmann::ordered_json to_json(const Run_report& r) {
 }
 
 inline void write_json(const std::string& path, const nlohmann::ordered_json& j) {
-  const std::string tmp = path + ".part";
-  {
-    std::ofstream os(tmp);
-    os << j.dump(2) << "\n";
-    if (!os)
-      throw std::runtime_error(path + ": cannot write the report");
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    throw std::runtime_error(path + ": cannot write the report");
-  }
+  write_atomically(path, "report", [&](std::ostream& os) { os << j.dump(2) << "\n"; });
 }
 
 /// One line per cavity that touches its solid's outer shell ("" when there is none).

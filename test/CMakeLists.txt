@@ -158,10 +158,11 @@ if(AFSM_WITH_OCCT)
   # Every model at the default size (diagonal / 50), but two at their 20 k benchmark size:
   # wing_fuselage, the default being coarse enough to fold two triangles at its nose pole, and
   # inventor_11752, whose 1.6 mm wide annulus (face 1007) the default size cannot close.
-  foreach(model screw.step cone.brep torus.brep kurbelwelle.stp nist_ctc_01.stp pump_carter.stp
-                as1_oc_214.stp model1.igs sunglasses_lens.igs hemisphere_cylinder.stp onera_m6.stp
-                bottle.brep hammer.iges t106_blade.step fusee.stp problem_sphere.brep motor_c.brep
-                block.stp)
+  set(corpus_models screw.step cone.brep torus.brep kurbelwelle.stp nist_ctc_01.stp pump_carter.stp
+                    as1_oc_214.stp model1.igs sunglasses_lens.igs hemisphere_cylinder.stp onera_m6.stp
+                    bottle.brep hammer.iges t106_blade.step fusee.stp problem_sphere.brep motor_c.brep
+                    block.stp)
+  foreach(model ${corpus_models})
     afsm_case(corpus_${model} ${cad}/${model} NEEDS_FILE CHECK_REPORT)
   endforeach()
   afsm_case(corpus_wing_fuselage.step ${cad}/wing_fuselage.step NEEDS_FILE CHECK_REPORT
@@ -175,10 +176,7 @@ if(AFSM_WITH_OCCT)
             ARGS --size 16.8)
   # The automatic size on the corpus: every face meshed, every solid checked, the size graded
   # (sqrt(3) * slope along any segment); a STEP solid name selects a group.
-  foreach(model screw.step cone.brep torus.brep kurbelwelle.stp nist_ctc_01.stp pump_carter.stp
-                as1_oc_214.stp model1.igs sunglasses_lens.igs hemisphere_cylinder.stp onera_m6.stp
-                bottle.brep hammer.iges t106_blade.step fusee.stp problem_sphere.brep motor_c.brep
-                block.stp wing_fuselage.step)
+  foreach(model ${corpus_models} wing_fuselage.step)
     afsm_case(corpus_auto_${model} ${cad}/${model} NEEDS_FILE CHECK_REPORT MAX_SLOPE 0.5197
               ARGS --auto)
   endforeach()
