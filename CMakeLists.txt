@@ -61,7 +61,7 @@ if(AFSM_WITH_OCCT)
     set(AFSM_WITH_OCCT OFF)
   else()
     # What the adapter and the readers need: geometry, topology, healing, STEP and IGES.
-    set(AFSM_OCCT_LIBRARIES TKernel TKMath TKG2d TKG3d TKGeomBase TKBRep TKGeomAlgo TKTopAlgo
+    set(AFSM_OCCT_LIBRARIES TKernel TKMath TKG2d TKG3d TKGeomBase TKBRep TKGeomAlgo TKTopAlgo TKMesh
                             TKShHealing TKXSBase TKSTEPBase TKSTEP TKIGES)
   endif()
 endif()

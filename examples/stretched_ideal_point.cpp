@@ -11,7 +11,9 @@
 
 #include <CGAL/Surface_mesh.h>
 
+#include <array>
 #include <cstdio>
+#include <fstream>
 #include <cstdlib>
 #include <string>
 
@@ -25,6 +27,7 @@ int main(int argc, char** argv) {
   const AFSM::Brep_3 patch = AFSM::make_stretched_nurbs_patch(500);
   const AFSM::Native_brep_traits_3<> t(patch);
   bool improved_ok = false;
+  std::array<AFSM::Ideal_point_statistics, 2> history;
   for (auto method : {AFSM::Ideal_point_method::standard, AFSM::Ideal_point_method::improved}) {
     const char* name = method == AFSM::Ideal_point_method::standard ? "standard" : "improved";
     Mesh m;
@@ -38,8 +41,23 @@ int main(int argc, char** argv) {
         name, r.is_success() ? "meshed" : "FAILED", r.triangles, s.calls, s.newton_iterations,
         s.restarts, s.fallbacks, s.failures);
     AFSM::write_mesh(prefix + "_" + name + ".vtk", m, fp);
+    AFSM::write_mesh(prefix + "_" + name + ".off", m, fp);
+    history[method == AFSM::Ideal_point_method::standard ? 0 : 1] = s;
     if (method == AFSM::Ideal_point_method::improved)
       improved_ok = r.is_success() && s.failures * 100 <= s.calls;
   }
+  // The convergence history: the mean log10 relative residual before each Newton step.
+  std::ofstream os(prefix + "_convergence.csv");
+  os << "step,standard,standard_samples,improved,improved_samples\n";
+  for (std::size_t k = 0; k < history[0].residual_samples.size(); ++k) {
+    os << k;
+    for (const auto& h : history) {
+      const std::size_t n = h.residual_samples[k];
+      os << "," << (n ? std::to_string(h.log10_residual_sum[k] / double(n)) : "") << "," << n;
+    }
+    os << "\n";
+  }
+  std::printf("meshes: %s_{standard,improved}.{vtk,off}; convergence: %s_convergence.csv\n",
+              prefix.c_str(), prefix.c_str());
   return improved_ok ? 0 : 1;
 }

@@ -355,6 +355,7 @@ Commands:
   rasterize INPUT [-o SIZES.yaml]  the automatic size of a model as a sizing file
   info INPUT [--heal] [--face IDS]  print the model: format, unit, solids, faces and their
                                    surface types, and what validation finds
+  grade MESH [--cad MODEL] [--size H]  the figures of any mesher's triangle mesh as JSON
   --help                           print this help
   --version                        print the version
 )";

@@ -20,6 +20,7 @@
 
 #include "Auto_sizing.h"
 #include "Command_line.h"
+#include "Grade_command.h"
 #include "Progress_visitor.h"
 #include "Run_report.h"
 #include "Sizing_file.h"
@@ -508,10 +509,16 @@ int main(int argc, char** argv) {
       const std::optional<Rasterize_options> o = parse_rasterize_options(args);
       return o ? run_rasterize(*o) : ok;
     }
+    if (command == "grade") {
+      const std::optional<Grade_options> o = parse_grade_options(args);
+      return o ? run_grade(*o) : ok;
+    }
     throw Usage_error("unknown command '" + command + "'");
   } catch (const Usage_error& e) {
     std::cerr << "afsm: " << e.what() << " (see afsm "
-              << (command == "mesh" || command == "rasterize" ? command + " " : "") << "--help)\n";
+              << (command == "mesh" || command == "rasterize" || command == "grade" ? command + " "
+                                                                                    : "")
+              << "--help)\n";
     return usage;
   }
 }

@@ -153,6 +153,35 @@ if(AFSM_WITH_OCCT)
   set_tests_properties(afsm_info_no_such_face PROPERTIES PASS_REGULAR_EXPRESSION
                        "no face 7 \\(the model has 4\\)")
 
+  # The grading code of the comparison (`afsm grade`) against the independent yardstick in
+  # ../shared/tools/meshstat, built here when it is beside the project.
+  set(meshstat_source ${PROJECT_SOURCE_DIR}/../shared/tools/meshstat)
+  set(meshstat_binary "")
+  if(EXISTS ${meshstat_source}/CMakeLists.txt)
+    include(ExternalProject)
+    ExternalProject_Add(meshstat SOURCE_DIR ${meshstat_source}
+                        BINARY_DIR ${CMAKE_CURRENT_BINARY_DIR}/meshstat
+                        CMAKE_ARGS -DCMAKE_BUILD_TYPE=Release INSTALL_COMMAND "")
+    set(meshstat_binary ${CMAKE_CURRENT_BINARY_DIR}/meshstat/meshstat)
+  endif()
+  find_program(AFSM_GMSH gmsh)
+  add_test(NAME afsm_grade_agrees_with_meshstat
+           COMMAND ${CMAKE_COMMAND} -DAFSM=$<TARGET_FILE:afsm> -DMESHSTAT=${meshstat_binary}
+                   -DMODEL=${wing} -DWORK=${case_dir}/grade -DGMSH=${AFSM_GMSH}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/run_grade_crosscheck.cmake)
+  set_tests_properties(afsm_grade_agrees_with_meshstat PROPERTIES SKIP_REGULAR_EXPRESSION "SKIPPED:")
+  afsm_case(grade_missing_mesh ${data}/no_such_mesh.msh COMMAND grade OUTPUT unused.json EXIT 2
+            MESSAGE "no_such_mesh.msh")
+  afsm_case(grade_bad_size ${wing} COMMAND grade OUTPUT unused.json EXIT 1
+            MESSAGE "--size wants a positive number" ARGS --size 0)
+  # The comparison driver on the bundled wing: a row for every mesher.
+  find_package(Python3 COMPONENTS Interpreter)
+  if(Python3_FOUND)
+    add_test(NAME compare_driver_smoke
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_compare.py
+                     ${PROJECT_BINARY_DIR} ${wing} ${case_dir}/compare)
+  endif()
+
   # A CI-sized subset of the shared corpus (about 5 k triangles each), skipped without it.
   set(cad ${PROJECT_SOURCE_DIR}/../shared/data/cad)
   # Every model at the default size (diagonal / 50), but two at their 20 k benchmark size:

@@ -9,7 +9,8 @@
 #   MAX_SLOPE       with CHECK_REPORT and --auto: the largest change of the size per unit length
 #                   along the mesh's edges
 #   EXPECT_FILES    files the run must have written (the VTK of --raster-boxes, --raster-cells)
-#   SUBCOMMAND      mesh (default) or rasterize: `afsm rasterize INPUT -o OUTPUT ARGS`, then the
+#   SUBCOMMAND      mesh (default), grade (`afsm grade INPUT -o OUTPUT ARGS`) or rasterize:
+#                   `afsm rasterize INPUT -o OUTPUT ARGS`, then the
 #                   sizing file it wrote is meshed (`--sizing OUTPUT`) and must give the mesh
 #                   `--auto ARGS` gives
 cmake_minimum_required(VERSION 3.20)
@@ -24,8 +25,8 @@ endif()
 separate_arguments(extra UNIX_COMMAND "${ARGS}")
 separate_arguments(expect_files UNIX_COMMAND "${EXPECT_FILES}")
 file(REMOVE "${OUTPUT}" "${REPORT}" ${expect_files})
-if(SUBCOMMAND STREQUAL "rasterize")
-  execute_process(COMMAND "${AFSM}" rasterize "${INPUT}" -o "${OUTPUT}" ${extra}
+if(SUBCOMMAND STREQUAL "rasterize" OR SUBCOMMAND STREQUAL "grade")
+  execute_process(COMMAND "${AFSM}" ${SUBCOMMAND} "${INPUT}" -o "${OUTPUT}" ${extra}
                   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 else()
   execute_process(COMMAND "${AFSM}" mesh "${INPUT}" -o "${OUTPUT}" --report "${REPORT}" ${extra}

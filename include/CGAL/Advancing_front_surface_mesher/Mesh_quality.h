@@ -41,6 +41,10 @@ struct Mesh_quality {
   /// Share of edges whose length over the local target lies in [1/sqrt 2, sqrt 2] (when a target
   /// was given).
   double size_conformity = -1;
+  /// Edges by log2(length / target) in bins of `size_histogram_bin` from -2 to 2, with one bin
+  /// more at each end for all shorter and all longer edges (empty without a target).
+  std::vector<std::size_t> size_histogram;
+  static constexpr double size_histogram_bin = 0.125;
   long self_intersecting_pairs = -1; ///< -1 when not computed
 };
 
@@ -51,7 +55,8 @@ inline Quantiles quantiles_of(std::vector<double> v) {
   if (v.empty())
     return q;
   std::sort(v.begin(), v.end());
-  const auto at = [&](double f) { return v[std::min(v.size() - 1, std::size_t(f * v.size()))]; };
+  // The nearest of the n sorted values at f (n - 1): the convention of ../shared/tools/meshstat.
+  const auto at = [&](double f) { return v[std::size_t(f * double(v.size() - 1) + 0.5)]; };
   q.min = v.front();
   q.max = v.back();
   q.p1 = at(0.01);
@@ -201,6 +206,11 @@ Mesh_quality mesh_quality(const std::vector<std::array<double, 3>>& points,
       ++targeted;
       const double r = len / h;
       within += r >= 1 / std::sqrt(2.0) && r <= std::sqrt(2.0);
+      const int bins = int(4 / Mesh_quality::size_histogram_bin);
+      if (q.size_histogram.empty())
+        q.size_histogram.assign(std::size_t(bins + 2), 0);
+      const double x = std::log2(r) / Mesh_quality::size_histogram_bin + bins / 2;
+      ++q.size_histogram[std::size_t(x < 0 ? 0 : x >= bins ? bins + 1 : int(x) + 1)];
     }
   }
   q.edges = uses.size();

@@ -8,7 +8,9 @@
 // What a run of the mesher reports: a status per face with its reason, counts, timings per
 // stage, and the statistics of the ideal-point computation (paper figures 7-9).
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <limits>
@@ -62,8 +64,23 @@ struct Ideal_point_statistics {
   std::size_t restarts = 0;          ///< Newton restarts with a reduced relaxation factor
   std::size_t fallbacks = 0;         ///< 3D constructions with projection (all restarts failed)
   std::size_t failures = 0;          ///< calls whose result did not converge (best point used)
+  /// The convergence history (paper, figure 8): the sum of log10 of the relative residual
+  /// before Newton step k of any call, and how many steps k there were.
+  std::array<double, 12> log10_residual_sum{};
+  std::array<std::size_t, 12> residual_samples{};
+
+  void record_residual(int step, double residual) {
+    if (step < 0 || step >= int(residual_samples.size()) || !(residual < 1e300))
+      return;
+    log10_residual_sum[std::size_t(step)] += std::log10(std::max(residual, 1e-16));
+    ++residual_samples[std::size_t(step)];
+  }
 
   Ideal_point_statistics& operator+=(const Ideal_point_statistics& o) {
+    for (std::size_t k = 0; k < residual_samples.size(); ++k) {
+      log10_residual_sum[k] += o.log10_residual_sum[k];
+      residual_samples[k] += o.residual_samples[k];
+    }
     calls += o.calls;
     newton_iterations += o.newton_iterations;
     restarts += o.restarts;

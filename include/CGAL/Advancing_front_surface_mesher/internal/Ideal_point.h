@@ -147,6 +147,7 @@ private:
       const Vec3 ta = s.t * ra, tb = s.t * rb;
       const Vec2 f(ra.dot(ta) - r2, rb.dot(tb) - r2);
       res = std::max(std::abs(f.x()), std::abs(f.y())) / r2;
+      m_st.record_residual(it, res);
       out.uv = x;
       out.point = e.point;
       if (!std::isfinite(res))
