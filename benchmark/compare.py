@@ -14,9 +14,10 @@ Meshers (each a function from (model, size, output) to a process to run):
                                   OpenCASCADE tessellation, Mesh_3 boundary, Mesh_2 per face
 
 The size for N triangles on a model of area A is h = sqrt(4 A / (sqrt(3) N)) (an equilateral
-triangle of side h has area sqrt(3)/4 h^2). The default run takes N = 10 000 on the corpus;
---full adds N = 100 000. Times are whole processes (reading, meshing, writing) under
-/usr/bin/time, in the same run; a run is stopped after --timeout seconds and --memory GiB.
+triangle of side h has area sqrt(3)/4 h^2). The default run takes N = 10 000 on the corpus
+(about 20 minutes here); --full adds N = 40 000 (about an hour more). Times are whole processes (reading, meshing, writing) under
+/usr/bin/time, in the same run; a run is stopped after --timeout (30) seconds and --memory
+(8) GiB. All meshes of a model are graded by one `afsm grade` call.
 
 Usage (from the project root, after building with -DAFSM_WITH_OCCT=ON
 -DAFSM_BUILD_BENCHMARKS=ON in build/):
@@ -88,9 +89,11 @@ def model_info(afsm, model):
 def last_error(log):
     """The line of a failed run's output that says why."""
     lines = [l.strip() for l in log.splitlines() if l.strip()]
-    for l in reversed(lines):
-        if re.search(r"error|fail|exception|cannot|abort|terminate|needs", l, re.I):
-            return l[:200]
+    for pattern in (r"error|exception|cannot|abort|terminate|needs|assertion|no triangle",
+                    r"fail"):
+        for l in reversed(lines):
+            if re.search(pattern, l, re.I):
+                return l[:200]
     return lines[-1][:200] if lines else ""
 
 
@@ -135,10 +138,16 @@ def netgen_mesher(tools, model, h, base):
     return [tools["netgen"], model, repr(h), out], out, lambda _log: None
 
 
+def failed_faces_line(log):
+    """The count afsm_peer_cgal mesh2 prints of the faces Mesh_2 could not refine."""
+    m = re.search(r"failed faces: (\d+)", log)
+    return int(m.group(1)) if m else None
+
+
 def cgal_mesher(mode):
     def mesher(tools, model, h, base):
         out = base + ".off"
-        return [tools["cgal"], mode, model, repr(h), out], out, lambda _log: None
+        return [tools["cgal"], mode, model, repr(h), out], out, failed_faces_line
     return mesher
 
 
@@ -163,17 +172,23 @@ for _mode, _what in (("remesh", "isotropic_remeshing of BRepMesh, B-rep edges pr
     MESHERS.append((f"cgal-{_mode}", "cgal", _what, cgal_mesher(_mode)))
 
 
-def grade(tools, mesh, model, h):
-    """The figures of one mesh by `afsm grade` (None when the file cannot be read). Exactly
-    coincident points are merged, as a reader of the file would: a writer that repeats the
-    points of one vertex (Mesh_3's boundary at non-manifold places) is not charged with
-    boundary edges and self-intersections that are not there."""
-    p = subprocess.run([tools["afsm"], "grade", mesh, "--cad", model, "--size", repr(h)],
-                       stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                       text=True, timeout=1800)
-    if p.returncode != 0:
-        return None, p.stderr.strip()[:200]
-    return json.loads(p.stdout), ""
+def grade(tools, meshes, model, h):
+    """The figures of each mesh by one `afsm grade` call (the CAD reference is built once);
+    {path: (figures or None, error message)}. Exactly coincident points are merged, as a
+    reader of the file would: a writer that repeats the points of one vertex (Mesh_3's boundary
+    at non-manifold places) is not charged with boundary edges and self-intersections that are
+    not there."""
+    if not meshes:
+        return {}
+    p = subprocess.run([tools["afsm"], "grade"] + meshes + ["--cad", model, "--size", repr(h)],
+                       stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, timeout=3600)
+    try:
+        out = json.loads(p.stdout)
+    except json.JSONDecodeError:
+        return {m: (None, "afsm grade: " + p.stderr.strip()[:200]) for m in meshes}
+    if isinstance(out, dict):
+        out = [out]
+    return {g["mesh"]: (None, g["error"]) if "error" in g else (g, "") for g in out}
 
 
 def row_of(model, faces, n, h, name, options, result, g, failed, message):
@@ -223,7 +238,7 @@ def run_all(args):
         sys.exit(f"compare.py: {args.build}/src/afsm not found: build with -DAFSM_WITH_OCCT=ON")
     models = args.models or sorted(os.path.join(CORPUS, f) for f in os.listdir(CORPUS)
                                    if not f.endswith(".tsv"))
-    sizes = [10000] + ([100000] if args.full else [])
+    sizes = [10000] + ([40000] if args.full else [])
     if args.triangles:
         sizes = args.triangles
     meshers = [m for m in MESHERS if not args.meshers or m[1] in args.meshers or
@@ -241,6 +256,7 @@ def run_all(args):
                                        "afsm info cannot read the model"))
                 continue
             h = math.sqrt(4 * area / (math.sqrt(3) * n))
+            runs = []
             for name, kind, options, mesher in meshers:
                 if kind not in tools:
                     rows.append(row_of(model, faces, n, h, name, options,
@@ -251,17 +267,18 @@ def run_all(args):
                 cmd, out, failed_of = mesher(tools, model, h, base)
                 result = run(cmd, args.timeout, args.memory)
                 rc, log = result[0], result[4]
-                g, msg = (None, "")
-                if os.path.exists(out):
-                    g, msg = grade(tools, out, model, h)
+                msg = ""
                 if rc == "timeout":
-                    msg = f"stopped after {args.timeout} s"
+                    msg = f"stopped after {args.timeout:g} s"
                 elif rc != 0:
                     msg = f"exit {rc}: {last_error(log)}"
+                runs.append((name, options, base, out, result, failed_of(log), msg))
+            grades = grade(tools, [r[3] for r in runs if os.path.exists(r[3])], model, h)
+            for name, options, base, out, result, failed, msg in runs:
+                g, grade_msg = grades.get(out, (None, ""))
                 if g is None and not msg:
-                    msg = f"no mesh written: {last_error(log)}"
-                rows.append(row_of(model, faces, n, h, name, options, result, g,
-                                   failed_of(log), msg))
+                    msg = grade_msg or f"no mesh written: {last_error(result[4])}"
+                rows.append(row_of(model, faces, n, h, name, options, result, g, failed, msg))
                 r = rows[-1]
                 print(f"{r['model']:24} {n:7} {name:24} {r['status']:8} "
                       f"{r['triangles'] or '':>8} {result[1]:7.2f} s {r['message'][:60]}",
@@ -314,9 +331,9 @@ def main():
     ap.add_argument("--build", default=os.path.join(ROOT, "build"))
     ap.add_argument("--models", nargs="*")
     ap.add_argument("--meshers", nargs="*", help="kinds (afsm gmsh netgen cgal) or names")
-    ap.add_argument("--full", action="store_true", help="also about 100 000 triangles")
+    ap.add_argument("--full", action="store_true", help="also about 40 000 triangles")
     ap.add_argument("--triangles", nargs="*", type=int, help="the target counts instead")
-    ap.add_argument("--timeout", type=float, default=60)
+    ap.add_argument("--timeout", type=float, default=30)
     ap.add_argument("--memory", type=float, default=8, help="GiB per run")
     ap.add_argument("--out", default=os.path.join(HERE, "results", "compare"))
     args = ap.parse_args()

@@ -28,6 +28,8 @@ import tempfile
 import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, HERE)
+from compare import gmsh_failed_faces  # noqa: E402  (one reading of Gmsh's log)
 CORPUS = os.path.normpath(os.path.join(HERE, "..", "..", "shared", "data", "cad"))
 
 
@@ -140,15 +142,6 @@ def tetgen_per_solid(mesh, report):
         elif not first_failure:
             first_failure = f"; solid {s['solid']}: {verdict}"
     return f"{'yes' if ok == len(solids) else 'no'} ({ok}/{len(solids)} solids{first_failure})"
-
-
-def gmsh_failed_faces(log):
-    """The surfaces Gmsh names in an error, or as left with invalid elements."""
-    failed = set()
-    for line in log.splitlines():
-        if ("Error" in line or "invalid" in line or "fail" in line.lower()) and "surface" in line:
-            failed.update(int(s) for s in re.findall(r"surface (\d+)", line))
-    return len(failed)
 
 
 def figures(ms):

@@ -193,11 +193,14 @@ def main():
     ap.add_argument("--paper", default=os.path.join(ROOT, "doc", "benchmarks"))
     ap.add_argument("--out", default=os.path.join(ROOT, "doc", "benchmarks.md"))
     a = ap.parse_args()
-    metas, rows = [], []
+    metas, by_run = [], {}
     for path in a.results:
         d = json.load(open(path))
         metas.append(d["meta"])
-        rows += d["rows"]
+        # a later file's run of the same model, size and mesher replaces the earlier one
+        for r in d["rows"]:
+            by_run[(r["model"], r["target_triangles"], r["mesher"])] = r
+    rows = list(by_run.values())
     meshers = list(dict.fromkeys(r["mesher"] for r in rows))
     sizes = sorted({int(r["target_triangles"]) for r in rows})
     figdir = os.path.join(os.path.dirname(a.out), "benchmarks")

@@ -20,6 +20,7 @@
 
 #include <chrono>
 #include <iostream>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -28,19 +29,22 @@
 namespace afsm_tool {
 
 struct Grade_options {
-  std::string mesh, cad, output;
+  std::vector<std::string> meshes;
+  std::string cad, output;
   double size = 0;
   bool merge = true, self_intersections = true;
   std::size_t samples = 0;
 };
 
 inline std::string grade_usage() {
-  return "Usage: afsm grade MESH [--cad MODEL] [--size H] [options]\n\n"
-         "Grades a triangle surface mesh written by any mesher (.msh 2.2/4.1 ASCII, .off, .obj,\n"
-         ".ply, .stl) and prints one JSON object: topology, angles, gamma = 2 r_in / R_circ\n"
+  return "Usage: afsm grade MESH... [--cad MODEL] [--size H] [options]\n\n"
+         "Grades triangle surface meshes written by any mesher (.msh 2.2/4.1 ASCII, .off, .obj,\n"
+         ".ply, .stl) and prints one JSON object per mesh (an array for several): topology, "
+         "angles, gamma = 2 r_in / R_circ\n"
          "quantiles, size conformity (share of edges within [0.707, 1.414] H),\n"
          "self-intersecting pairs and, with --cad, the distance of the vertices and triangle\n"
-         "centroids to the B-rep faces (max, mean, RMS).\n\n"
+         "centroids to the B-rep faces (max, mean, RMS). The CAD reference is built once for\n"
+         "all the meshes given.\n\n"
          "Options:\n"
          "  --cad MODEL                   the CAD model (.step .stp .iges .igs .brep)\n"
          "  --size H                      constant target edge length\n"
@@ -48,7 +52,7 @@ inline std::string grade_usage() {
          "  --no-merge                    keep the file's points (default: merge coincident)\n"
          "  --no-self-intersection-check  skip the pairwise test\n"
          "  -o FILE                       write the JSON to FILE instead of standard output\n\n"
-         "Exit status: 0 graded (whatever the figures), 1 bad command line, 2 the mesh or the\n"
+         "Exit status: 0 graded (whatever the figures), 1 bad command line, 2 a mesh or the\n"
          "model cannot be read, 4 the output cannot be written.\n";
 }
 
@@ -93,12 +97,10 @@ inline std::optional<Grade_options> parse_grade_options(const std::vector<std::s
       o.self_intersections = false;
     else if (!a.empty() && a[0] == '-')
       throw Usage_error("afsm grade: unknown option '" + a + "'");
-    else if (o.mesh.empty())
-      o.mesh = a;
     else
-      throw Usage_error("afsm grade: a second mesh file '" + a + "'");
+      o.meshes.push_back(a);
   }
-  if (o.mesh.empty())
+  if (o.meshes.empty())
     throw Usage_error("afsm grade: no mesh file given");
   return o;
 }
@@ -125,18 +127,41 @@ proper_triangles(const CGAL::Advancing_front_surface_mesher::Triangle_soup& s) {
   return r;
 }
 
-inline nlohmann::ordered_json grade_json(const Grade_options& o) {
+// The CAD model and its reference tessellation, read on first use and kept for every mesh.
+struct Grade_reference {
+  CGAL::Advancing_front_surface_mesher::Cad_model model;
+  std::unique_ptr<CGAL::Advancing_front_surface_mesher::Cad_reference> reference;
+};
+
+inline Grade_reference& reference_of(const std::string& cad,
+                                     std::unique_ptr<Grade_reference>& cache) {
+  namespace AFSM = CGAL::Advancing_front_surface_mesher;
+  if (!cache) {
+    AFSM::Cad_read_options ro;
+    ro.sew = AFSM::Cad_read_options::Sewing::never;
+    ro.remove_stray_cavities = false;
+    auto r = std::make_unique<Grade_reference>();
+    r->model = AFSM::read_cad_model(cad, ro);
+    r->reference = std::make_unique<AFSM::Cad_reference>(
+        r->model.shape, AFSM::Cad_distance_options{}.relative_deflection);
+    cache = std::move(r);
+  }
+  return *cache;
+}
+
+inline nlohmann::ordered_json grade_json(const Grade_options& o, const std::string& mesh,
+                                         std::unique_ptr<Grade_reference>& cad) {
   namespace AFSM = CGAL::Advancing_front_surface_mesher;
   using Clock = std::chrono::steady_clock;
   const auto t0 = Clock::now();
-  const AFSM::Triangle_soup soup = AFSM::read_triangle_soup(o.mesh, o.merge);
+  const AFSM::Triangle_soup soup = AFSM::read_triangle_soup(mesh, o.merge);
   const std::vector<std::array<std::size_t, 3>> triangles = proper_triangles(soup);
   const double h = o.size;
   const AFSM::Mesh_quality q = AFSM::mesh_quality(
       soup.points, soup.triangles, [h](const std::array<double, 3>&) { return h; },
       o.self_intersections);
   nlohmann::ordered_json j;
-  j["mesh"] = o.mesh;
+  j["mesh"] = mesh;
   j["vertices"] = q.vertices;
   j["triangles"] = q.triangles;
   j["degenerate_triangles"] = q.degenerate_triangles;
@@ -160,13 +185,11 @@ inline nlohmann::ordered_json grade_json(const Grade_options& o) {
                                      ? nlohmann::ordered_json(q.self_intersecting_pairs)
                                      : nlohmann::ordered_json();
   if (!o.cad.empty()) {
-    AFSM::Cad_read_options ro;
-    ro.sew = AFSM::Cad_read_options::Sewing::never;
-    ro.remove_stray_cavities = false;
-    const AFSM::Cad_model m = AFSM::read_cad_model(o.cad, ro);
+    Grade_reference& r = reference_of(o.cad, cad);
     AFSM::Cad_distance_options co;
     co.max_samples_each = o.samples;
-    const AFSM::Cad_distance d = AFSM::cad_distance(m.shape, soup.points, triangles, co);
+    const AFSM::Cad_distance d = AFSM::cad_distance(*r.reference, soup.points, triangles, co);
+    const AFSM::Cad_model& m = r.model;
     j["distance"] = {{"cad", o.cad},
                      {"diagonal", m.diagonal},
                      {"max", d.max},
@@ -182,17 +205,27 @@ inline nlohmann::ordered_json grade_json(const Grade_options& o) {
   return j;
 }
 
+// Several meshes give an array; one that cannot be read has its "error" there and makes the
+// exit status 2, the others are still graded.
 inline int run_grade(const Grade_options& o) {
-  nlohmann::ordered_json j;
-  try {
-    j = grade_json(o);
-  } catch (const std::exception& e) {
-    std::cerr << "afsm grade: " << e.what() << "\n";
-    return 2;
+  nlohmann::ordered_json all = nlohmann::ordered_json::array();
+  std::unique_ptr<Grade_reference> cad;
+  int status = 0;
+  for (const std::string& mesh : o.meshes) {
+    try {
+      all.push_back(grade_json(o, mesh, cad));
+    } catch (const std::exception& e) {
+      std::cerr << "afsm grade: " << e.what() << "\n";
+      all.push_back({{"mesh", mesh}, {"error", e.what()}});
+      status = 2;
+    }
   }
+  if (o.meshes.size() == 1 && status != 0)
+    return status;
+  const nlohmann::ordered_json j = o.meshes.size() == 1 ? all[0] : all;
   if (o.output.empty()) {
     std::cout << j.dump(2) << "\n";
-    return 0;
+    return status;
   }
   try {
     write_atomically(o.output, "grades", [&](std::ostream& os) { os << j.dump(2) << "\n"; });
@@ -200,7 +233,7 @@ inline int run_grade(const Grade_options& o) {
     std::cerr << "afsm grade: " << e.what() << "\n";
     return 4;
   }
-  return 0;
+  return status;
 }
 
 } // namespace afsm_tool

@@ -511,6 +511,8 @@ int main(int argc, char** argv) {
     }
     if (command == "grade") {
       const std::optional<Grade_options> o = parse_grade_options(args);
+      // stdout is the JSON: OpenCASCADE's readers (IGES) must not write there.
+      silence_opencascade();
       return o ? run_grade(*o) : ok;
     }
     throw Usage_error("unknown command '" + command + "'");

@@ -5,6 +5,7 @@
 // ../shared/data).
 
 #include <CGAL/Advancing_front_surface_mesher.h>
+#include <CGAL/Advancing_front_surface_mesher/OCCT/Cad_distance.h>
 #include <CGAL/Advancing_front_surface_mesher/OCCT/OCCT_brep_traits.h>
 #include <CGAL/Advancing_front_surface_mesher/OCCT/read_cad.h>
 #include <CGAL/Advancing_front_surface_mesher/Rasterization/Rasterize_brep.h>
@@ -15,6 +16,7 @@
 
 #include <BRepBndLib.hxx>
 #include <BRepPrimAPI_MakeBox.hxx>
+#include <BRepPrimAPI_MakeSphere.hxx>
 #include <BRep_Builder.hxx>
 #include <TopExp.hxx>
 #include <TopExp_Explorer.hxx>
@@ -292,4 +294,46 @@ TEST_CASE("rasterization groups by STEP names, solids and faces, with their own 
   const auto c = AFSM::make_cartesian_background<K>(AFSM::rasterize_brep(brep, p, probe), 10, 0.3);
   CHECK(c.spacing(K::Point_3(64, 10, 15)) <= 1 + 1e-9);
   CHECK(c.spacing(K::Point_3(20, 10, 10)) > 3);
+}
+
+TEST_CASE("the distance to the CAD is exact on a curved face and past a face's boundary",
+          "[occt][distance]") {
+  namespace AFSM = CGAL::Advancing_front_surface_mesher;
+  const double r = 2;
+  const TopoDS_Shape sphere = BRepPrimAPI_MakeSphere(r).Shape();
+  // Points at radius r + 0.01 k: their distance to the sphere is 0.01 k, whatever the face's
+  // tessellation; the triangles' centroids lie inside, their distance known too.
+  std::vector<std::array<double, 3>> points;
+  std::vector<double> expected;
+  for (int k = 0; k < 6; ++k) {
+    const double t = 0.3 + 0.4 * k, p = 0.2 + 0.5 * k, rk = r + 0.01 * k;
+    points.push_back(
+        {rk * std::sin(t) * std::cos(p), rk * std::sin(t) * std::sin(p), rk * std::cos(t)});
+    expected.push_back(0.01 * k);
+  }
+  const std::vector<std::array<std::size_t, 3>> triangles{{0, 1, 2}, {3, 4, 5}};
+  const AFSM::Cad_distance d = AFSM::cad_distance(sphere, points, triangles);
+  CHECK(d.vertex_samples == 6);
+  CHECK(d.centroid_samples == 2);
+  CHECK(d.vertex_max == Approx(0.05).margin(1e-9));
+  double max_centroid = 0, sum2 = 0;
+  for (const auto& t : triangles) {
+    std::array<double, 3> c{};
+    for (std::size_t v : t)
+      for (int i = 0; i < 3; ++i)
+        c[i] += points[v][i] / 3;
+    const double dc = std::abs(std::sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2]) - r);
+    max_centroid = std::max(max_centroid, dc);
+    sum2 += dc * dc;
+  }
+  for (double e : expected)
+    sum2 += e * e;
+  CHECK(d.centroid_max == Approx(max_centroid).margin(1e-9));
+  CHECK(d.rms == Approx(std::sqrt(sum2 / 8)).margin(1e-9));
+
+  // A point beside a box's face, off its edge: the nearest point is on the edge.
+  const TopoDS_Shape box = BRepPrimAPI_MakeBox(1, 1, 1).Shape();
+  const std::vector<std::array<double, 3>> beyond{{1.3, 0.5, 1.4}, {0.5, 0.5, 1.0}, {0.2, 0.2, 1}};
+  const AFSM::Cad_distance e = AFSM::cad_distance(box, beyond, {{0, 1, 2}});
+  CHECK(e.vertex_max == Approx(0.5).margin(1e-9));
 }

@@ -54,10 +54,10 @@ struct Cad_distance_options {
   std::size_t max_samples_each = 0;
 };
 
-namespace internal {
-
-// The shape's faces as a fine tessellation: each triangle remembers its face and the
-// parameters of its corners, so that a sample's nearest reference point seeds the projection.
+/// The faces of a shape as a fine tessellation, built once to measure any number of meshes:
+/// each triangle remembers its face and the parameters of its corners, so that a sample's
+/// nearest reference point gives its face and seeds the projection. It replaces the shape's
+/// own triangulation (OpenCASCADE keeps it in the shared TShape).
 class Cad_reference {
   using K = CGAL::Simple_cartesian<double>;
   using Triangles = std::vector<K::Triangle_3>;
@@ -175,17 +175,15 @@ private:
   std::vector<std::unique_ptr<BRepTopAdaptor_FClass2d>> m_classifiers;
 };
 
-} // namespace internal
-
-/// Measures the distance of the mesh (`points`, `triangles`) to the faces of `shape`: exact on
+/// Measures the distance of the mesh (`points`, `triangles`) to the faces of the reference's
+/// shape: exact on
 /// the surfaces (Newton projection from the nearest point of a fine tessellation, kept when it
 /// falls inside the trimmed face, else the distance to the face as a shape). Throws
 /// `std::runtime_error` when the shape has no face that can be tessellated.
-inline Cad_distance cad_distance(const TopoDS_Shape& shape,
+inline Cad_distance cad_distance(Cad_reference& reference,
                                  const std::vector<std::array<double, 3>>& points,
                                  const std::vector<std::array<std::size_t, 3>>& triangles,
                                  const Cad_distance_options& options = {}) {
-  internal::Cad_reference reference(shape, options.relative_deflection);
   if (reference.empty())
     throw std::runtime_error("the CAD model has no face that OpenCASCADE can tessellate");
   Cad_distance r;
@@ -225,6 +223,15 @@ inline Cad_distance cad_distance(const TopoDS_Shape& shape,
   r.mean = n > 0 ? sum / n : 0;
   r.rms = n > 0 ? std::sqrt(sum2 / n) : 0;
   return r;
+}
+
+/// The same with a reference built for this one mesh (`options.relative_deflection`).
+inline Cad_distance cad_distance(const TopoDS_Shape& shape,
+                                 const std::vector<std::array<double, 3>>& points,
+                                 const std::vector<std::array<std::size_t, 3>>& triangles,
+                                 const Cad_distance_options& options = {}) {
+  Cad_reference reference(shape, options.relative_deflection);
+  return cad_distance(reference, points, triangles, options);
 }
 
 } // namespace Advancing_front_surface_mesher
