@@ -15,7 +15,7 @@ Meshers (each a function from (model, size, output) to a process to run):
 
 The size for N triangles on a model of area A is h = sqrt(4 A / (sqrt(3) N)) (an equilateral
 triangle of side h has area sqrt(3)/4 h^2). The default run takes N = 10 000 on the corpus
-(about 20 minutes here); --full adds N = 40 000 (about an hour more). Times are whole processes (reading, meshing, writing) under
+(about 18 minutes here); --full adds N = 25 000 (about 30 minutes more). Times are whole processes (reading, meshing, writing) under
 /usr/bin/time, in the same run; a run is stopped after --timeout (30) seconds and --memory
 (8) GiB. All meshes of a model are graded by one `afsm grade` call.
 
@@ -45,7 +45,8 @@ FIELDS = ["model", "faces", "target_triangles", "size", "mesher", "options", "st
           "message", "triangles", "wall_s", "cpu_s", "peak_mib", "triangles_per_s",
           "failed_faces", "min_angle", "max_angle", "gamma_min", "gamma_p1", "gamma_p5",
           "gamma_median", "gamma_mean", "gamma_below_0_3", "size_conformity",
-          "boundary_edges", "nonmanifold_edges", "self_intersecting_pairs", "distance_max",
+          "boundary_edges", "nonmanifold_edges", "self_intersecting_pairs",
+          "self_intersecting_pairs_within_component", "distance_max",
           "distance_rms", "distance_max_over_size", "size_histogram"]
 
 
@@ -211,6 +212,8 @@ def row_of(model, faces, n, h, name, options, result, g, failed, message):
              gamma_below_0_3=g["gamma_below_0_3"], size_conformity=g["size_conformity"],
              boundary_edges=g["boundary_edges"], nonmanifold_edges=g["nonmanifold_edges"],
              self_intersecting_pairs=g["self_intersecting_pairs"],
+             self_intersecting_pairs_within_component=g[
+                 "self_intersecting_pairs_within_component"],
              distance_max=d.get("max", ""), distance_rms=d.get("rms", ""),
              distance_max_over_size=d["max"] / h if d else "",
              size_histogram=" ".join(str(c) for c in g.get("size_histogram", {}).get("counts",
@@ -238,7 +241,7 @@ def run_all(args):
         sys.exit(f"compare.py: {args.build}/src/afsm not found: build with -DAFSM_WITH_OCCT=ON")
     models = args.models or sorted(os.path.join(CORPUS, f) for f in os.listdir(CORPUS)
                                    if not f.endswith(".tsv"))
-    sizes = [10000] + ([40000] if args.full else [])
+    sizes = [10000] + ([25000] if args.full else [])
     if args.triangles:
         sizes = args.triangles
     meshers = [m for m in MESHERS if not args.meshers or m[1] in args.meshers or
@@ -331,7 +334,7 @@ def main():
     ap.add_argument("--build", default=os.path.join(ROOT, "build"))
     ap.add_argument("--models", nargs="*")
     ap.add_argument("--meshers", nargs="*", help="kinds (afsm gmsh netgen cgal) or names")
-    ap.add_argument("--full", action="store_true", help="also about 40 000 triangles")
+    ap.add_argument("--full", action="store_true", help="also about 25 000 triangles")
     ap.add_argument("--triangles", nargs="*", type=int, help="the target counts instead")
     ap.add_argument("--timeout", type=float, default=30)
     ap.add_argument("--memory", type=float, default=8, help="GiB per run")

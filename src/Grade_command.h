@@ -184,6 +184,9 @@ inline nlohmann::ordered_json grade_json(const Grade_options& o, const std::stri
   j["self_intersecting_pairs"] = o.self_intersections
                                      ? nlohmann::ordered_json(q.self_intersecting_pairs)
                                      : nlohmann::ordered_json();
+  j["self_intersecting_pairs_within_component"] =
+      o.self_intersections ? nlohmann::ordered_json(q.self_intersecting_pairs_within_component)
+                           : nlohmann::ordered_json();
   if (!o.cad.empty()) {
     Grade_reference& r = reference_of(o.cad, cad);
     AFSM::Cad_distance_options co;

@@ -60,6 +60,7 @@ foreach(mesh ${meshes})
   foreach(pair "vertices;vertices;0" "triangles;triangles;0" "boundary_edges;boundary_edges;0"
                "nonmanifold_edges;nonmanifold_edges;0" "edges;edges;0"
                "self_intersecting_pairs;self_intersecting_pairs;0"
+               "self_intersecting_pairs_within_component;self_intersecting_pairs_within_component;0"
                "min_angle;angle_deg.min;1e-6" "max_angle;angle_deg.max;1e-6"
                "gamma.min;gamma.min;1e-6" "gamma.median;gamma.median;1e-6"
                "gamma.mean;gamma.mean;1e-6" "gamma.p1;gamma.p1;1e-3" "gamma.p5;gamma.p5;1e-3"

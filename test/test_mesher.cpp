@@ -450,3 +450,25 @@ TEST_CASE("a point source grades the mesh and the mesh stays valid", "[mesher][s
   CHECK_THROWS_WITH(AFSM::Point_source_mesh_size_3<K>(0.2, source, 0.02, 0.3, 0.1),
                     Catch::Contains("r1 < r2"));
 }
+
+TEST_CASE("intersections between touching bodies are told from defects of one body",
+          "[mesher][quality]") {
+  namespace AFSM = CGAL::Advancing_front_surface_mesher;
+  // Two squares (two triangles each) crossing each other, and a third square folded onto
+  // itself: its triangles share an edge and overlap.
+  const std::vector<std::array<double, 3>> p{
+      {0, 0, 0},     {1, 0, 0},    {1, 1, 0},   {0, 1, 0},    // square in z = 0
+      {0.5, -1, -1}, {0.5, 2, -1}, {0.5, 2, 1}, {0.5, -1, 1}, // square in x = 0.5, across it
+      {5, 0, 0},     {6, 0, 0},    {5, 1, 0},   {6, 0.5, 0}}; // a fold: 8-9-10 and 9-8-11
+  const std::vector<std::array<std::size_t, 3>> t{{0, 1, 2}, {0, 2, 3},  {4, 5, 6},
+                                                  {4, 6, 7}, {8, 9, 10}, {9, 8, 11}};
+  const AFSM::Mesh_quality q =
+      AFSM::mesh_quality(p, t, [](const std::array<double, 3>&) { return 0.0; });
+  CHECK(q.self_intersecting_pairs_within_component == 1);
+  CHECK(q.self_intersecting_pairs > 1);
+  const std::vector<std::size_t> c = AFSM::internal::edge_components(t);
+  CHECK(c[0] == c[1]);
+  CHECK(c[2] == c[3]);
+  CHECK(c[0] != c[2]);
+  CHECK(c[4] == c[5]);
+}

@@ -46,6 +46,9 @@ struct Mesh_quality {
   std::vector<std::size_t> size_histogram;
   static constexpr double size_histogram_bin = 0.125;
   long self_intersecting_pairs = -1; ///< -1 when not computed
+  /// Of those, the pairs inside one edge-connected component: defects of one body, as opposed
+  /// to contacts between bodies of an assembly that touch in the CAD itself.
+  long self_intersecting_pairs_within_component = -1;
 };
 
 namespace internal {
@@ -99,6 +102,33 @@ edge_uses(std::vector<std::pair<std::size_t, std::size_t>> half_edges) {
 inline double distance(const std::array<double, 3>& a, const std::array<double, 3>& b) {
   return std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) +
                    (a[2] - b[2]) * (a[2] - b[2]));
+}
+
+/// The edge-connected component of each triangle (triangles sharing an edge are joined).
+inline std::vector<std::size_t>
+edge_components(const std::vector<std::array<std::size_t, 3>>& triangles) {
+  std::vector<std::size_t> parent(triangles.size());
+  for (std::size_t i = 0; i < parent.size(); ++i)
+    parent[i] = i;
+  const auto root = [&](std::size_t i) {
+    while (parent[i] != i)
+      i = parent[i] = parent[parent[i]];
+    return i;
+  };
+  std::vector<std::array<std::size_t, 3>> edges; // (smaller, larger, triangle)
+  edges.reserve(3 * triangles.size());
+  for (std::size_t i = 0; i < triangles.size(); ++i)
+    for (int k = 0; k < 3; ++k) {
+      const std::size_t a = triangles[i][k], b = triangles[i][(k + 1) % 3];
+      edges.push_back({std::min(a, b), std::max(a, b), i});
+    }
+  std::sort(edges.begin(), edges.end());
+  for (std::size_t k = 1; k < edges.size(); ++k)
+    if (edges[k][0] == edges[k - 1][0] && edges[k][1] == edges[k - 1][1])
+      parent[root(edges[k][2])] = root(edges[k - 1][2]);
+  for (std::size_t i = 0; i < parent.size(); ++i)
+    parent[i] = root(i);
+  return parent;
 }
 
 /// The pairs of triangles (indices into `triangles`) that intersect other than along what they
@@ -222,8 +252,14 @@ Mesh_quality mesh_quality(const std::vector<std::array<double, 3>>& points,
   q.edge_length = internal::quantiles_of(std::move(lengths));
   if (targeted > 0)
     q.size_conformity = double(within) / double(targeted);
-  if (self_intersections)
-    q.self_intersecting_pairs = long(internal::self_intersecting_pairs(points, triangles).size());
+  if (self_intersections) {
+    const auto pairs = internal::self_intersecting_pairs(points, triangles);
+    const std::vector<std::size_t> component = internal::edge_components(triangles);
+    q.self_intersecting_pairs = long(pairs.size());
+    q.self_intersecting_pairs_within_component = 0;
+    for (const auto& [i, j] : pairs)
+      q.self_intersecting_pairs_within_component += component[i] == component[j];
+  }
   return q;
 }
 
