@@ -44,12 +44,23 @@ def graded(r):
     return r["status"] != "failed" and num(r["triangles"])
 
 
+def defects(r):
+    """Self-intersecting pairs inside one body (contacts of touching bodies apart)."""
+    v = num(r.get("self_intersecting_pairs_within_component"))
+    return int(v) if v is not None else int(num(r["self_intersecting_pairs"]) or 0)
+
+
+def contacts(r):
+    return int(num(r["self_intersecting_pairs"]) or 0) - defects(r)
+
+
 def summary_table(rows, meshers, out):
     ours_time = {r["model"]: num(r["wall_s"]) for r in rows if r["mesher"] == OURS and graded(r)}
     out.append("| mesher | meshed | failed | triangles | wall s (sum) | time / ours (median) "
                "| triangles/s (median) | γ 1 % | γ median | share γ<0.3 | min angle | conformity "
-               "| max dist / h | RMS dist / h | boundary edges | non-manifold | self-int. pairs |")
-    out.append("|" + "---|" * 17)
+               "| max dist / h | RMS dist / h | boundary edges | non-manifold | self-int. pairs "
+               "in a body | between bodies |")
+    out.append("|" + "---|" * 18)
     for m in meshers:
         sel = [r for r in rows if r["mesher"] == m]
         ok = [r for r in sel if graded(r)]
@@ -61,7 +72,7 @@ def summary_table(rows, meshers, out):
         rms = median([num(r["distance_rms"]) / num(r["size"]) for r in ok
                       if num(r["distance_rms"]) is not None and num(r["size"])])
         sums = {k: sum(int(num(r[k]) or 0) for r in ok)
-                for k in ("boundary_edges", "nonmanifold_edges", "self_intersecting_pairs")}
+                for k in ("boundary_edges", "nonmanifold_edges")}
         out.append(
             f"| {m} | {len(ok)} | {len(sel) - len(ok)} | {sum(int(num(r['triangles'])) for r in ok)} "
             f"| {sum(num(r['wall_s']) or 0 for r in ok):.1f} | {f(median(ratios), '.2f')} "
@@ -70,14 +81,14 @@ def summary_table(rows, meshers, out):
             f"| {f(med('min_angle'), '.1f')} | {f(med('size_conformity'), '.3f')} "
             f"| {f(med('distance_max_over_size'), '.3f')} | {f(rms, '.4f')} "
             f"| {sums['boundary_edges']} | {sums['nonmanifold_edges']} "
-            f"| {sums['self_intersecting_pairs']} |")
+            f"| {sum(defects(r) for r in ok)} | {sum(contacts(r) for r in ok)} |")
 
 
 def model_table(rows, model, out):
     out.append(f"#### {model}\n")
     out.append("| mesher | status | triangles | wall s | CPU s | MiB | failed faces | min angle "
                "| γ min | γ 1 % | γ 5 % | γ median | γ<0.3 | conformity | boundary | non-manif. "
-               "| self-int. | max dist / h | RMS dist / h |")
+               "| self-int. in a body (between bodies) | max dist / h | RMS dist / h |")
     out.append("|" + "---|" * 19)
     for r in rows:
         if r["model"] != model:
@@ -93,7 +104,8 @@ def model_table(rows, model, out):
             f"| {f(r['gamma_p5'], '.3f')} | {f(r['gamma_median'], '.4f')} "
             f"| {f(r['gamma_below_0_3'], '.4f')} | {f(r['size_conformity'], '.3f')} "
             f"| {r['boundary_edges'] or '–'} | {r['nonmanifold_edges'] or '–'} "
-            f"| {r['self_intersecting_pairs'] or '–'} | {f(r['distance_max_over_size'], '.3f')} "
+            f"| {(str(defects(r)) + ' (' + str(contacts(r)) + ')') if graded(r) else '–'} "
+            f"| {f(r['distance_max_over_size'], '.3f')} "
             f"| {f(rms / h if rms is not None and h else None, '.4f')} |")
     out.append("")
 
@@ -133,7 +145,7 @@ def leads_and_trails(rows, meshers, out):
     ours = {r["model"]: r for r in rows if r["mesher"] == OURS and graded(r)}
     out.append("| peer | models both meshed | peer time / ours | peer γ 1 % − ours "
                "| peer conformity − ours | peer max dist / ours | models the peer failed "
-               "| its self-int. pairs (ours) |")
+               "| its self-int. pairs in a body (ours) |")
     out.append("|" + "---|" * 8)
     for m in meshers:
         if m.startswith("afsm"):
@@ -148,8 +160,8 @@ def leads_and_trails(rows, meshers, out):
         c = med(lambda a, b: num(b["size_conformity"]) - num(a["size_conformity"]))
         d = med(lambda a, b: num(b["distance_max"]) / num(a["distance_max"])
                 if num(a["distance_max"]) else None)
-        si_peer = sum(int(num(b["self_intersecting_pairs"]) or 0) for _, b in both)
-        si_ours = sum(int(num(a["self_intersecting_pairs"]) or 0) for a, _ in both)
+        si_peer = sum(defects(b) for _, b in both)
+        si_ours = sum(defects(a) for a, _ in both)
         out.append(f"| {m} | {len(both)} | {f(t, '.2f')} | {f(g, '+.3f')} | {f(c, '+.3f')} "
                    f"| {f(d, '.2f')} | {len(peer) - len([1 for r in peer if graded(r)])} "
                    f"| {si_peer} ({si_ours}) |")
