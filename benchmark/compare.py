@@ -329,6 +329,23 @@ def versions(tools):
             "date": time.strftime("%Y-%m-%d")}
 
 
+def reproducible_command(argv):
+    """The command as a reader of the results runs it from the project root: the build folder
+    left to its default (build/), the output named under benchmark/results/."""
+    out, skip = [], False
+    for i, a in enumerate(argv):
+        if skip:
+            skip = False
+            continue
+        if a == "--build":
+            skip = True
+            continue
+        if i > 0 and argv[i - 1] == "--out":
+            a = os.path.join("benchmark", "results", os.path.basename(a))
+        out.append(a)
+    return " ".join(["/usr/bin/python3", "benchmark/compare.py"] + out)
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--build", default=os.path.join(ROOT, "build"))
@@ -343,7 +360,7 @@ def main():
     start = time.time()
     rows, tools = run_all(args)
     meta = versions(tools)
-    meta["command"] = "/usr/bin/python3 benchmark/compare.py " + " ".join(sys.argv[1:])
+    meta["command"] = reproducible_command(sys.argv[1:])
     meta["seconds"] = round(time.time() - start, 1)
     write_rows(rows, args.out, meta)
     print(f"{len(rows)} rows in {meta['seconds']} s: {args.out}.csv, {args.out}.json")
