@@ -77,13 +77,8 @@ inline Group_spec parse_group(const std::string& text) {
     first = false;
     const std::string key = item.substr(0, eq), value = item.substr(eq + 1);
     auto number = [&]() {
-      try {
-        std::size_t pos = 0;
-        const double x = std::stod(value, &pos);
-        if (pos == value.size() && x > 0 && std::isfinite(x))
-          return x;
-      } catch (const std::exception&) {
-      }
+      if (const std::optional<double> x = positive_number(value))
+        return *x;
       throw Usage_error("--group '" + text + "': " + key + " must be a positive number");
     };
     if (key == "faces")

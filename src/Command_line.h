@@ -13,6 +13,7 @@
 
 #include <boost/program_options.hpp>
 
+#include <cmath>
 #include <cstddef>
 #include <iostream>
 #include <optional>
@@ -58,6 +59,18 @@ struct Mesh_options {
 };
 
 // "3,5,7-9" -> 3 5 7 8 9
+/// The whole of `text` as a finite positive number, or nothing.
+inline std::optional<double> positive_number(const std::string& text) {
+  try {
+    std::size_t pos = 0;
+    const double x = std::stod(text, &pos);
+    if (pos == text.size() && x > 0 && std::isfinite(x))
+      return x;
+  } catch (const std::exception&) {
+  }
+  return std::nullopt;
+}
+
 inline std::vector<std::size_t> parse_id_list(const std::string& text, const char* option) {
   std::vector<std::size_t> ids;
   std::stringstream ss(text);

@@ -56,17 +56,10 @@ inline std::string grade_usage() {
          "model cannot be read, 4 the output cannot be written.\n";
 }
 
-inline double positive_number(const std::string& text, const std::string& option) {
-  std::size_t end = 0;
-  double x = 0;
-  try {
-    x = std::stod(text, &end);
-  } catch (const std::exception&) {
-    end = 0;
-  }
-  if (end != text.size() || !(x > 0))
-    throw Usage_error("afsm grade: " + option + " wants a positive number, not '" + text + "'");
-  return x;
+inline double grade_number(const std::string& text, const std::string& option) {
+  if (const std::optional<double> x = positive_number(text))
+    return *x;
+  throw Usage_error("afsm grade: " + option + " wants a positive number, not '" + text + "'");
 }
 
 inline std::optional<Grade_options> parse_grade_options(const std::vector<std::string>& args) {
@@ -86,9 +79,9 @@ inline std::optional<Grade_options> parse_grade_options(const std::vector<std::s
     } else if (a == "--cad")
       o.cad = value();
     else if (a == "--size")
-      o.size = positive_number(value(), a);
+      o.size = grade_number(value(), a);
     else if (a == "--samples")
-      o.samples = std::size_t(positive_number(value(), a));
+      o.samples = std::size_t(grade_number(value(), a));
     else if (a == "-o" || a == "--output")
       o.output = value();
     else if (a == "--no-merge")
