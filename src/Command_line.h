@@ -54,6 +54,7 @@ struct Mesh_options {
   bool self_intersections = true;
   bool quiet = false, verbose = false;
   double max_triangles = 5e7;
+  double time_limit = 0; ///< seconds; 0: none
   AFSM::Cad_read_options read;
   Auto_options automatic;
 };
@@ -118,10 +119,11 @@ cannot be read or holds no usable face; 3 faces failed or checks failed (nothing
 unless --allow-partial); 4 the output cannot be written; 130 interrupted.
 
 Examples:
-  afsm mesh part.step -o part.msh                     # size: bounding-box diagonal / 50
-  afsm mesh part.step -o part.vtk --size 2.5 --report part.json
+  afsm mesh part.step                                 # automatic size -> part.msh
+  afsm mesh part.step -o part.vtk --size 2.5 --report part.json   # uniform size
+  afsm mesh part.step -o part.msh --relative-size 0.02  # uniform: bounding-box diagonal / 50
   afsm mesh part.step -o part.msh --sizing sizes.yaml   # background size and sources
-  afsm mesh part.step -o part.msh --auto                # size from curvature and features
+  afsm mesh part.step --lmin 0.5 --lmax 20 --angle 10   # automatic size, bounds of its own
   afsm mesh wing.igs -o wing.stl --heal --faces 0-3,7
 )";
 }
@@ -169,14 +171,16 @@ inline po::options_description mesh_option_descriptions(Mesh_options& o, std::st
       "the mesh file to write (format by extension; default INPUT's name with .msh)")(
       "size,s", po::value<double>(),
       "target edge length, in the model's units (millimetres for "
-      "STEP and IGES)")(
-      "relative-size", po::value(&o.relative_size)->default_value(o.relative_size, "0.02"),
-      "target edge length as a fraction of the bounding-box diagonal, when --size is not given")(
+      "STEP and IGES)")("relative-size",
+                        po::value(&o.relative_size)->default_value(o.relative_size, "0.02"),
+                        "uniform target edge length as a fraction of the bounding-box diagonal")(
       "sizing", po::value(&o.sizing),
       "a size-specification file (YAML: background size and point, line, triangle sources; "
       "see the manual), instead of --size")(
-      "auto", "the size from the geometry: curves and faces rasterized by --lmin, --lmax, "
-              "--angle, graded by --slope")(
+      "auto", "the size from the geometry (the default when no size is given): curves and "
+              "faces rasterized by --lmin, --lmax, --angle, graded by --slope")(
+      "time-limit", po::value<double>(),
+      "stop after this many seconds: the faces not meshed by then fail (exit 3)")(
       "faces", po::value(&faces), "mesh only these face ids, e.g. 0,4,7-9 (see `afsm info`)")(
       "priority", po::value(&o.priority)->default_value(o.priority),
       "front priority: old-sides-first or shortest-side-first")(
@@ -289,15 +293,25 @@ inline std::optional<Mesh_options> parse_mesh_options(const std::vector<std::str
     throw Usage_error("--ideal-point must be improved or standard, not '" + o.ideal_point + "'");
   finish_read_options(o.read, vm, solids, sew);
   finish_auto_options(o.automatic, vm);
-  o.automatic.enabled = vm.count("auto") > 0;
-  if (o.automatic.enabled && (vm.count("size") || vm.count("sizing")))
-    throw Usage_error("give one of --size, --sizing and --auto");
+  // The automatic size unless a size is given: a new user's first run should follow the
+  // geometry's curvature and small features, not a fraction of the diagonal.
+  const bool size_given =
+      vm.count("size") || vm.count("sizing") || !vm["relative-size"].defaulted();
+  if (vm.count("auto") && size_given)
+    throw Usage_error("give one of --size, --relative-size, --sizing and --auto");
+  o.automatic.enabled = !size_given;
   const bool auto_options = vm.count("lmin") || vm.count("lmax") || !vm["angle"].defaulted() ||
                             !vm["slope"].defaulted() || vm.count("group") ||
                             vm.count("raster-boxes") || vm.count("raster-cells");
   if (auto_options && !o.automatic.enabled)
     throw Usage_error("--lmin, --lmax, --angle, --slope, --group, --raster-boxes and "
-                      "--raster-cells go with --auto");
+                      "--raster-cells go with the automatic size, not with --size, "
+                      "--relative-size or --sizing");
+  if (vm.count("time-limit")) {
+    o.time_limit = vm["time-limit"].as<double>();
+    if (!(o.time_limit > 0) || !std::isfinite(o.time_limit))
+      throw Usage_error("--time-limit must be a positive number of seconds");
+  }
   if (!(o.max_triangles > 0))
     throw Usage_error("--max-triangles must be positive");
   if (!faces.empty())

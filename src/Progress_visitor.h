@@ -14,6 +14,7 @@
 #include <csignal>
 #include <cstddef>
 #include <cstdio>
+#include <optional>
 #include <unistd.h>
 
 namespace afsm_tool {
@@ -54,7 +55,17 @@ public:
     m_drawn = false;
     std::fprintf(stderr, "afsm: %s done in %.2f s\n", stage, seconds);
   }
-  bool stop_requested() const { return interrupted != 0; }
+  bool stop_requested() const {
+    if (interrupted != 0)
+      return true;
+    // The clock is read once every 256 steps: the check stays off the profile.
+    if (m_deadline && (++m_polls & 0xff) == 0 && std::chrono::steady_clock::now() > *m_deadline)
+      m_timed_out = true;
+    return m_timed_out;
+  }
+  /// After `deadline`, every face still being meshed stops (and fails).
+  void set_deadline(std::chrono::steady_clock::time_point deadline) { m_deadline = deadline; }
+  bool timed_out() const { return m_timed_out; }
 
 private:
   double elapsed() const {
@@ -77,6 +88,9 @@ private:
   std::size_t m_total, m_done = 0, m_triangles = 0;
   bool m_quiet, m_tty, m_drawn = false;
   std::chrono::steady_clock::time_point m_start;
+  std::optional<std::chrono::steady_clock::time_point> m_deadline;
+  mutable std::size_t m_polls = 0;
+  mutable bool m_timed_out = false;
 };
 
 } // namespace afsm_tool

@@ -56,6 +56,8 @@ struct Run_report {
   std::vector<Solid_check> solids;
   std::vector<std::pair<std::string, double>> seconds; ///< per stage, in order
   bool written = false, success = false, interrupted = false, self_intersections_checked = true;
+  double time_limit = 0;  ///< --time-limit, seconds (0: none)
+  bool timed_out = false; ///< the time limit stopped the faces still being meshed
   int exit_code = 0;
 
   std::size_t meshed_faces() const {
@@ -91,6 +93,8 @@ inline nlohmann::ordered_json to_json(const Run_report& r) {
   j["written"] = r.written;
   j["success"] = r.success;
   j["interrupted"] = r.interrupted;
+  j["time_limit"] = r.time_limit;
+  j["timed_out"] = r.timed_out;
   j["exit_code"] = r.exit_code;
   j["model"] = {{"format", r.model.format},
                 {"file_unit", r.model.file_unit},
@@ -114,6 +118,11 @@ inline nlohmann::ordered_json to_json(const Run_report& r) {
   j["requested_faces"] = r.requested_faces;
   j["meshed_faces"] = r.meshed_faces();
   j["failed_faces"] = r.result.failed_faces();
+  std::size_t fallback = 0;
+  for (const auto& f : r.result.faces)
+    fallback += f.fallback_sides > 0;
+  j["fallback_faces"] = fallback;
+  j["boundary_splits"] = r.result.boundary_splits;
   j["vertices"] = r.result.vertices;
   j["triangles"] = r.result.triangles;
   j["boundary_edges"] = r.quality.boundary_edges;
@@ -156,6 +165,8 @@ inline nlohmann::ordered_json to_json(const Run_report& r) {
                                  {"peak_front_size", f.peak_front_size}};
     if (!f.reason.empty())
       jf["reason"] = f.reason;
+    if (f.fallback_sides > 0)
+      jf["fallback"] = {{"sides", f.fallback_sides}, {"nodes", f.fallback_nodes}};
     faces.push_back(jf);
   }
   j["faces"] = faces;
@@ -234,6 +245,20 @@ inline void print_summary(std::ostream& os, const Run_report& r) {
     if (f.status != AFSM::Face_status::meshed && f.status != AFSM::Face_status::not_meshed)
       os << "  FAILED face " << f.face << " (" << f.surface_type
          << "): " << AFSM::to_string(f.status) << ": " << f.reason << "\n";
+  if (r.timed_out)
+    os << "  TIME LIMIT of " << r.time_limit << " s reached: the faces not meshed by then failed\n";
+  std::size_t fallback = 0, fallback_sides = 0;
+  for (const auto& f : r.result.faces)
+    if (f.fallback_sides > 0) {
+      ++fallback;
+      fallback_sides += f.fallback_sides;
+    }
+  if (r.result.boundary_splits > 0)
+    os << "  boundary: " << r.result.boundary_splits << " edge segments halved where a face's "
+       << "boundary polygon crossed itself\n";
+  if (fallback > 0)
+    os << "  fallback: " << fallback << " faces closed by constrained Delaunay where the front "
+       << "stopped (" << fallback_sides << " open sides)\n";
   std::size_t closed = 0;
   for (const Solid_check& s : r.solids) {
     closed += s.closed_expected && s.passed();

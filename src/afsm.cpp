@@ -228,6 +228,8 @@ int run_mesh(const Mesh_options& o) {
   r.input = o.input;
   r.output = o.output;
   r.self_intersections_checked = o.self_intersections;
+  r.time_limit = o.time_limit;
+  const auto started = std::chrono::steady_clock::now();
   Stopwatch clock;
   std::optional<Traits> brep;
   try {
@@ -290,6 +292,9 @@ int run_mesh(const Mesh_options& o) {
                     : o.relative_size * r.model.diagonal;
   r.requested_faces = o.faces.empty() ? brep->number_of_faces() : o.faces.size();
   Progress_visitor progress(r.requested_faces, o.quiet);
+  if (o.time_limit > 0)
+    progress.set_deadline(started + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                        std::chrono::duration<double>(o.time_limit)));
   std::signal(SIGINT, on_interrupt);
   std::signal(SIGTERM, on_interrupt);
   Mesh mesh;
@@ -318,6 +323,7 @@ int run_mesh(const Mesh_options& o) {
   r.seconds.emplace_back("enhance", r.result.seconds_enhance);
   r.seconds.emplace_back("merge", r.result.seconds_merge);
   r.interrupted = interrupted != 0;
+  r.timed_out = progress.timed_out();
   if (r.interrupted)
     return finish(r, o, interrupt);
 

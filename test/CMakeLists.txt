@@ -131,9 +131,16 @@ if(AFSM_WITH_OCCT)
   afsm_case(auto_bad_slope ${wing} EXIT 1 MESSAGE "--slope must be a positive number"
             ARGS --auto --slope 0)
   afsm_case(auto_bad_angle ${wing} EXIT 1 MESSAGE "--angle must be in" ARGS --auto --angle -5)
-  afsm_case(auto_and_size ${wing} EXIT 1 MESSAGE "give one of --size, --sizing and --auto"
+  afsm_case(auto_and_size ${wing} EXIT 1 MESSAGE "give one of --size, --relative-size, --sizing and --auto"
             ARGS --auto --size 3)
-  afsm_case(auto_options_alone ${wing} EXIT 1 MESSAGE "go with --auto" ARGS --lmax 3)
+  afsm_case(auto_options_with_size ${wing} EXIT 1 MESSAGE "go with the automatic size"
+            ARGS --lmax 3 --size 30)
+  # No size option: the automatic size, bounded by --lmax alone.
+  afsm_case(default_size_is_automatic ${wing} CHECK_REPORT MAX_SLOPE 0.5197 ARGS --lmax 60)
+  afsm_case(time_limit_bad ${wing} EXIT 1 MESSAGE "--time-limit must be a positive" ARGS
+            --time-limit 0)
+  # Reading alone takes longer than 10 ms: the faces stop and fail, nothing is written.
+  afsm_case(time_limit_reached ${wing} EXIT 3 ARGS --size 5 --time-limit 0.01)
   afsm_case(auto_group_no_face ${wing} EXIT 1 MESSAGE "no face 99" ARGS --auto --group faces=99)
   afsm_case(auto_group_no_name ${data}/two_parts.step EXIT 1
             MESSAGE "no solid or face is named 'Wheel[*]'" ARGS --auto --group names=Wheel*)
@@ -184,7 +191,7 @@ if(AFSM_WITH_OCCT)
 
   # A CI-sized subset of the shared corpus (about 5 k triangles each), skipped without it.
   set(cad ${PROJECT_SOURCE_DIR}/../shared/data/cad)
-  # Every model at the default size (diagonal / 50), but two at their 20 k benchmark size:
+  # Every model at a uniform diagonal / 50, but two at their 20 k benchmark size:
   # wing_fuselage, the default being coarse enough to fold two triangles at its nose pole, and
   # inventor_11752, whose 1.6 mm wide annulus (face 1007) the default size cannot close.
   set(corpus_models screw.step cone.brep torus.brep kurbelwelle.stp nist_ctc_01.stp pump_carter.stp
@@ -192,8 +199,20 @@ if(AFSM_WITH_OCCT)
                     bottle.brep hammer.iges t106_blade.step fusee.stp problem_sphere.brep motor_c.brep
                     block.stp)
   foreach(model ${corpus_models})
-    afsm_case(corpus_${model} ${cad}/${model} NEEDS_FILE CHECK_REPORT)
+    afsm_case(corpus_${model} ${cad}/${model} NEEDS_FILE CHECK_REPORT ARGS --relative-size 0.02)
   endforeach()
+  # A CI-sized subset of the extended corpus at the default (automatic) size, each model one of
+  # the remedies': loops touching at a vertex and the Delaunay fallback (ec_turbine), a
+  # projected parameter curve a period away (trj4_s1-tu), a gap within the vertex tolerance
+  # (bug8363), a loop of two edges (MODERN_Sink), a stalled plane (bug25837_S).
+  set(extended ${PROJECT_SOURCE_DIR}/../shared/data/cad-extended)
+  foreach(model ec_turbine-A.stp trj4_s1-tu-214.stp bug8363_f45.igs MODERN_Sink_1.brep
+                bug25837_S.igs)
+    afsm_case(extended_${model} ${extended}/${model} NEEDS_FILE CHECK_REPORT)
+  endforeach()
+  # A face whose bound the file lacks: refused by name, not a crash inside the reader.
+  afsm_case(extended_missing_bound ${extended}/bug33665.step NEEDS_FILE EXIT 2
+            MESSAGE "face entity #17 refers to a bound the file does not hold")
   afsm_case(corpus_wing_fuselage.step ${cad}/wing_fuselage.step NEEDS_FILE CHECK_REPORT
             ARGS --size 5.5)
   # Its rods (radius 1.6 mm, 1140 mm long) are meshed along the curvature, its two cavities

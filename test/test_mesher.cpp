@@ -472,3 +472,208 @@ TEST_CASE("intersections between touching bodies are told from defects of one bo
   CHECK(c[0] != c[2]);
   CHECK(c[4] == c[5]);
 }
+
+namespace {
+
+// A plane face (z = 0, parameters = x, y) bounded by one loop of line edges through `corners`
+// (counter-clockwise).
+AFSM::Brep_3 make_polygon_face(const std::vector<AFSM::Vec2>& corners) {
+  AFSM::Brep_3 b;
+  std::vector<AFSM::Brep_3::Vertex_index> v;
+  for (const AFSM::Vec2& c : corners)
+    v.push_back(b.add_vertex(Vec3(c.x(), c.y(), 0)));
+  const auto f = b.add_face(AFSM::Plane());
+  std::vector<AFSM::Brep_3::Loop_item> loop;
+  for (std::size_t i = 0; i < corners.size(); ++i) {
+    const std::size_t j = (i + 1) % corners.size();
+    const auto e = b.add_edge(AFSM::Line_segment<3>(Vec3(corners[i].x(), corners[i].y(), 0),
+                                                    Vec3(corners[j].x(), corners[j].y(), 0)),
+                              v[i], v[j]);
+    loop.push_back({e, false, AFSM::Line_segment<2>(corners[i], corners[j])});
+  }
+  b.add_loop(f, loop);
+  return b;
+}
+
+// A comb: a base strip with teeth 0.8 wide and slots 0.2 wide, narrower than the size.
+std::vector<AFSM::Vec2> comb(int teeth) {
+  std::vector<AFSM::Vec2> c{{0, 0}, {double(teeth), 0}};
+  for (int k = teeth; k > 1; --k)
+    for (const AFSM::Vec2& p : {AFSM::Vec2(k, 3), AFSM::Vec2(k - 0.8, 3), AFSM::Vec2(k - 0.8, 0.5),
+                                AFSM::Vec2(k - 1, 0.5)})
+      c.push_back(p);
+  c.push_back({1, 3});
+  c.push_back({0, 3});
+  return c;
+}
+
+double polygon_area(const std::vector<AFSM::Vec2>& c) {
+  double a = 0;
+  for (std::size_t i = 0; i < c.size(); ++i) {
+    const AFSM::Vec2 &p = c[i], &q = c[(i + 1) % c.size()];
+    a += p.x() * q.y() - p.y() * q.x();
+  }
+  return a / 2;
+}
+
+// The face mesh in the plane covers exactly the region: every boundary side is one triangle's
+// edge in its direction, every inner edge two triangles' in opposite directions, the triangles
+// are counter-clockwise and their areas add up to the region's.
+void check_plane_face_mesh(const AFSM::internal::Face_mesh& m,
+                           const std::vector<std::array<std::uint32_t, 2>>& sides,
+                           double region_area) {
+  std::map<std::pair<std::uint32_t, std::uint32_t>, int> directed;
+  double area = 0;
+  for (const auto& t : m.triangles) {
+    const AFSM::Vec2 a = m.nodes[t[0]].uv, b = m.nodes[t[1]].uv, c = m.nodes[t[2]].uv;
+    const double a2 = (b - a).x() * (c - a).y() - (b - a).y() * (c - a).x();
+    CHECK(a2 > 0);
+    area += a2 / 2;
+    for (int k = 0; k < 3; ++k)
+      ++directed[{t[k], t[(k + 1) % 3]}];
+  }
+  CHECK(area == Approx(region_area).epsilon(1e-9));
+  for (const auto& s : sides) {
+    CHECK(directed[{s[0], s[1]}] == 1);
+    CHECK(directed.count({s[1], s[0]}) == 0);
+    directed.erase({s[0], s[1]});
+  }
+  for (const auto& [e, n] : directed) {
+    CHECK(n == 1);
+    CHECK(directed.count({e.second, e.first}) == 1);
+  }
+}
+
+} // namespace
+
+TEST_CASE("a front stopped by its step budget is closed by the constrained Delaunay fallback",
+          "[mesher][robustness]") {
+  const AFSM::Brep_3 b = make_polygon_face(comb(6));
+  const Traits t(b);
+  const AFSM::Uniform_mesh_size_3<K> size(0.35);
+  AFSM::Default_mesher_visitor visitor;
+  using Mesher = AFSM::Advancing_front_mesher<Traits, AFSM::Uniform_mesh_size_3<K>>;
+  Mesher::Options o;
+  o.max_steps = 40; // far fewer than the face needs
+  Mesher mesher(t, size, AFSM::Old_sides_first(), visitor, o);
+  mesher.discretize_curves();
+  AFSM::internal::Face_mesh m;
+  const auto front = mesher.initial_front(Traits::Face_index(0), m);
+  const AFSM::Face_report r = mesher.triangulate(Traits::Face_index(0), m, front);
+  CHECK(r.status == AFSM::Face_status::meshed);
+  CHECK(r.fallback_sides > 0);
+  CHECK(r.fallback_nodes > 0);
+  check_plane_face_mesh(m, front, polygon_area(comb(6)));
+}
+
+TEST_CASE("the constrained Delaunay fallback closes a whole face from its boundary",
+          "[mesher][robustness]") {
+  const AFSM::Brep_3 b = make_polygon_face(comb(4));
+  const Traits t(b);
+  const AFSM::Uniform_mesh_size_3<K> size(0.3);
+  AFSM::Default_mesher_visitor visitor;
+  using Mesher = AFSM::Advancing_front_mesher<Traits, AFSM::Uniform_mesh_size_3<K>>;
+  Mesher mesher(t, size, AFSM::Old_sides_first(), visitor, Mesher::Options());
+  mesher.discretize_curves();
+  AFSM::internal::Face_mesh m;
+  const auto front = mesher.initial_front(Traits::Face_index(0), m);
+  const Mesher::Geometry g(t, Traits::Face_index(0), size);
+  AFSM::internal::Hole_closer<Mesher::Geometry> closer(g, m);
+  REQUIRE(closer.close(front));
+  CHECK(closer.added_nodes() > 10); // refined inside, not only the boundary's fan
+  check_plane_face_mesh(m, front, polygon_area(comb(4)));
+  // Crossing sides are refused and the mesh is left as it was.
+  AFSM::internal::Face_mesh bowtie;
+  for (const AFSM::Vec2& p :
+       {AFSM::Vec2(0, 0), AFSM::Vec2(1, 1), AFSM::Vec2(1, 0), AFSM::Vec2(0, 1)})
+    bowtie.nodes.push_back({p, Vec3(p.x(), p.y(), 0), AFSM::internal::no_vertex, Vec3(0, 0, 1)});
+  bowtie.boundary_nodes = 4;
+  AFSM::internal::Hole_closer<Mesher::Geometry> refuse(g, bowtie);
+  CHECK_FALSE(refuse.close({{0, 1}, {1, 2}, {2, 3}, {3, 0}}));
+  CHECK(bowtie.nodes.size() == 4);
+  CHECK(bowtie.triangles.empty());
+  CHECK_FALSE(refuse.failure().empty());
+}
+
+TEST_CASE("a loop of two edges gets a front of four sides", "[mesher][robustness]") {
+  // A line and a shallow arc between the same two vertices: each would be one segment.
+  AFSM::Brep_3 b;
+  const auto a = b.add_vertex(Vec3(0, 0, 0)), c = b.add_vertex(Vec3(1, 0, 0));
+  const double r = std::sqrt(0.25 + 4), ta = std::atan2(2.0, -0.5), tc = std::atan2(2.0, 0.5);
+  const auto line = b.add_edge(AFSM::Line_segment<3>(Vec3(0, 0, 0), Vec3(1, 0, 0)), a, c);
+  const auto arc = b.add_edge(
+      AFSM::Circle_arc<3>(Vec3(0.5, -2, 0), Vec3::UnitX(), Vec3::UnitY(), r, tc, ta), c, a);
+  const auto f = b.add_face(AFSM::Plane());
+  b.add_loop(f, {{line, false, AFSM::Line_segment<2>(AFSM::Vec2(0, 0), AFSM::Vec2(1, 0))},
+                 {arc, false,
+                  AFSM::Circle_arc<2>(AFSM::Vec2(0.5, -2), AFSM::Vec2(1, 0), AFSM::Vec2(0, 1), r,
+                                      tc, ta)}});
+  const Traits t(b);
+  Output o;
+  mesh_into(t, 5.0, o); // a size far larger than the face
+  REQUIRE(o.result.failed_faces() == 0);
+  CHECK(o.result.triangles >= 2);
+  CHECK(o.result.boundary_edges == 4);
+  CHECK(o.result.nonmanifold_edges == 0);
+}
+
+TEST_CASE("curves closer than their chords' sagitta are refined until the front is valid",
+          "[mesher][robustness]") {
+  // An annulus 0.001 wide whose circles start at different angles: at the size, the outer
+  // circle's chords cut the inner circle's.
+  const double w = 1e-3, r = 1, turn = AFSM::internal::pi / 13;
+  AFSM::Brep_3 b;
+  const Vec3 x_in(std::cos(turn), std::sin(turn), 0), y_in(-std::sin(turn), std::cos(turn), 0);
+  const auto vo = b.add_vertex(Vec3(r + w, 0, 0)), vi = b.add_vertex(r * x_in);
+  const auto outer =
+      b.add_edge(AFSM::Circle_arc<3>(Vec3::Zero(), Vec3::UnitX(), Vec3::UnitY(), r + w), vo, vo);
+  const auto inner = b.add_edge(AFSM::Circle_arc<3>(Vec3::Zero(), x_in, y_in, r), vi, vi);
+  const auto f = b.add_face(AFSM::Plane());
+  b.add_loop(f,
+             {{outer, false,
+               AFSM::Circle_arc<2>(AFSM::Vec2(0, 0), AFSM::Vec2(1, 0), AFSM::Vec2(0, 1), r + w)}});
+  b.add_loop(f, {{inner, true,
+                  AFSM::Circle_arc<2>(AFSM::Vec2(0, 0), AFSM::Vec2(x_in.x(), x_in.y()),
+                                      AFSM::Vec2(y_in.x(), y_in.y()), r)}});
+  const Traits t(b);
+  Output o;
+  mesh_into(t, 0.5, o);
+  REQUIRE(o.result.failed_faces() == 0);
+  CHECK(o.result.boundary_splits > 0);
+  CHECK(o.result.nonmanifold_edges == 0);
+  CHECK_FALSE(PMP::does_self_intersect(o.mesh));
+}
+
+TEST_CASE("loops touching at a vertex mesh", "[mesher][robustness]") {
+  // A square whose left side passes through V = (-1, 0), and a hole: a circle through V,
+  // tangent to that side there.
+  AFSM::Brep_3 b;
+  const std::vector<AFSM::Vec2> p{{-1, -1}, {1, -1}, {1, 1}, {-1, 1}, {-1, 0}};
+  std::vector<AFSM::Brep_3::Vertex_index> v;
+  for (const AFSM::Vec2& q : p)
+    v.push_back(b.add_vertex(Vec3(q.x(), q.y(), 0)));
+  const auto f = b.add_face(AFSM::Plane());
+  std::vector<AFSM::Brep_3::Loop_item> outer;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const std::size_t j = (i + 1) % p.size();
+    const auto e =
+        b.add_edge(AFSM::Line_segment<3>(Vec3(p[i].x(), p[i].y(), 0), Vec3(p[j].x(), p[j].y(), 0)),
+                   v[i], v[j]);
+    outer.push_back({e, false, AFSM::Line_segment<2>(p[i], p[j])});
+  }
+  b.add_loop(f, outer);
+  const auto hole = b.add_edge(
+      AFSM::Circle_arc<3>(Vec3(-0.5, 0, 0), -Vec3::UnitX(), -Vec3::UnitY(), 0.5), v[4], v[4]);
+  b.add_loop(
+      f, {{hole, true,
+           AFSM::Circle_arc<2>(AFSM::Vec2(-0.5, 0), AFSM::Vec2(-1, 0), AFSM::Vec2(0, -1), 0.5)}});
+  const Traits t(b);
+  for (double h : {0.4, 0.15}) {
+    Output o;
+    mesh_into(t, h, o);
+    INFO("size " << h);
+    REQUIRE(o.result.failed_faces() == 0);
+    CHECK(o.result.nonmanifold_edges == 0);
+    CHECK_FALSE(PMP::does_self_intersect(o.mesh));
+  }
+}

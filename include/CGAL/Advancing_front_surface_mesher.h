@@ -245,6 +245,7 @@ Mesher_result advancing_front_surface_mesh(const BRepTraits& brep, const Sizing&
   internal::exclude_invalid_faces(validation, faces, result);
   const auto t0 = clock::now();
   mesher.discretize_curves();
+  result.boundary_splits = mesher.boundary_splits();
   const auto t1 = clock::now();
   result.seconds_discretize = std::chrono::duration<double>(t1 - t0).count();
   visitor.on_stage_finished("discretize curves", result.seconds_discretize);

@@ -16,7 +16,9 @@
 #include <CGAL/Advancing_front_surface_mesher/internal/Curve_discretizer.h>
 #include <CGAL/Advancing_front_surface_mesher/internal/Enhancer.h>
 #include <CGAL/Advancing_front_surface_mesher/internal/Face_geometry.h>
+#include <CGAL/Advancing_front_surface_mesher/internal/Front_crossings.h>
 #include <CGAL/Advancing_front_surface_mesher/internal/Front_triangulator.h>
+#include <CGAL/Advancing_front_surface_mesher/internal/Hole_closer.h>
 #include <CGAL/Advancing_front_surface_mesher/internal/Initial_front.h>
 
 #include <CGAL/boost/graph/Euler_operations.h>
@@ -86,6 +88,7 @@ public:
   struct Options {
     Ideal_point_method ideal_point = Ideal_point_method::improved;
     bool enhance = true;
+    std::size_t max_steps = 0; ///< per face; 0: from the face's expected triangle count
   };
 
   Advancing_front_mesher(const BRepTraits& brep, const Sizing& sizing, const Priority& priority,
@@ -96,17 +99,22 @@ public:
   void discretize_curves() {
     m_num = internal::Boundary_numbering();
     m_num.number_of_vertices = m_brep.number_of_vertices();
-    std::size_t next = m_num.number_of_vertices;
-    for (auto e : m_brep.edges()) {
-      m_num.edges.push_back(internal::discretize_edge(m_brep, e, m_sizing));
-      m_num.edge_offset.push_back(next);
-      if (!m_brep.is_degenerate(e))
-        next += m_num.edges.back().segments() - 1;
-      m_visitor.on_edge_discretized(e, m_num.edges.back().t.size());
-    }
-    m_num.total = next;
+    const std::vector<std::size_t> min_segments = internal::minimum_segments(m_brep);
+    for (auto e : m_brep.edges())
+      m_num.edges.push_back(internal::discretize_edge(m_brep, e, m_sizing, min_segments[e.id()]));
+    number_boundary_nodes();
     m_discretized = true;
+    // A front whose polygon crosses itself cannot be meshed: the crossing segments are halved
+    // (in both faces of the edge) until no face's initial front crosses, a bounded number of
+    // times. Then the nodes are final and shared.
+    for (int round = 0; round < 10 && split_crossing_segments(); ++round)
+      number_boundary_nodes();
+    for (auto e : m_brep.edges())
+      m_visitor.on_edge_discretized(e, m_num.edges[e.id()].t.size());
   }
+
+  /// The boundary segments halved because an initial front crossed itself there.
+  std::size_t boundary_splits() const { return m_boundary_splits; }
   const internal::Boundary_numbering& boundary_numbering() const { return m_num; }
 
   /// Step 2: the face's boundary nodes (into `mesh`) and its initial front.
@@ -129,9 +137,12 @@ public:
       // Scoped: the front's index and queues are gone before the enhancer allocates its own.
       typename internal::Front_triangulator<Geometry, Priority, Visitor>::Options o;
       o.method = m_opt.ideal_point;
+      o.max_steps = m_opt.max_steps;
       internal::Front_triangulator<Geometry, Priority, Visitor> tri(g, m_priority, m_visitor, o,
                                                                     rep);
       rep.status = tri.run(mesh, front);
+      if (rep.status == Face_status::front_stalled || rep.status == Face_status::step_limit)
+        close_by_fallback(g, mesh, tri.remaining_sides(), front, rep);
     }
     auto t1 = std::chrono::steady_clock::now();
     m_seconds_triangulate += std::chrono::duration<double>(t1 - t0).count();
@@ -284,6 +295,77 @@ public:
   }
 
 private:
+  void number_boundary_nodes() {
+    m_num.edge_offset.clear();
+    std::size_t next = m_num.number_of_vertices;
+    for (auto e : m_brep.edges()) {
+      m_num.edge_offset.push_back(next);
+      if (!m_brep.is_degenerate(e))
+        next += m_num.edges[e.id()].segments() - 1;
+    }
+    m_num.total = next;
+  }
+
+  // One round: every face's initial front checked for crossing sides, each crossing segment
+  // split at its parameter midpoint. Whether any was split.
+  bool split_crossing_segments() {
+    std::vector<std::vector<std::size_t>> split(m_num.edges.size());
+    bool any = false;
+    for (auto f : m_brep.faces()) {
+      Face_mesh mesh;
+      std::vector<internal::Segment_source> source;
+      const Geometry g(m_brep, f, m_sizing);
+      const Front sides =
+          internal::Initial_front_builder<BRepTraits, Sizing>(g, m_num).build(mesh, &source);
+      for (std::size_t s : internal::crossing_sides(mesh.nodes, sides))
+        if (source[s].edge != internal::Segment_source::none) {
+          split[source[s].edge].push_back(source[s].segment);
+          any = true;
+        }
+    }
+    for (auto e : m_brep.edges()) {
+      std::vector<std::size_t>& k = split[e.id()];
+      std::sort(k.begin(), k.end());
+      k.erase(std::unique(k.begin(), k.end()), k.end());
+      internal::Edge_discretization& d = m_num.edges[e.id()];
+      for (auto it = k.rbegin(); it != k.rend(); ++it) { // from the back: indices stay valid
+        const double t = 0.5 * (d.t[*it] + d.t[*it + 1]);
+        d.t.insert(d.t.begin() + std::ptrdiff_t(*it + 1), t);
+        d.points.insert(d.points.begin() + std::ptrdiff_t(*it + 1),
+                        internal::to_vec3(m_brep.point(e, t)));
+        ++m_boundary_splits;
+      }
+    }
+    return any;
+  }
+
+  // What the front could not close, closed by a constrained Delaunay triangulation of the
+  // remaining holes; where the front left holes the triangulation cannot keep (nodes piled up
+  // in a strip thinner than the tolerances), the whole face from its initial front. The face
+  // keeps its failure when even that fails.
+  static void close_by_fallback(const Geometry& g, Face_mesh& mesh, const Front& open,
+                                const Front& initial, Face_report& rep) {
+    internal::Hole_closer<Geometry> closer(g, mesh);
+    const Front* closed = &open;
+    if (!closer.close(open)) {
+      mesh.nodes.resize(mesh.boundary_nodes);
+      mesh.triangles.clear();
+      internal::Hole_closer<Geometry> whole(g, mesh);
+      if (!whole.close(initial)) {
+        rep.reason +=
+            "; the constrained Delaunay fallback could not close the face: " + whole.failure();
+        return;
+      }
+      closed = &initial;
+      rep.fallback_nodes = whole.added_nodes();
+    } else {
+      rep.fallback_nodes = closer.added_nodes();
+    }
+    rep.status = Face_status::meshed;
+    rep.reason.clear();
+    rep.fallback_sides = closed->size();
+  }
+
   // Tries the triangle with the existing copies of its corners, then with a new copy of each
   // corner whose fan is closed (a vertex no new face can join); null when an edge is full.
   template <class FaceGraph, class VPM, class EntityMap, class Copies, class Tri>
@@ -416,6 +498,7 @@ private:
   Options m_opt;
   internal::Boundary_numbering m_num;
   bool m_discretized = false;
+  std::size_t m_boundary_splits = 0;
   double m_seconds_triangulate = 0, m_seconds_enhance = 0;
 };
 

@@ -202,6 +202,32 @@ private:
     return m_t.parameter_point(c, m_t.is_reversed(c) ? t0 : t1);
   }
 
+  // A parameter gap that is a plain small gap in 3D, not a jump across a pole (where the
+  // surface collapses along the gap) or a period (where the gap's image goes round the
+  // surface): its image is as short as the 3D gap and the surface does not collapse along it.
+  bool plain_gap(Face_index f, const Point_2& a, const Point_2& b, double tol,
+                 double uv_diag) const {
+    const int n = 8;
+    double image = 0, du = CGAL::to_double(b.x() - a.x()), dv = CGAL::to_double(b.y() - a.y());
+    auto at = [&](double s) {
+      return m_t.point(f,
+                       Point_2(CGAL::to_double(a.x()) + s * du, CGAL::to_double(a.y()) + s * dv));
+    };
+    for (int k = 0; k < n; ++k)
+      image += dist(at(double(k) / n), at(double(k + 1) / n));
+    if (image > 2 * tol)
+      return false;
+    // The surface's speed along the gap's direction at the middle of the box, for reference.
+    const auto box = m_t.parameter_bounds(f);
+    const double len = std::hypot(du, dv), step = 1e-2 * uv_diag;
+    const double cu = 0.5 * (box.u.min + box.u.max), cv = 0.5 * (box.v.min + box.v.max);
+    const double speed =
+        dist(m_t.point(f, Point_2(cu - 0.5 * step * du / len, cv - 0.5 * step * dv / len)),
+             m_t.point(f, Point_2(cu + 0.5 * step * du / len, cv + 0.5 * step * dv / len))) /
+        step;
+    return image > 1e-3 * len * speed;
+  }
+
   void check_loop(Face_index f, std::size_t l) {
     const auto& loop = m_t.loop(f, l);
     const std::string where = name("face", f.id()) + " loop " + std::to_string(l);
@@ -232,7 +258,10 @@ private:
                                     m_accept_at(m_t.point(m_t.end_vertex(c)))});
       const double g3 = dist(m_t.point(f, a), m_t.point(f, b));
       const double g2 = dist2d(a, b);
-      if (g3 > tol3 || g2 > parameter_gap * uv_diag)
+      // Each end within the vertex's tolerance: the ends may be twice that apart.
+      const double vtol = CGAL::to_double(m_t.tolerance(m_t.end_vertex(c)));
+      const double gap_tol = std::max(tol3, 2 * vtol);
+      if (g3 > gap_tol || (g2 > parameter_gap * uv_diag && !plain_gap(f, a, b, gap_tol, uv_diag)))
         add(Brep_error::loop_not_closed_in_parameter_space, where,
             "gap between coedge " + std::to_string(i) + " and coedge " +
                 std::to_string((i + 1) % n) + ": " + num(g2) + " in parameter space, " + num(g3) +

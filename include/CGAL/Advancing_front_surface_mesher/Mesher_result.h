@@ -104,6 +104,10 @@ struct Face_report {
   std::size_t relaxations = 0;         ///< sides that needed relaxed criteria
   std::size_t checks_3d = 0;         ///< candidates also checked in 3D (distorted parametrization)
   std::size_t anisotropic_sides = 0; ///< advances tried in a stretched metric (size or curvature)
+  /// Front sides left open when the advancing front stopped (stalled or over its step budget)
+  /// and closed by the constrained Delaunay fallback, and the nodes it added; 0 when not used.
+  std::size_t fallback_sides = 0;
+  std::size_t fallback_nodes = 0;
   Ideal_point_statistics ideal_point;
 };
 
@@ -115,6 +119,9 @@ struct Mesher_result {
   std::size_t boundary_edges = 0;               ///< mesh edges with one triangle
   std::size_t nonmanifold_edges = 0;            ///< mesh edges with more than two triangles
   std::size_t degenerate_triangles_removed = 0; ///< collapsed at poles, by design
+  /// Boundary segments halved where a face's initial front crossed itself in the parameter
+  /// plane (curves closer than the sagitta of their chords).
+  std::size_t boundary_splits = 0;
   double seconds_discretize = 0, seconds_triangulate = 0, seconds_enhance = 0, seconds_merge = 0;
   Ideal_point_statistics ideal_point;
 

@@ -475,11 +475,37 @@ private:
       Handle(Geom2d_Curve) projected =
           GeomProjLib::Curve2d(ed.view.c, ed.view.range.min, ed.view.range.max, fc.view.s, b.u.min,
                                b.u.max, b.v.min, b.v.max, reached);
-      if (!projected.IsNull() && deviation(ed, fc, projected) < off)
+      if (projected.IsNull())
+        return pc;
+      // A projection may land a period away from the stored curve (which the neighbouring
+      // curves of the loop meet), and must still end where the stored curve does.
+      shift_into_period(fc, pc, projected, ed.view.range.min);
+      if (deviation(ed, fc, projected) < off && same_ends(ed, fc, pc, projected))
         return projected;
     } catch (const Standard_Failure&) {
     }
     return pc;
+  }
+
+  static void shift_into_period(const Face& fc, const Handle(Geom2d_Curve) & stored,
+                                const Handle(Geom2d_Curve) & projected, double t) {
+    const gp_Pnt2d a = stored->Value(t), b = projected->Value(t);
+    const double du = fc.u_period > 0 ? fc.u_period * std::round((a.X() - b.X()) / fc.u_period) : 0;
+    const double dv = fc.v_period > 0 ? fc.v_period * std::round((a.Y() - b.Y()) / fc.v_period) : 0;
+    if (du != 0 || dv != 0)
+      projected->Translate(gp_Vec2d(du, dv));
+  }
+
+  // The ends of the two curves within 1 % of the parameter box's diagonal: the loop stays
+  // closed in the parameter plane.
+  static bool same_ends(const Edge& ed, const Face& fc, const Handle(Geom2d_Curve) & stored,
+                        const Handle(Geom2d_Curve) & projected) {
+    const Parameter_box& b = fc.view.box;
+    const double tol = 1e-2 * std::hypot(b.u.length(), b.v.length());
+    for (double t : {ed.view.range.min, ed.view.range.max})
+      if (stored->Value(t).Distance(projected->Value(t)) > tol)
+        return false;
+    return true;
   }
 
   TopTools_IndexedMapOfShape m_vmap, m_emap, m_fmap;

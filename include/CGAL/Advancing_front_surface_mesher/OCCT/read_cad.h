@@ -26,6 +26,9 @@
 #include <IGESData_IGESModel.hxx>
 #include <STEPControl_Reader.hxx>
 #include <StepRepr_RepresentationItem.hxx>
+#include <StepShape_Face.hxx>
+#include <StepShape_FaceBound.hxx>
+#include <StepShape_HArray1OfFaceBound.hxx>
 #include <Interface_InterfaceModel.hxx>
 #include <TransferBRep.hxx>
 #include <Transfer_TransientProcess.hxx>
@@ -137,13 +140,20 @@ inline std::size_t count(const TopoDS_Shape& s, TopAbs_ShapeEnum type) {
   return std::size_t(m.Extent());
 }
 
-// Edges used by exactly one face (seams count twice on their face, degenerated edges not at all).
+// Edges used by exactly one face (seams count twice on their face, degenerated edges not at
+// all). A face that the compound holds twice (STEP roots naming one representation) is one.
 inline std::size_t free_edges(const TopoDS_Shape& s) {
   TopTools_IndexedDataMapOfShapeListOfShape m;
   TopExp::MapShapesAndAncestors(s, TopAbs_EDGE, TopAbs_FACE, m);
   std::size_t n = 0;
+  const auto distinct_faces = [](const TopTools_ListOfShape& faces) {
+    TopTools_IndexedMapOfShape d;
+    for (const TopoDS_Shape& f : faces)
+      d.Add(f);
+    return d.Extent();
+  };
   for (int i = 1; i <= m.Extent(); ++i)
-    if (m(i).Extent() == 1 && !BRep_Tool::Degenerated(TopoDS::Edge(m.FindKey(i))) &&
+    if (distinct_faces(m(i)) == 1 && !BRep_Tool::Degenerated(TopoDS::Edge(m.FindKey(i))) &&
         !BRep_Tool::IsClosed(TopoDS::Edge(m.FindKey(i)), TopoDS::Face(m(i).First())))
       ++n;
   return n;
@@ -159,10 +169,30 @@ inline double diagonal(const TopoDS_Shape& s) {
   return std::sqrt((x1 - x0) * (x1 - x0) + (y1 - y0) * (y1 - y0) + (z1 - z0) * (z1 - z0));
 }
 
+// A face whose bound refers to an entity the file lacks reads as a null bound, which
+// OpenCASCADE's transfer dereferences: such a face is refused before the transfer.
+inline void check_step_face_bounds(const Handle(Interface_InterfaceModel) & model,
+                                   const std::string& path) {
+  for (int i = 1; !model.IsNull() && i <= model->NbEntities(); ++i) {
+    const Handle(StepShape_Face) face = Handle(StepShape_Face)::DownCast(model->Value(i));
+    if (face.IsNull())
+      continue;
+    const Handle(StepShape_HArray1OfFaceBound) bounds = face->Bounds();
+    bool missing = bounds.IsNull();
+    for (int k = 1; !missing && k <= bounds->Length(); ++k)
+      missing = bounds->Value(k).IsNull();
+    if (missing)
+      throw std::runtime_error(path + ": face entity " +
+                               std::string(model->StringLabel(face)->ToCString()) +
+                               " refers to a bound the file does not hold");
+  }
+}
+
 inline TopoDS_Shape read_step(const std::string& path, Cad_model& m) {
   STEPControl_Reader r;
   if (r.ReadFile(path.c_str()) != IFSelect_RetDone)
     throw std::runtime_error(path + ": not a readable STEP file");
+  check_step_face_bounds(r.WS()->Model(), path);
   TColStd_SequenceOfAsciiString lengths, angles, solid_angles;
   r.FileUnits(lengths, angles, solid_angles);
   if (!lengths.IsEmpty())

@@ -35,14 +35,32 @@ Vec3 to_vec3(const P& p) {
   return Vec3(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
 }
 
+/// The fewest segments each edge needs so that every loop bounds a region: a loop of two
+/// edges between the same two vertices gets two segments on each (a front of four sides, not
+/// two). Indexed by edge id.
+template <class Traits>
+std::vector<std::size_t> minimum_segments(const Traits& tr) {
+  std::vector<std::size_t> m(tr.number_of_edges(), 1);
+  for (auto f : tr.faces())
+    for (std::size_t l = 0; l < tr.number_of_loops(f); ++l) {
+      std::size_t n = 0;
+      for (const auto& c : tr.loop(f, l))
+        n += !tr.is_degenerate(tr.edge(c));
+      if (n == 2)
+        for (const auto& c : tr.loop(f, l))
+          m[tr.edge(c).id()] = 2;
+    }
+  return m;
+}
+
 /// The largest angle a boundary segment may turn through: ten segments on a full circle.
 constexpr double max_segment_angle = 2 * 3.14159265358979323846 / 10;
 
-/// Depends only on the edge and the size specification: the same nodes whichever face or
-/// process asks.
+/// Depends only on the edge, the size specification and `min_segments` (from the B-rep's
+/// topology): the same nodes whichever face or process asks.
 template <class Traits, class Sizing>
 Edge_discretization discretize_edge(const Traits& tr, typename Traits::Edge_index e,
-                                    const Sizing& sizing) {
+                                    const Sizing& sizing, std::size_t min_segments = 1) {
   using Point_3 = typename Traits::Point_3;
   Edge_discretization d;
   const auto range = tr.parameter_range(e);
@@ -108,6 +126,7 @@ Edge_discretization discretize_edge(const Traits& tr, typename Traits::Edge_inde
   const double chord = (ps - pt).norm();
   const double length = CGAL::to_double(tr.arc_length(e, t0, t1));
   std::size_t segs = static_cast<std::size_t>(std::max(1.0, std::round(total)));
+  segs = std::max(segs, min_segments);
   if (closed)
     segs = std::max<std::size_t>(segs, 3);
   else if (chord < 0.9 * length)

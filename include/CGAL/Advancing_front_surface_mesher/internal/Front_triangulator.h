@@ -141,8 +141,12 @@ public:
       m_grid.insert_node(i, mesh.nodes[i].uv);
     for (const auto& s : sides)
       add_side(s[0], s[1]);
+    // Each step makes a triangle or defers a side, so a face that needs many times the steps
+    // its metric asks for is looping: the budget bounds its time.
     const std::size_t max_steps =
-        m_opt.max_steps ? m_opt.max_steps : 200 * sides.size() * sides.size() + 10000;
+        m_opt.max_steps
+            ? m_opt.max_steps
+            : std::size_t(std::min(20 * expected_triangles(), 1e12)) + 100 * sides.size() + 20000;
     std::vector<std::uint32_t> deferred;
     std::size_t progress_mark = 0;
     while (m_alive_sides > 0) {
@@ -193,6 +197,15 @@ public:
     return m_alive_sides == 0 ? Face_status::meshed : Face_status::front_stalled;
   }
 
+  /// The front sides still open, each with the region to close on its left.
+  std::vector<std::array<std::uint32_t, 2>> remaining_sides() const {
+    std::vector<std::array<std::uint32_t, 2>> r;
+    for (const Side& s : m_sides)
+      if (s.alive)
+        r.push_back({s.a, s.b});
+    return r;
+  }
+
 private:
   struct Side {
     std::uint32_t a, b;
@@ -239,6 +252,25 @@ private:
       len += (node(s[0]).point - node(s[1]).point).norm();
     const double h = std::max(len / sides.size(), 1e-300);
     m_grid = Uv_grid(b, h / su, h / sv, 4 * sides.size() * sides.size() + 4096);
+  }
+
+  // The triangles the metric asks for over the face's parameter box (trimmed or not): the
+  // integral of sqrt(det M) over the box, M the metric in which the target length is 1,
+  // divided by the area of a unit equilateral triangle.
+  double expected_triangles() const {
+    const Parameter_box& b = m_g.box();
+    const int k = 8;
+    const double du = b.u.length() / k, dv = b.v.length() / k;
+    double n = 0;
+    for (int i = 0; i < k; ++i)
+      for (int j = 0; j < k; ++j) {
+        const Eigen::Matrix2d m =
+            m_g.local_metric(Vec2(b.u.min + (i + 0.5) * du, b.v.min + (j + 0.5) * dv)).uv;
+        const double det = m.determinant();
+        if (det > 0 && std::isfinite(det))
+          n += std::sqrt(det) * du * dv / 0.4330127018922193;
+      }
+    return n;
   }
 
   // Sides closed by a neighbour's triangle stay queued until popped (lazy deletion); dropping

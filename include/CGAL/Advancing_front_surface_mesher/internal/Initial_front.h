@@ -20,11 +20,19 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <limits>
+#include <unordered_map>
 #include <vector>
 
 namespace CGAL {
 namespace Advancing_front_surface_mesher {
 namespace internal {
+
+/// The B-rep edge segment a front side lies on: segment k joins nodes k and k + 1 of the edge.
+struct Segment_source {
+  static constexpr std::size_t none = std::numeric_limits<std::size_t>::max();
+  std::size_t edge = none, segment = none;
+};
 
 /// Where the nodes of the B-rep's vertices and edges are in the global vertex numbering:
 /// vertices first, then the interior nodes of every edge in edge order.
@@ -43,35 +51,61 @@ public:
 
   Initial_front_builder(const Geometry& g, const Boundary_numbering& num) : m_g(g), m_num(num) {}
 
-  /// Fills `mesh.nodes` with the boundary nodes and returns the front's sides.
-  std::vector<std::array<std::uint32_t, 2>> build(Face_mesh& mesh) const {
+  /// Fills `mesh.nodes` with the boundary nodes and returns the front's sides; `sources`, when
+  /// given, receives for each side the edge segment it is (no_segment on a pole).
+  std::vector<std::array<std::uint32_t, 2>>
+  build(Face_mesh& mesh, std::vector<Segment_source>* sources = nullptr) const {
     const Traits& tr = m_g.traits();
     std::vector<std::array<std::uint32_t, 2>> sides;
     for (std::size_t l = 0; l < tr.number_of_loops(m_g.face()); ++l) {
       const std::uint32_t first = std::uint32_t(mesh.nodes.size());
       for (Coedge_index c : tr.loop(m_g.face(), l))
-        add_coedge(c, mesh);
+        add_coedge(c, mesh, sources);
       const std::uint32_t last = std::uint32_t(mesh.nodes.size());
       for (std::uint32_t i = first; i < last; ++i)
         sides.push_back({i, i + 1 < last ? i + 1 : first});
     }
     mesh.boundary_nodes = mesh.nodes.size();
+    snap_touching_loops(mesh);
     return sides;
   }
 
 private:
+  // Loops that touch at a B-rep vertex reach it through different parameter curves, which end
+  // a rounding error apart: one point for all of them, so that their sides meet there instead
+  // of crossing next to it. Copies far apart (across a seam or a pole) stay apart.
+  void snap_touching_loops(Face_mesh& mesh) const {
+    const Parameter_box& b = m_g.box();
+    const double tol = 1e-7 * std::hypot(b.u.length(), b.v.length());
+    std::unordered_map<std::size_t, std::vector<std::uint32_t>> at;
+    for (std::uint32_t i = 0; i < mesh.nodes.size(); ++i)
+      if (mesh.nodes[i].vertex < m_num.number_of_vertices)
+        at[mesh.nodes[i].vertex].push_back(i);
+    for (auto& [vertex, nodes] : at)
+      for (std::size_t k = 1; k < nodes.size(); ++k)
+        for (std::size_t j = 0; j < k; ++j)
+          if ((mesh.nodes[nodes[k]].uv - mesh.nodes[nodes[j]].uv).norm() <= tol) {
+            mesh.nodes[nodes[k]].uv = mesh.nodes[nodes[j]].uv;
+            break;
+          }
+  }
+
   Vec2 uv(Coedge_index c, double t) const {
     const auto p = m_g.traits().parameter_point(c, t);
     return Vec2(CGAL::to_double(p.x()), CGAL::to_double(p.y()));
   }
 
-  // The coedge's nodes in loop order, without its last one (the next coedge's first).
-  void add_coedge(Coedge_index c, Face_mesh& mesh) const {
+  // The coedge's nodes in loop order, without its last one (the next coedge's first); each
+  // node starts a side, whose segment goes to `sources`.
+  void add_coedge(Coedge_index c, Face_mesh& mesh, std::vector<Segment_source>* sources) const {
     const Traits& tr = m_g.traits();
     const auto e = tr.edge(c);
     const bool rev = tr.is_reversed(c);
     if (tr.is_degenerate(e)) {
+      const std::size_t before = mesh.nodes.size();
       add_pole(c, mesh);
+      if (sources)
+        sources->resize(sources->size() + mesh.nodes.size() - before, Segment_source());
       return;
     }
     const Edge_discretization& d = m_num.edges[e.id()];
@@ -87,6 +121,8 @@ private:
         vertex = m_num.edge_offset[e.id()] + i - 1;
       const Vec2 p = uv(c, d.t[i]);
       mesh.nodes.push_back({p, d.points[i], vertex, m_g.natural_normal(p)});
+      if (sources)
+        sources->push_back({std::size_t(e.id()), rev ? i - 1 : i});
     }
   }
 
