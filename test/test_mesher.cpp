@@ -647,23 +647,11 @@ TEST_CASE("curves closer than their chords' sagitta are refined until the front 
 TEST_CASE("loops touching at a vertex mesh", "[mesher][robustness]") {
   // A square whose left side passes through V = (-1, 0), and a hole: a circle through V,
   // tangent to that side there.
-  AFSM::Brep_3 b;
-  const std::vector<AFSM::Vec2> p{{-1, -1}, {1, -1}, {1, 1}, {-1, 1}, {-1, 0}};
-  std::vector<AFSM::Brep_3::Vertex_index> v;
-  for (const AFSM::Vec2& q : p)
-    v.push_back(b.add_vertex(Vec3(q.x(), q.y(), 0)));
-  const auto f = b.add_face(AFSM::Plane());
-  std::vector<AFSM::Brep_3::Loop_item> outer;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    const std::size_t j = (i + 1) % p.size();
-    const auto e =
-        b.add_edge(AFSM::Line_segment<3>(Vec3(p[i].x(), p[i].y(), 0), Vec3(p[j].x(), p[j].y(), 0)),
-                   v[i], v[j]);
-    outer.push_back({e, false, AFSM::Line_segment<2>(p[i], p[j])});
-  }
-  b.add_loop(f, outer);
+  AFSM::Brep_3 b = make_polygon_face({{-1, -1}, {1, -1}, {1, 1}, {-1, 1}, {-1, 0}});
+  const AFSM::Brep_3::Vertex_index v4(4);
+  const AFSM::Brep_3::Face_index f(0);
   const auto hole = b.add_edge(
-      AFSM::Circle_arc<3>(Vec3(-0.5, 0, 0), -Vec3::UnitX(), -Vec3::UnitY(), 0.5), v[4], v[4]);
+      AFSM::Circle_arc<3>(Vec3(-0.5, 0, 0), -Vec3::UnitX(), -Vec3::UnitY(), 0.5), v4, v4);
   b.add_loop(
       f, {{hole, true,
            AFSM::Circle_arc<2>(AFSM::Vec2(-0.5, 0), AFSM::Vec2(-1, 0), AFSM::Vec2(0, -1), 0.5)}});
