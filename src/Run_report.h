@@ -118,10 +118,7 @@ inline nlohmann::ordered_json to_json(const Run_report& r) {
   j["requested_faces"] = r.requested_faces;
   j["meshed_faces"] = r.meshed_faces();
   j["failed_faces"] = r.result.failed_faces();
-  std::size_t fallback = 0;
-  for (const auto& f : r.result.faces)
-    fallback += f.fallback_sides > 0;
-  j["fallback_faces"] = fallback;
+  j["fallback_faces"] = r.result.fallback_faces();
   j["boundary_splits"] = r.result.boundary_splits;
   j["vertices"] = r.result.vertices;
   j["triangles"] = r.result.triangles;
@@ -247,17 +244,15 @@ inline void print_summary(std::ostream& os, const Run_report& r) {
          << "): " << AFSM::to_string(f.status) << ": " << f.reason << "\n";
   if (r.timed_out)
     os << "  TIME LIMIT of " << r.time_limit << " s reached: the faces not meshed by then failed\n";
-  std::size_t fallback = 0, fallback_sides = 0;
+  std::size_t fallback_sides = 0;
   for (const auto& f : r.result.faces)
-    if (f.fallback_sides > 0) {
-      ++fallback;
-      fallback_sides += f.fallback_sides;
-    }
+    fallback_sides += f.fallback_sides;
   if (r.result.boundary_splits > 0)
     os << "  boundary: " << r.result.boundary_splits << " edge segments halved where a face's "
        << "boundary polygon crossed itself\n";
-  if (fallback > 0)
-    os << "  fallback: " << fallback << " faces closed by constrained Delaunay where the front "
+  if (fallback_sides > 0)
+    os << "  fallback: " << r.result.fallback_faces()
+       << " faces closed by constrained Delaunay where the front "
        << "stopped (" << fallback_sides << " open sides)\n";
   std::size_t closed = 0;
   for (const Solid_check& s : r.solids) {

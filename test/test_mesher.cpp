@@ -544,44 +544,51 @@ void check_plane_face_mesh(const AFSM::internal::Face_mesh& m,
   }
 }
 
+// A comb face at a uniform size: its curves discretized and its initial front built.
+struct Comb_face {
+  using Size = AFSM::Uniform_mesh_size_3<K>;
+  using Mesher = AFSM::Advancing_front_mesher<Traits, Size>;
+  Comb_face(int teeth, double h, const Mesher::Options& o = Mesher::Options())
+      : area(polygon_area(comb(teeth))), brep(make_polygon_face(comb(teeth))), traits(brep),
+        size(h), mesher(traits, size, AFSM::Old_sides_first(), visitor, o) {
+    mesher.discretize_curves();
+    front = mesher.initial_front(Traits::Face_index(0), mesh);
+  }
+  double area;
+  AFSM::Brep_3 brep;
+  Traits traits;
+  Size size;
+  AFSM::Default_mesher_visitor visitor;
+  Mesher mesher;
+  AFSM::internal::Face_mesh mesh;
+  Mesher::Front front;
+};
+
 } // namespace
 
 TEST_CASE("a front stopped by its step budget is closed by the constrained Delaunay fallback",
           "[mesher][robustness]") {
-  const AFSM::Brep_3 b = make_polygon_face(comb(6));
-  const Traits t(b);
-  const AFSM::Uniform_mesh_size_3<K> size(0.35);
-  AFSM::Default_mesher_visitor visitor;
-  using Mesher = AFSM::Advancing_front_mesher<Traits, AFSM::Uniform_mesh_size_3<K>>;
-  Mesher::Options o;
+  Comb_face::Mesher::Options o;
   o.max_steps = 40; // far fewer than the face needs
-  Mesher mesher(t, size, AFSM::Old_sides_first(), visitor, o);
-  mesher.discretize_curves();
-  AFSM::internal::Face_mesh m;
-  const auto front = mesher.initial_front(Traits::Face_index(0), m);
-  const AFSM::Face_report r = mesher.triangulate(Traits::Face_index(0), m, front);
+  Comb_face c(6, 0.35, o);
+  const AFSM::Face_report r = c.mesher.triangulate(Traits::Face_index(0), c.mesh, c.front);
   CHECK(r.status == AFSM::Face_status::meshed);
   CHECK(r.fallback_sides > 0);
   CHECK(r.fallback_nodes > 0);
-  check_plane_face_mesh(m, front, polygon_area(comb(6)));
+  check_plane_face_mesh(c.mesh, c.front, c.area);
 }
 
 TEST_CASE("the constrained Delaunay fallback closes a whole face from its boundary",
           "[mesher][robustness]") {
-  const AFSM::Brep_3 b = make_polygon_face(comb(4));
-  const Traits t(b);
-  const AFSM::Uniform_mesh_size_3<K> size(0.3);
-  AFSM::Default_mesher_visitor visitor;
-  using Mesher = AFSM::Advancing_front_mesher<Traits, AFSM::Uniform_mesh_size_3<K>>;
-  Mesher mesher(t, size, AFSM::Old_sides_first(), visitor, Mesher::Options());
-  mesher.discretize_curves();
-  AFSM::internal::Face_mesh m;
-  const auto front = mesher.initial_front(Traits::Face_index(0), m);
+  Comb_face c(4, 0.3);
+  const Traits& t = c.traits;
+  const Comb_face::Size& size = c.size;
+  using Mesher = Comb_face::Mesher;
   const Mesher::Geometry g(t, Traits::Face_index(0), size);
-  AFSM::internal::Hole_closer<Mesher::Geometry> closer(g, m);
-  REQUIRE(closer.close(front));
+  AFSM::internal::Hole_closer<Mesher::Geometry> closer(g, c.mesh);
+  REQUIRE(closer.close(c.front));
   CHECK(closer.added_nodes() > 10); // refined inside, not only the boundary's fan
-  check_plane_face_mesh(m, front, polygon_area(comb(4)));
+  check_plane_face_mesh(c.mesh, c.front, c.area);
   // Crossing sides are refused and the mesh is left as it was.
   AFSM::internal::Face_mesh bowtie;
   for (const AFSM::Vec2& p :

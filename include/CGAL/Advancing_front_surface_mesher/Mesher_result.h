@@ -131,6 +131,13 @@ struct Mesher_result {
       n += f.status != Face_status::meshed && f.status != Face_status::not_meshed;
     return n;
   }
+  /// Faces closed by the constrained Delaunay fallback.
+  std::size_t fallback_faces() const {
+    std::size_t n = 0;
+    for (const Face_report& f : faces)
+      n += f.fallback_sides > 0;
+    return n;
+  }
   /// Every requested face meshed and the merged mesh free of non-manifold edges.
   bool is_success() const { return failed_faces() == 0 && nonmanifold_edges == 0; }
 };

@@ -55,6 +55,18 @@ struct Face_node {
 
 using Triangle = std::array<std::uint32_t, 3>;
 
+/// The key of the directed front side (a, b).
+inline std::uint64_t directed_key(std::uint32_t a, std::uint32_t b) {
+  return (std::uint64_t(a) << 32) | b;
+}
+
+/// Whether a, b, c turn left in the parameter plane (exact).
+inline bool left_turn(const Vec2& a, const Vec2& b, const Vec2& c) {
+  using Point = CGAL::Exact_predicates_inexact_constructions_kernel::Point_2;
+  return CGAL::orientation(Point(a.x(), a.y()), Point(b.x(), b.y()), Point(c.x(), c.y())) ==
+         CGAL::LEFT_TURN;
+}
+
 /// The mesh of one face in local node indices; triangles are counter-clockwise in parameter
 /// space. The first `boundary_nodes` nodes are the initial front's.
 struct Face_mesh {
@@ -223,14 +235,8 @@ private:
   static constexpr Level levels[3] = {
       {1.6, 0.30, 0.30, 0.45, 0.72}, {2.5, 0.08, 0.10, 0.30, 0.45}, {4.0, 0.005, 0.0, 0.12, 0.15}};
 
-  static std::uint64_t key_of(std::uint32_t a, std::uint32_t b) {
-    return (std::uint64_t(a) << 32) | b;
-  }
   const Face_node& node(std::uint32_t i) const { return m_mesh->nodes[i]; }
   static K::Point_2 kp(const Vec2& p) { return K::Point_2(p.x(), p.y()); }
-  static bool left_turn(const Vec2& a, const Vec2& b, const Vec2& c) {
-    return CGAL::orientation(kp(a), kp(b), kp(c)) == CGAL::LEFT_TURN;
-  }
 
   void setup_grid(const std::vector<std::array<std::uint32_t, 2>>& sides) {
     const Parameter_box& b = m_g.box();
@@ -298,7 +304,7 @@ private:
   void add_side(std::uint32_t a, std::uint32_t b) {
     const std::uint32_t id = std::uint32_t(m_sides.size());
     m_sides.push_back({a, b, true});
-    m_map[key_of(a, b)] = id;
+    m_map[directed_key(a, b)] = id;
     ++m_degree[a];
     ++m_degree[b];
     m_out[a] = id;
@@ -313,7 +319,7 @@ private:
   void kill_side(std::uint32_t id) {
     Side& s = m_sides[id];
     s.alive = false;
-    m_map.erase(key_of(s.a, s.b));
+    m_map.erase(directed_key(s.a, s.b));
     --m_degree[s.a];
     --m_degree[s.b];
     if (m_out[s.a] == id)
@@ -324,7 +330,7 @@ private:
   }
 
   std::uint32_t find_side(std::uint32_t a, std::uint32_t b) const {
-    auto it = m_map.find(key_of(a, b));
+    auto it = m_map.find(directed_key(a, b));
     return it == m_map.end() ? no_id : it->second;
   }
 

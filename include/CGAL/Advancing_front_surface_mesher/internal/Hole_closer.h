@@ -93,7 +93,7 @@ private:
     if (llt.info() != Eigen::Success || !m.allFinite() || !(m_map.determinant() > 0))
       return fail("no metric at the holes' centre");
     for (const auto& s : sides)
-      m_keys.push_back(key(s[0], s[1]));
+      m_keys.push_back(directed_key(s[0], s[1]));
     std::sort(m_keys.begin(), m_keys.end());
     m_vertex.assign(m_mesh.nodes.size(), Vh());
     for (const auto& s : sides)
@@ -163,19 +163,15 @@ private:
     for (const auto& s : sides) {
       const Fh right = left_face(s[1], s[0]);
       if (right != Fh() && right->info() == 1 &&
-          !std::binary_search(m_keys.begin(), m_keys.end(), key(s[1], s[0])))
+          !std::binary_search(m_keys.begin(), m_keys.end(), directed_key(s[1], s[0])))
         return fail("the front's sides do not agree on the holes' side");
     }
     return true;
   }
 
-  static std::uint64_t key(std::uint32_t a, std::uint32_t b) {
-    return (std::uint64_t(a) << 32) | b;
-  }
-
   std::uint32_t node_of(Vh v) const { return v->info() - 1; }
 
-  double metric_length(const Eigen::Matrix2d& m, const Vec2& d) const {
+  static double metric_length(const Eigen::Matrix2d& m, const Vec2& d) {
     return std::sqrt(std::max(d.dot(m * d), 0.0));
   }
 
@@ -227,9 +223,7 @@ private:
         continue;
       const std::uint32_t a = node_of(f->vertex(0)), b = node_of(f->vertex(1)),
                           c = node_of(f->vertex(2));
-      const Vec2 &A = m_mesh.nodes[a].uv, &B = m_mesh.nodes[b].uv, &C = m_mesh.nodes[c].uv;
-      if (CGAL::orientation(K::Point_2(A.x(), A.y()), K::Point_2(B.x(), B.y()),
-                            K::Point_2(C.x(), C.y())) != CGAL::LEFT_TURN)
+      if (!left_turn(m_mesh.nodes[a].uv, m_mesh.nodes[b].uv, m_mesh.nodes[c].uv))
         return fail("a closing triangle is flat in the parameter plane");
       m_mesh.triangles.push_back({a, b, c});
     }
