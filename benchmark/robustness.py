@@ -82,6 +82,11 @@ def afsm_class(rc, out, report):
         return "refused: " + (out.strip().splitlines() or ["?"])[-1][:120]
     if r is None:
         return f"exit {rc}: " + (out.strip().splitlines() or ["?"])[-1][:120]
+    if rc == 5:
+        d = r.get("cad_defects", [])
+        kinds = sorted({x["kind"] for x in d})
+        return (f"CAD defect [{', '.join(kinds)}]: {len(d)} face pairs: "
+                + (d[0]["description"][:120] if d else "?"))
     reasons = [f.get("reason", f["status"]) for f in r.get("faces", [])
                if f["status"] not in ("meshed", "not meshed")]
     if reasons:

@@ -52,6 +52,8 @@ struct Mesh_options {
   bool enhance = true;
   bool allow_partial = false;
   bool self_intersections = true;
+  std::size_t repair_rounds = 3; ///< meshing again finer around intersecting triangles
+  bool drop_duplicates = false;  ///< drop one face of each pair that lies on one another
   bool quiet = false, verbose = false;
   double max_triangles = 5e7;
   double time_limit = 0; ///< seconds; 0: none
@@ -116,7 +118,10 @@ Exit status: 0 every requested face meshed and the mesh passed its checks (each 
 watertight, manifold, outward, free of self-intersections; a failed check names the faces);
 1 bad command line, or a size asking for more than --max-triangles; 2 the input
 cannot be read or holds no usable face; 3 faces failed or checks failed (nothing written
-unless --allow-partial); 4 the output cannot be written; 130 interrupted.
+unless --allow-partial); 4 the output cannot be written; 5 the CAD is at fault: faces that
+cross each other or lie on one another, named with their ids (nothing written unless
+--allow-partial; --drop-duplicates leaves out the second of two coincident faces);
+130 interrupted.
 
 Examples:
   afsm mesh part.step                                 # automatic size -> part.msh
@@ -188,7 +193,11 @@ inline po::options_description mesh_option_descriptions(Mesh_options& o, std::st
       "ideal-point method: improved or standard")("no-enhance", "skip edge swaps and smoothing")(
       "report", po::value(&o.report), "write a JSON report (per face, stages, quality, checks)")(
       "allow-partial", "write the mesh even when faces failed or checks failed")(
-      "no-self-intersection-check", "skip the (costly) self-intersection test")(
+      "no-self-intersection-check", "skip the (costly) self-intersection test and its repair")(
+      "repair-rounds", po::value(&o.repair_rounds)->default_value(o.repair_rounds),
+      "times the faces around intersecting triangles are meshed again, finer (0: none)")(
+      "drop-duplicates", "leave out the later face of each pair that lies on one another in "
+                         "the CAD (a face given twice) instead of refusing the model")(
       "max-triangles", po::value(&o.max_triangles)->default_value(5e7, "5e7"),
       "refuse sizes that would give more triangles")("quiet,q", "print nothing but errors")(
       "verbose,v", "print OpenCASCADE's messages too");
@@ -319,6 +328,9 @@ inline std::optional<Mesh_options> parse_mesh_options(const std::vector<std::str
   o.enhance = vm.count("no-enhance") == 0;
   o.allow_partial = vm.count("allow-partial") > 0;
   o.self_intersections = vm.count("no-self-intersection-check") == 0;
+  o.drop_duplicates = vm.count("drop-duplicates") > 0;
+  if (o.repair_rounds > 10)
+    throw Usage_error("--repair-rounds must be at most 10 (each halves the size again)");
   o.quiet = vm.count("quiet") > 0;
   o.verbose = vm.count("verbose") > 0;
   return o;

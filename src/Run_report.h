@@ -17,6 +17,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <map>
@@ -65,6 +66,24 @@ struct Run_report {
     for (const auto& f : result.faces)
       n += f.status == AFSM::Face_status::meshed;
     return n;
+  }
+  /// Faces left out by --drop-duplicates: (dropped, the face it lies on).
+  std::vector<std::pair<std::size_t, std::size_t>> dropped_faces;
+
+  /// A failed check that faces at fault in the CAD explain: both faces of a defect in a solid
+  /// that failed, every requested face meshed.
+  bool cad_at_fault() const {
+    if (result.failed_faces() > 0)
+      return false;
+    for (const Solid_check& s : solids) {
+      if (s.passed())
+        continue;
+      for (const AFSM::Cad_defect& d : result.cad_defects)
+        if (std::count(s.face_ids.begin(), s.face_ids.end(), d.faces[0]) &&
+            std::count(s.face_ids.begin(), s.face_ids.end(), d.faces[1]))
+          return true;
+    }
+    return false;
   }
   bool checks_passed() const {
     for (const Solid_check& s : solids)
@@ -120,6 +139,23 @@ inline nlohmann::ordered_json to_json(const Run_report& r) {
   j["failed_faces"] = r.result.failed_faces();
   j["fallback_faces"] = r.result.fallback_faces();
   j["boundary_splits"] = r.result.boundary_splits;
+  j["intersection_repair"] = {{"pairs_found", r.result.intersecting_pairs_found},
+                              {"pairs_left", r.result.intersecting_pairs_left},
+                              {"rounds", r.result.repair_rounds},
+                              {"refinement_zones", r.result.refinement_zones}};
+  nlohmann::ordered_json defects = nlohmann::ordered_json::array();
+  for (const AFSM::Cad_defect& d : r.result.cad_defects)
+    defects.push_back({{"kind", d.kind == AFSM::Cad_defect::coincident_faces ? "coincident faces"
+                                                                             : "crossing faces"},
+                       {"faces", {d.faces[0], d.faces[1]}},
+                       {"measure", d.measure},
+                       {"triangle_pairs", d.triangle_pairs},
+                       {"description", d.description()}});
+  j["cad_defects"] = defects;
+  nlohmann::ordered_json dropped = nlohmann::ordered_json::array();
+  for (const auto& [f, g] : r.dropped_faces)
+    dropped.push_back({{"face", f}, {"lies_on", g}});
+  j["dropped_faces"] = dropped;
   j["vertices"] = r.result.vertices;
   j["triangles"] = r.result.triangles;
   j["boundary_edges"] = r.quality.boundary_edges;
@@ -254,6 +290,16 @@ inline void print_summary(std::ostream& os, const Run_report& r) {
     os << "  fallback: " << r.result.fallback_faces()
        << " faces closed by constrained Delaunay where the front "
        << "stopped (" << fallback_sides << " open sides)\n";
+  if (r.result.refinement_zones > 0)
+    os << "  repair: " << r.result.intersecting_pairs_found
+       << " intersecting triangle pairs after the merge; the faces around them meshed again "
+       << "with the size halved in " << r.result.refinement_zones << " places, "
+       << r.result.repair_rounds << " rounds: " << r.result.intersecting_pairs_left << " left\n";
+  for (const auto& [f, g] : r.dropped_faces)
+    os << "  CAD REPAIR: face " << f << " left out: it lies on face " << g
+       << " (--drop-duplicates)\n";
+  for (const AFSM::Cad_defect& d : r.result.cad_defects)
+    os << "  CAD DEFECT: " << d.description() << "\n";
   std::size_t closed = 0;
   for (const Solid_check& s : r.solids) {
     closed += s.closed_expected && s.passed();

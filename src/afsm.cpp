@@ -52,7 +52,15 @@ using K = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Mesh = CGAL::Surface_mesh<K::Point_3>;
 using Traits = AFSM::OCCT_brep_traits<K>;
 
-enum Exit { ok = 0, usage = 1, bad_input = 2, failed = 3, write_error = 4, interrupt = 130 };
+enum Exit {
+  ok = 0,
+  usage = 1,
+  bad_input = 2,
+  failed = 3,
+  write_error = 4,
+  cad_defect = 5,
+  interrupt = 130
+};
 
 class Stopwatch {
 public:
@@ -182,9 +190,32 @@ AFSM::Quantiles observed_slope(const Indexed_triangles& m, const Size& size) {
   return AFSM::internal::quantiles_of(slope);
 }
 
+// The body of each face as the checks see it: its solid, else its shell, else all loose faces
+// together (numbered as check_solids numbers them).
+std::vector<std::size_t> face_groups(const Traits& brep, const TopoDS_Shape& shape) {
+  const std::size_t none = std::size_t(-1);
+  std::vector<std::size_t> g(brep.number_of_faces(), none);
+  std::size_t part = 0;
+  const auto gather = [&](const TopoDS_Shape& s) {
+    for (TopExp_Explorer f(s, TopAbs_FACE); f.More(); f.Next())
+      if (const auto id = brep.face_index(f.Current()); id && g[id->id()] == none)
+        g[id->id()] = part;
+    ++part;
+  };
+  for (TopExp_Explorer s(shape, TopAbs_SOLID); s.More(); s.Next())
+    gather(s.Current());
+  for (TopExp_Explorer sh(shape, TopAbs_SHELL, TopAbs_SOLID); sh.More(); sh.Next())
+    gather(sh.Current());
+  for (std::size_t& x : g)
+    if (x == none)
+      x = part;
+  return g;
+}
+
 template <class Priority, class Sizing>
 AFSM::Mesher_result mesh_with(const Traits& brep, const Sizing& size, Mesh& mesh,
-                              const Mesh_options& o, Progress_visitor& progress,
+                              const Mesh_options& o, const std::vector<std::size_t>& groups,
+                              Progress_visitor& progress,
                               Mesh::Property_map<Mesh::Face_index, std::size_t> fp) {
   std::vector<std::size_t> faces = o.faces;
   if (faces.empty())
@@ -195,15 +226,55 @@ AFSM::Mesher_result mesh_with(const Traits& brep, const Sizing& size, Mesh& mesh
   return AFSM::advancing_front_surface_mesh(
       brep, size, mesh,
       AFSM_np::skip_invalid_faces(
-          true, AFSM_np::faces_to_mesh(
-                    faces, AFSM_np::front_priority(
-                               Priority(),
-                               AFSM_np::ideal_point_method(
-                                   method,
-                                   AFSM_np::enhance(o.enhance, AFSM_np::maximum_number_of_triangles(
-                                                                   o.max_triangles))))))
+          true,
+          AFSM_np::faces_to_mesh(
+              faces, AFSM_np::front_priority(
+                         Priority(),
+                         AFSM_np::ideal_point_method(
+                             method, AFSM_np::enhance(
+                                         o.enhance, AFSM_np::maximum_number_of_triangles(
+                                                        o.max_triangles,
+                                                        AFSM_np::repair_intersections(
+                                                            o.self_intersections,
+                                                            AFSM_np::maximum_repair_rounds(
+                                                                o.repair_rounds,
+                                                                AFSM_np::face_groups(groups)))))))))
           .visitor(std::ref(progress))
           .face_patch_map(fp));
+}
+
+// The later face of each pair that lies on one another in the CAD, left out of the mesh (the
+// check then judges what remains); the pairs leave the list of defects.
+std::vector<std::pair<std::size_t, std::size_t>>
+drop_duplicate_faces(Mesh& mesh, Mesh::Property_map<Mesh::Face_index, std::size_t> fp,
+                     AFSM::Mesher_result& result) {
+  std::vector<std::pair<std::size_t, std::size_t>> dropped; // (dropped, kept)
+  std::set<std::size_t> gone;
+  std::vector<AFSM::Cad_defect> left;
+  for (const AFSM::Cad_defect& d : result.cad_defects) {
+    if (d.kind != AFSM::Cad_defect::coincident_faces) {
+      left.push_back(d);
+      continue;
+    }
+    if (!gone.count(d.faces[0]) && gone.insert(d.faces[1]).second)
+      dropped.push_back({d.faces[1], d.faces[0]});
+  }
+  left.erase(std::remove_if(left.begin(), left.end(),
+                            [&](const AFSM::Cad_defect& d) {
+                              return gone.count(d.faces[0]) || gone.count(d.faces[1]);
+                            }),
+             left.end());
+  result.cad_defects = std::move(left);
+  if (dropped.empty())
+    return dropped;
+  std::vector<Mesh::Face_index> doomed;
+  for (Mesh::Face_index f : mesh.faces())
+    if (gone.count(fp[f]))
+      doomed.push_back(f);
+  for (Mesh::Face_index f : doomed)
+    CGAL::Euler::remove_face(mesh.halfedge(f), mesh);
+  mesh.collect_garbage();
+  return dropped;
 }
 
 int finish(Run_report& r, const Mesh_options& o, int code) {
@@ -301,10 +372,11 @@ int run_mesh(const Mesh_options& o) {
   auto fp = mesh.add_property_map<Mesh::Face_index, std::size_t>("f:brep_face", 0).first;
   clock.lap();
   try {
+    const std::vector<std::size_t> groups = face_groups(*brep, r.model.shape);
     auto run = [&](const auto& size) {
       return o.priority == "shortest-side-first"
-                 ? mesh_with<AFSM::Shortest_side_first>(*brep, size, mesh, o, progress, fp)
-                 : mesh_with<AFSM::Old_sides_first>(*brep, size, mesh, o, progress, fp);
+                 ? mesh_with<AFSM::Shortest_side_first>(*brep, size, mesh, o, groups, progress, fp)
+                 : mesh_with<AFSM::Old_sides_first>(*brep, size, mesh, o, groups, progress, fp);
     };
     r.result = with_grid ? run(*with_grid) : sizes ? run(*sizes) : run(r.size);
   } catch (const std::length_error& e) {
@@ -315,18 +387,22 @@ int run_mesh(const Mesh_options& o) {
     return usage;
   }
   const auto& res = r.result;
-  const double staged =
-      res.seconds_discretize + res.seconds_triangulate + res.seconds_enhance + res.seconds_merge;
+  const double staged = res.seconds_discretize + res.seconds_triangulate + res.seconds_enhance +
+                        res.seconds_merge + res.seconds_repair;
   r.seconds.emplace_back("validate", std::max(0.0, clock.lap() - staged));
   r.seconds.emplace_back("discretize", r.result.seconds_discretize);
   r.seconds.emplace_back("triangulate", r.result.seconds_triangulate);
   r.seconds.emplace_back("enhance", r.result.seconds_enhance);
   r.seconds.emplace_back("merge", r.result.seconds_merge);
+  if (r.result.intersecting_pairs_found >= 0)
+    r.seconds.emplace_back("repair", r.result.seconds_repair);
   r.interrupted = interrupted != 0;
   r.timed_out = progress.timed_out();
   if (r.interrupted)
     return finish(r, o, interrupt);
 
+  if (o.drop_duplicates)
+    r.dropped_faces = drop_duplicate_faces(mesh, fp, r.result);
   const Indexed_triangles m = indexed(mesh, fp);
   const double h = r.size;
   r.quality = AFSM::mesh_quality(
@@ -352,7 +428,7 @@ int run_mesh(const Mesh_options& o) {
     }
     r.seconds.emplace_back("write", clock.lap());
   }
-  return finish(r, o, r.success ? ok : failed);
+  return finish(r, o, r.success ? ok : r.cad_at_fault() ? cad_defect : failed);
 }
 
 int run_rasterize(const Rasterize_options& o) {

@@ -672,3 +672,113 @@ TEST_CASE("loops touching at a vertex mesh", "[mesher][robustness]") {
     CHECK_FALSE(PMP::does_self_intersect(o.mesh));
   }
 }
+
+namespace {
+
+// A sphere face added to `b`, centred at `c`; `reversed` makes it bound a cavity.
+void add_sphere(AFSM::Brep_3& b, const Vec3& c, double radius, bool reversed) {
+  constexpr double tp = AFSM::internal::two_pi, hp = AFSM::internal::pi / 2;
+  const auto south = b.add_vertex(c - radius * Vec3::UnitZ()),
+             north = b.add_vertex(c + radius * Vec3::UnitZ());
+  const auto seam = b.add_edge(
+      AFSM::Circle_arc<3>(c, Vec3::UnitX(), Vec3::UnitZ(), radius, -hp, hp), south, north);
+  const auto ps = b.add_degenerate_edge(south, {0, tp});
+  const auto pn = b.add_degenerate_edge(north, {0, tp});
+  const auto f =
+      b.add_face(AFSM::Sphere(AFSM::Frame(c, Vec3::UnitZ(), Vec3::UnitX()), radius), reversed);
+  b.add_loop(
+      f, {{ps, false, AFSM::Line_segment<2>(AFSM::Vec2(0, -hp), AFSM::Vec2(tp, -hp), 0, tp)},
+          {seam, false, AFSM::Line_segment<2>(AFSM::Vec2(tp, -hp), AFSM::Vec2(tp, hp), -hp, hp)},
+          {pn, true, AFSM::Line_segment<2>(AFSM::Vec2(0, hp), AFSM::Vec2(tp, hp), 0, tp)},
+          {seam, true, AFSM::Line_segment<2>(AFSM::Vec2(0, -hp), AFSM::Vec2(0, hp), -hp, hp)}});
+}
+
+// Intersecting triangle pairs of a mesh, by the same exact test as the checks.
+std::size_t intersecting_pairs(const Mesh& m) {
+  std::vector<std::pair<Mesh::Face_index, Mesh::Face_index>> pairs;
+  PMP::self_intersections(m, std::back_inserter(pairs));
+  return pairs.size();
+}
+
+} // namespace
+
+TEST_CASE("a thin wall's chords that cut the other side are meshed again finer",
+          "[mesher][robustness][repair]") {
+  // A hollow ball 0.05 thick: at size 0.8 the outer sphere's chords dip below the inner one.
+  AFSM::Brep_3 b;
+  add_sphere(b, Vec3::Zero(), 1.0, false);
+  add_sphere(b, Vec3::Zero(), 0.95, true);
+  const Traits t(b);
+  const std::vector<std::size_t> one_body{0, 0};
+  Mesh unrepaired;
+  const AFSM::Mesher_result r0 = AFSM::advancing_front_surface_mesh(
+      t, 0.8, unrepaired, NP::face_groups(one_body, NP::repair_intersections(false)));
+  REQUIRE(r0.failed_faces() == 0);
+  CHECK(r0.intersecting_pairs_found == -1); // not checked
+  REQUIRE(intersecting_pairs(unrepaired) > 0);
+
+  Mesh m;
+  const AFSM::Mesher_result r =
+      AFSM::advancing_front_surface_mesh(t, 0.8, m, NP::face_groups(one_body));
+  CHECK(r.failed_faces() == 0);
+  CHECK(r.intersecting_pairs_found > 0);
+  CAPTURE(r.repair_rounds, r.refinement_zones, r.intersecting_pairs_found, r.cad_defects.size());
+  CHECK(r.intersecting_pairs_left == 0);
+  CHECK(r.repair_rounds >= 1);
+  CHECK(r.refinement_zones > 0);
+  CHECK(r.cad_defects.empty());
+  CHECK(intersecting_pairs(m) == 0);
+  CHECK(r.boundary_edges == 0);
+  CHECK(r.nonmanifold_edges == 0);
+  CHECK(num_faces(m) > num_faces(unrepaired)); // finer where it was mended
+
+  // Two separate bodies (the default: faces joined by edges) may touch: nothing is repaired.
+  Mesh apart;
+  const AFSM::Mesher_result ra = AFSM::advancing_front_surface_mesh(t, 0.8, apart);
+  CHECK(ra.intersecting_pairs_found == 0);
+  CHECK(num_faces(apart) == num_faces(unrepaired));
+
+  // The same input gives the same mesh.
+  Mesh again;
+  AFSM::advancing_front_surface_mesh(t, 0.8, again, NP::face_groups(one_body));
+  REQUIRE(num_vertices(again) == num_vertices(m));
+  bool same = true;
+  for (auto v : m.vertices())
+    same = same && m.point(v) == again.point(v);
+  CHECK(same);
+}
+
+TEST_CASE("faces that cross or coincide in the CAD are named, not refined",
+          "[mesher][robustness][repair]") {
+  const std::vector<std::size_t> one_body{0, 0};
+  SECTION("two spheres that pass through each other") {
+    AFSM::Brep_3 b;
+    add_sphere(b, Vec3::Zero(), 1.0, false);
+    add_sphere(b, Vec3(1, 0, 0), 1.0, false);
+    const Traits t(b);
+    Mesh m;
+    const AFSM::Mesher_result r =
+        AFSM::advancing_front_surface_mesh(t, 0.2, m, NP::face_groups(one_body));
+    REQUIRE(r.cad_defects.size() == 1);
+    const AFSM::Cad_defect& d = r.cad_defects[0];
+    CHECK(d.kind == AFSM::Cad_defect::crossing_faces);
+    CHECK(d.faces == std::array<std::size_t, 2>{0, 1});
+    CHECK(d.measure > 0.01); // well beyond the tolerances
+    CHECK(d.description().find("faces 0 and 1 cross") != std::string::npos);
+    CHECK(r.intersecting_pairs_left > 0);
+    CHECK(r.refinement_zones == 0);
+  }
+  SECTION("a face given twice") {
+    AFSM::Brep_3 b;
+    add_sphere(b, Vec3::Zero(), 1.0, false);
+    add_sphere(b, Vec3::Zero(), 1.0, false);
+    const Traits t(b);
+    Mesh m;
+    const AFSM::Mesher_result r =
+        AFSM::advancing_front_surface_mesh(t, 0.3, m, NP::face_groups(one_body));
+    REQUIRE(r.cad_defects.size() == 1);
+    CHECK(r.cad_defects[0].kind == AFSM::Cad_defect::coincident_faces);
+    CHECK(r.cad_defects[0].measure > 1); // of the sphere's 12.6
+    CHECK(r.refinement_zones == 0);
+  }
+}

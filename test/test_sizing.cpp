@@ -464,3 +464,24 @@ TEST_CASE("a Cartesian background's size grows with the distance to its box at t
     REQUIRE(h <= std::min(dflt, s + std::sqrt(3.0) * slope * (d + std::sqrt(3.0) * cell)) + 1e-12);
   }
 }
+
+TEST_CASE("a locally refined size is scaled in its balls and graded back outside",
+          "[sizing][repair]") {
+  const AFSM::Uniform_mesh_size_3<K> base(2.0);
+  AFSM::Locally_refined_mesh_size_3<AFSM::Uniform_mesh_size_3<K>> s(base);
+  CHECK(s.spacing(P(0, 0, 0)) == Approx(2.0)); // no zone: the base
+  CHECK(s.min_spacing() == Approx(2.0));
+  s.refine({{{0, 0, 0}, 1.0, 0.5}, {{10, 0, 0}, 1.0, 1.5} /* not a refinement: ignored */});
+  REQUIRE(s.zones().size() == 1);
+  CHECK(s.spacing(P(0.5, 0, 0)) == Approx(1.0)); // inside the radius
+  CHECK(s.spacing(P(1.5, 0, 0)) == Approx(1.5)); // half-way back
+  CHECK(s.spacing(P(0, 2.5, 0)) == Approx(2.0)); // beyond twice the radius
+  CHECK(s.spacing(P(10, 0, 0)) == Approx(2.0));
+  CHECK(s.min_spacing() == Approx(1.0));
+  CHECK(s.min_spacing(CGAL::Bbox_3(5, 5, 5, 6, 6, 6)) == Approx(2.0)); // no zone reaches it
+  CHECK(s.min_spacing(CGAL::Bbox_3(1.5, 0, 0, 3, 1, 1)) == Approx(1.0));
+  // A second zone inside the first: the finer wins.
+  s.refine({{{0, 0, 0}, 0.5, 0.25}});
+  CHECK(s.spacing(P(0.1, 0, 0)) == Approx(0.5));
+  CHECK(s.spacing(P(0.9, 0, 0)) == Approx(1.0));
+}

@@ -12,12 +12,14 @@
 
 #include <CGAL/Advancing_front_surface_mesher/Advancing_front_mesher.h>
 #include <CGAL/Advancing_front_surface_mesher/Brep_validation.h>
+#include <CGAL/Advancing_front_surface_mesher/internal/Intersection_repair.h>
 #include <CGAL/Advancing_front_surface_mesher/Front_priority.h>
 #include <CGAL/Advancing_front_surface_mesher/Geometry/Brep_3.h>
 #include <CGAL/Advancing_front_surface_mesher/Geometry/Brep_builders.h>
 #include <CGAL/Advancing_front_surface_mesher/Geometry/Native_brep_traits_3.h>
 #include <CGAL/Advancing_front_surface_mesher/Mesher_result.h>
 #include <CGAL/Advancing_front_surface_mesher/Mesher_visitor.h>
+#include <CGAL/Advancing_front_surface_mesher/Sizing/Locally_refined_mesh_size_3.h>
 #include <CGAL/Advancing_front_surface_mesher/Sizing/Point_source_mesh_size_3.h>
 #include <CGAL/Advancing_front_surface_mesher/Sizing/Uniform_mesh_size_3.h>
 #include <CGAL/Advancing_front_surface_mesher/parameters.h>
@@ -119,6 +121,81 @@ void exclude_invalid_faces(const Brep_validation_report& validation, std::vector
               faces.end());
 }
 
+// The bodies of an assembly when the caller does not name them: the faces joined through
+// shared mesh edges.
+inline std::vector<std::size_t> connected_faces(const Merged_mesh& m, std::size_t faces) {
+  std::vector<std::size_t> parent(faces);
+  for (std::size_t f = 0; f < faces; ++f)
+    parent[f] = f;
+  const auto root = [&](std::size_t f) {
+    while (parent[f] != f)
+      f = parent[f] = parent[parent[f]];
+    return f;
+  };
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> edges; // (edge, CAD face)
+  edges.reserve(3 * m.triangles.size());
+  for (std::size_t t = 0; t < m.triangles.size(); ++t)
+    for (int k = 0; k < 3; ++k)
+      edges.push_back({Merged_mesh::edge_key(m.triangles[t][k], m.triangles[t][(k + 1) % 3]),
+                       m.triangle_face[t]});
+  std::sort(edges.begin(), edges.end());
+  for (std::size_t k = 1; k < edges.size(); ++k)
+    if (edges[k].first == edges[k - 1].first)
+      parent[root(edges[k].second)] = root(edges[k - 1].second);
+  for (std::size_t f = 0; f < faces; ++f)
+    parent[f] = root(f);
+  return parent;
+}
+
+// Triangle pairs that cut each other after the merge: the faces around those a finer mesh can
+// mend are meshed again with the size halved there, a bounded number of rounds; the face pairs
+// at fault in the CAD are reported instead. The round that left the fewest pairs is kept
+// (refining next to a CAD defect only multiplies its pairs).
+template <class BRepTraits, class Mesher, class Refined, class FaceIndex, class Visitor>
+void repair_intersections(const BRepTraits& brep, Mesher& mesher, Refined& refined,
+                          const std::vector<FaceIndex>& faces, std::vector<Face_mesh>& meshes,
+                          Merged_mesh& merged, std::vector<std::size_t> groups,
+                          std::size_t max_rounds, Visitor& visitor, Mesher_result& result) {
+  if (groups.size() < brep.number_of_faces())
+    groups = connected_faces(merged, brep.number_of_faces());
+  std::optional<std::pair<Merged_mesh, Mesher_result>> best;
+  for (std::size_t round = 0;; ++round) {
+    Intersection_analysis a =
+        Intersection_classifier<BRepTraits, std::vector<Vec3>,
+                                std::vector<std::array<std::uint32_t, 3>>, Refined>(
+            brep, merged.points, merged.triangles, merged.triangle_face, groups, refined)
+            .run();
+    if (round == 0)
+      result.intersecting_pairs_found = long(a.pairs);
+    result.intersecting_pairs_left = long(a.pairs);
+    result.cad_defects = std::move(a.defects);
+    const bool better =
+        !best || result.intersecting_pairs_left < best->second.intersecting_pairs_left;
+    if (a.zones.empty() || round == max_rounds || visitor.stop_requested()) {
+      if (!better) {
+        const std::size_t rounds = result.repair_rounds, zones = result.refinement_zones;
+        merged = std::move(best->first);
+        result = std::move(best->second);
+        result.repair_rounds = rounds;
+        result.refinement_zones = zones;
+      }
+      return;
+    }
+    if (better)
+      best.emplace(merged, result);
+    refined.refine(a.zones);
+    result.refinement_zones += a.zones.size();
+    const Boundary_numbering before = mesher.boundary_numbering();
+    mesher.discretize_curves();
+    result.boundary_splits = mesher.boundary_splits();
+    mesher.remesh_changed(faces, meshes, before, a.zones, result);
+    mesher.split_shared_chords(faces, meshes);
+    result.degenerate_triangles_removed = 0;
+    merged = mesher.merge(faces, meshes, result);
+    ++result.repair_rounds;
+  }
+}
+
 template <class Sizing>
 void check_sizing(const Sizing& sizing) {
   const double h = CGAL::to_double(sizing.min_spacing());
@@ -156,6 +233,14 @@ void check_sizing(const Sizing& sizing) {
 ///   \cgalParamNBegin{skip_invalid_faces} report faces that validation finds unfit as
 ///     `Face_status::invalid_brep` and mesh the others, instead of throwing (default `false`).
 ///     \cgalParamNEnd
+///   \cgalParamNBegin{maximum_repair_rounds} how many times the faces around intersecting
+///     triangle pairs are meshed again with the size halved there (default 3; 0: the mesh is
+///     only checked; the intersections are then counted, not repaired). \cgalParamNEnd
+///   \cgalParamNBegin{face_groups} a range giving each face's body (e.g. its solid): triangles
+///     of different bodies may touch, as in an assembly, and are neither counted nor repaired
+///     (default: the faces joined through shared edges). \cgalParamNEnd
+///   \cgalParamNBegin{repair_intersections} `false`: no intersection check nor repair after
+///     the merge (default `true`). \cgalParamNEnd
 ///   \cgalParamNBegin{visitor} a model of `AdvancingFrontMesherVisitor`. \cgalParamNEnd
 ///   \cgalParamNBegin{verbose} print a summary to `std::cerr` (default `false`). \cgalParamNEnd
 /// \cgalNamedParamsEnd
@@ -228,12 +313,15 @@ Mesher_result advancing_front_surface_mesh(const BRepTraits& brep, const Sizing&
   Visitor_t& visitor = internal::mutable_visitor(given, copy);
   const bool verbose = choose_parameter(get_parameter(np, CGAL::internal_np::verbose), false);
 
-  typename Advancing_front_mesher<BRepTraits, Sizing, Priority_t, Visitor_t>::Options opt;
+  // The size as given until intersections ask for it finer somewhere.
+  using Refined = Locally_refined_mesh_size_3<Sizing>;
+  Refined refined(sizing);
+  using Mesher = Advancing_front_mesher<BRepTraits, Refined, Priority_t, Visitor_t>;
+  typename Mesher::Options opt;
   opt.ideal_point = choose_parameter(get_parameter(np, internal_np::ideal_point_method),
                                      Ideal_point_method::improved);
   opt.enhance = choose_parameter(get_parameter(np, internal_np::enhance), true);
-  Advancing_front_mesher<BRepTraits, Sizing, Priority_t, Visitor_t> mesher(brep, sizing, priority,
-                                                                           visitor, opt);
+  Mesher mesher(brep, refined, priority, visitor, opt);
 
   Mesher_result result;
   for (auto f : brep.faces()) {
@@ -270,8 +358,27 @@ Mesher_result advancing_front_surface_mesh(const BRepTraits& brep, const Sizing&
     if (result.faces[faces[i].id()].status != Face_status::meshed)
       meshes[i].triangles.clear();
   mesher.split_shared_chords(faces, meshes);
-  const Merged_mesh merged = mesher.merge(faces, meshes, result);
+  Merged_mesh merged = mesher.merge(faces, meshes, result);
+  result.seconds_merge = std::chrono::duration<double>(clock::now() - t2).count();
+  if (choose_parameter(get_parameter(np, internal_np::repair_intersections), true)) {
+    const auto t_repair = clock::now();
+    const std::size_t rounds =
+        choose_parameter(get_parameter(np, internal_np::maximum_repair_rounds), std::size_t(3));
+    std::vector<std::size_t> groups;
+    if constexpr (!CGAL::parameters::is_default_parameter<NamedParameters,
+                                                          internal_np::face_groups_t>::value)
+      for (std::size_t g : get_parameter(np, internal_np::face_groups))
+        groups.push_back(g);
+    internal::repair_intersections(brep, mesher, refined, faces, meshes, merged, std::move(groups),
+                                   rounds, visitor, result);
+    result.ideal_point = Ideal_point_statistics();
+    for (const Face_report& r : result.faces)
+      result.ideal_point += r.ideal_point;
+    result.seconds_repair = std::chrono::duration<double>(clock::now() - t_repair).count();
+    visitor.on_stage_finished("repair", result.seconds_repair);
+  }
   std::vector<internal::Face_mesh>().swap(meshes); // the merged arrays hold it all now
+  const auto t3 = clock::now();
   auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
                               get_property_map(CGAL::vertex_point, mesh));
   using GT = boost::graph_traits<FaceGraph>;
@@ -285,7 +392,7 @@ Mesher_result advancing_front_surface_mesh(const BRepTraits& brep, const Sizing&
       get_parameter(np, internal_np::vertex_brep_entity_map),
       CGAL::Constant_property_map<typename GT::vertex_descriptor, Brep_entity>(Brep_entity()));
   mesher.write(merged, mesh, vpm, fpm, ecm, vem, result);
-  result.seconds_merge = std::chrono::duration<double>(clock::now() - t2).count();
+  result.seconds_merge += std::chrono::duration<double>(clock::now() - t3).count();
   visitor.on_stage_finished("merge", result.seconds_merge);
 
   if (verbose) {

@@ -98,10 +98,13 @@ public:
   /// Step 1: the nodes of every B-rep edge, once; both faces of an edge use them.
   void discretize_curves() {
     m_num = internal::Boundary_numbering();
+    m_boundary_splits = 0;
     m_num.number_of_vertices = m_brep.number_of_vertices();
     const std::vector<std::size_t> min_segments = internal::minimum_segments(m_brep);
     for (auto e : m_brep.edges())
-      m_num.edges.push_back(internal::discretize_edge(m_brep, e, m_sizing, min_segments[e.id()]));
+      m_num.edges.push_back(
+          bounds_a_face(e) ? internal::discretize_edge(m_brep, e, m_sizing, min_segments[e.id()])
+                           : unused_edge(e));
     number_boundary_nodes();
     m_discretized = true;
     // A front whose polygon crosses itself cannot be meshed: the crossing segments are halved
@@ -294,7 +297,91 @@ public:
     result.triangles = num_faces(g);
   }
 
+  /// Step 6, after the size was refined in `zones` and the curves discretized again: meshes
+  /// again each face the zones reach or whose boundary nodes moved since `before`; the others
+  /// keep their mesh, with their boundary nodes renumbered. Returns the faces meshed again.
+  template <class Zones>
+  std::size_t remesh_changed(const std::vector<Face_index>& faces, std::vector<Face_mesh>& meshes,
+                             const internal::Boundary_numbering& before, const Zones& zones,
+                             Mesher_result& result) {
+    require_discretized();
+    std::size_t remeshed = 0;
+    for (std::size_t i = 0; i < faces.size(); ++i) {
+      Face_report& r = result.faces[faces[i].id()];
+      if (r.status == Face_status::stopped || r.status == Face_status::invalid_brep)
+        continue;
+      if (!boundary_moved(faces[i], before) && !reached(meshes[i], zones)) {
+        renumber_boundary(meshes[i], before);
+        continue;
+      }
+      if (m_visitor.stop_requested()) {
+        r.status = Face_status::stopped;
+        meshes[i].triangles.clear();
+        continue;
+      }
+      meshes[i] = Face_mesh();
+      r = mesh_face(faces[i], meshes[i]);
+      if (r.status != Face_status::meshed)
+        meshes[i].triangles.clear();
+      ++remeshed;
+    }
+    return remeshed;
+  }
+
 private:
+  // Edges of no face (construction lines, wires of a drawing, often unbounded) are not meshed:
+  // their ends only.
+  bool bounds_a_face(typename BRepTraits::Edge_index e) const {
+    return m_brep.coedges(e).begin() != m_brep.coedges(e).end();
+  }
+  internal::Edge_discretization unused_edge(typename BRepTraits::Edge_index e) const {
+    const auto [t0, t1] = m_brep.parameter_range(e);
+    internal::Edge_discretization d;
+    d.t = {CGAL::to_double(t0), CGAL::to_double(t1)};
+    d.points = {internal::to_vec3(m_brep.point(m_brep.source(e))),
+                internal::to_vec3(m_brep.point(m_brep.target(e)))};
+    return d;
+  }
+
+  bool boundary_moved(Face_index f, const internal::Boundary_numbering& before) const {
+    for (std::size_t l = 0; l < m_brep.number_of_loops(f); ++l)
+      for (auto c : m_brep.loop(f, l)) {
+        const std::size_t e = m_brep.edge(c).id();
+        if (before.edges[e].t != m_num.edges[e].t)
+          return true;
+      }
+    return false;
+  }
+
+  template <class Zones>
+  static bool reached(const Face_mesh& m, const Zones& zones) {
+    if (m.nodes.empty())
+      return false;
+    Vec3 lo = m.nodes[0].point, hi = lo;
+    for (const internal::Face_node& n : m.nodes) {
+      lo = lo.cwiseMin(n.point);
+      hi = hi.cwiseMax(n.point);
+    }
+    for (const auto& z : zones) {
+      const Vec3 c(z.centre[0], z.centre[1], z.centre[2]);
+      if ((c - c.cwiseMax(lo).cwiseMin(hi)).norm() <= 2 * z.radius)
+        return true;
+    }
+    return false;
+  }
+
+  // The face's edges kept their nodes, but other edges' node counts shifted the global ids.
+  void renumber_boundary(Face_mesh& m, const internal::Boundary_numbering& before) const {
+    for (std::size_t k = 0; k < m.boundary_nodes; ++k) {
+      std::size_t& v = m.nodes[k].vertex;
+      if (v < before.number_of_vertices)
+        continue;
+      const auto it = std::upper_bound(before.edge_offset.begin(), before.edge_offset.end(), v);
+      const std::size_t e = std::size_t(it - before.edge_offset.begin()) - 1;
+      v = m_num.edge_offset[e] + (v - before.edge_offset[e]);
+    }
+  }
+
   void number_boundary_nodes() {
     m_num.edge_offset.clear();
     std::size_t next = m_num.number_of_vertices;

@@ -111,6 +111,29 @@ struct Face_report {
   Ideal_point_statistics ideal_point;
 };
 
+/// Two faces at fault in the CAD itself, found where their meshes cut each other and no finer
+/// mesh can mend it: their surfaces cross inside both faces, or one lies on the other (a face
+/// given twice, a sheet overlapping another).
+struct Cad_defect {
+  enum Kind { crossing_faces, coincident_faces } kind = crossing_faces;
+  std::array<std::size_t, 2> faces{};
+  /// Crossing: how far one face passes through the other's surface; coincident: the area of
+  /// one that lies on the other (of the triangles that overlap).
+  double measure = 0;
+  std::size_t triangle_pairs = 0; ///< intersecting triangle pairs between the two faces
+
+  std::string description() const {
+    const std::string a = std::to_string(faces[0]), b = std::to_string(faces[1]);
+    if (kind == coincident_faces)
+      return "faces " + a + " and " + b + " lie on one another (overlap of area " +
+             std::to_string(measure) + ", " + std::to_string(triangle_pairs) +
+             " intersecting triangle pairs)";
+    return "faces " + a + " and " + b + " cross each other (one passes " + std::to_string(measure) +
+           " through the other's surface, " + std::to_string(triangle_pairs) +
+           " intersecting triangle pairs)";
+  }
+};
+
 /// The report of a whole run.
 struct Mesher_result {
   std::vector<Face_report> faces;
@@ -122,7 +145,14 @@ struct Mesher_result {
   /// Boundary segments halved where a face's initial front crossed itself in the parameter
   /// plane (curves closer than the sagitta of their chords).
   std::size_t boundary_splits = 0;
+  /// Intersecting triangle pairs after the merge (-1: not checked), before and after the
+  /// faces around them were meshed again finer, and how many rounds that took.
+  long intersecting_pairs_found = -1, intersecting_pairs_left = -1;
+  std::size_t repair_rounds = 0;
+  std::size_t refinement_zones = 0; ///< balls in which the size was halved
+  std::vector<Cad_defect> cad_defects;
   double seconds_discretize = 0, seconds_triangulate = 0, seconds_enhance = 0, seconds_merge = 0;
+  double seconds_repair = 0; ///< finding intersections and meshing again around them
   Ideal_point_statistics ideal_point;
 
   std::size_t failed_faces() const {

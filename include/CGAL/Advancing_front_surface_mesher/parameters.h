@@ -25,6 +25,9 @@ enum faces_to_mesh_t { faces_to_mesh };
 enum maximum_number_of_triangles_t { maximum_number_of_triangles };
 enum vertex_brep_entity_map_t { vertex_brep_entity_map };
 enum skip_invalid_faces_t { skip_invalid_faces };
+enum repair_intersections_t { repair_intersections };
+enum maximum_repair_rounds_t { maximum_repair_rounds };
+enum face_groups_t { face_groups };
 } // namespace internal_np
 
 namespace parameters {
@@ -53,6 +56,13 @@ CGAL_AFSM_NAMED_PARAMETER(vertex_brep_entity_map)
 /// `true`: a face that validation finds unfit is reported as `Face_status::invalid_brep` and the
 /// others are meshed; `false` (default): `Invalid_brep` is thrown.
 CGAL_AFSM_NAMED_PARAMETER(skip_invalid_faces)
+/// `false`: the merged mesh is not checked for triangles that cut each other, nor repaired.
+CGAL_AFSM_NAMED_PARAMETER(repair_intersections)
+/// Rounds of meshing again, finer, around intersecting triangle pairs (`std::size_t`, default 3).
+CGAL_AFSM_NAMED_PARAMETER(maximum_repair_rounds)
+/// A range (`std::size_t` per face id) naming each face's body: intersections between bodies
+/// are contacts of an assembly, not repaired.
+CGAL_AFSM_NAMED_PARAMETER(face_groups)
 
 #undef CGAL_AFSM_NAMED_PARAMETER
 

@@ -104,8 +104,11 @@ Brep_rasterization rasterize_brep(const Traits& tr, const Rasterization_paramete
   std::vector<std::vector<Raster_segment>> segments(tr.number_of_edges());
   for (auto e : tr.edges()) {
     segments[e.id()] = rasterize_curve(tr, e, edge_p[e.id()]);
+    // A curve shorter than Lmin asks for its own length, but not below a tenth of Lmin: an
+    // edge of a few tolerances (a sliver left by the CAD) would otherwise ask for millions of
+    // triangles around it.
     for (const Raster_segment& s : segments[e.id()])
-      r.boxes.push_back({s.box, s.length});
+      r.boxes.push_back({s.box, std::max(s.length, 0.1 * edge_p[e.id()].min_length)});
   }
   r.curve_boxes = r.boxes.size();
   const auto of_edge = [&](typename Traits::Edge_index e) -> const std::vector<Raster_segment>& {

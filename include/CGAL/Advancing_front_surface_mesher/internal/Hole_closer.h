@@ -178,7 +178,7 @@ private:
   // Centroids of hole triangles with an edge longer than 1.5 target lengths, kept at half a
   // length from the triangle's corners, in rounds, up to a bound on the number of nodes.
   bool refine(const Sides& sides) {
-    const std::size_t limit = 4 * sides.size() * sides.size() + 10000;
+    const std::size_t limit = node_budget(sides);
     for (int round = 0; round < 64; ++round) {
       std::vector<Vec2> add;
       for (Fh f : m_cdt.finite_face_handles()) {
@@ -213,6 +213,23 @@ private:
         return false;
     }
     return true;
+  }
+
+  // Twice the nodes the holes' area asks for in the metric (the integral of sqrt(det M) over
+  // the unit triangle's area), so that a tiny metric cannot make the refinement endless.
+  std::size_t node_budget(const Sides& sides) const {
+    double area = 0;
+    for (Fh f : m_cdt.finite_face_handles()) {
+      if (f->info() != 1)
+        continue;
+      const Vec2 &a = uv_of(f->vertex(0)), &b = uv_of(f->vertex(1)), &c = uv_of(f->vertex(2));
+      const Eigen::Matrix2d m = m_g.local_metric((a + b + c) / 3).uv;
+      const Vec2 u = b - a, v = c - a;
+      area +=
+          0.5 * std::abs(u.x() * v.y() - u.y() * v.x()) * std::sqrt(std::max(m.determinant(), 0.0));
+    }
+    const double triangles = area / 0.4330127018922193;
+    return std::size_t(std::min(1e8, triangles + 4.0 * double(sides.size()) + 1000));
   }
 
   const Vec2& uv_of(Vh v) const { return m_mesh.nodes[node_of(v)].uv; }

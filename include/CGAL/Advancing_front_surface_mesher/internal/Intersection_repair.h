@@ -1,0 +1,269 @@
+// Copyright (c) 2026 The Advancing_front_surface_mesher authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Author(s): The Advancing_front_surface_mesher authors
+
+#ifndef CGAL_ADVANCING_FRONT_SURFACE_MESHER_INTERNAL_INTERSECTION_REPAIR_H
+#define CGAL_ADVANCING_FRONT_SURFACE_MESHER_INTERNAL_INTERSECTION_REPAIR_H
+
+// The triangle pairs of a merged mesh that cut each other, sorted into what a finer mesh mends
+// (chords of curved faces cutting a close neighbour: thin walls, small dihedral angles, folds)
+// and what it cannot, because the CAD itself is at fault: two faces whose surfaces cross, or
+// that lie on one another. The test is on the CAD, not on the mesh: the vertices of a mesh
+// triangle lie exactly on their own face's surface, so when those of one face are found on both
+// sides of the other face's surface, well beyond the tolerances, the surfaces cross.
+
+#include <CGAL/Advancing_front_surface_mesher/Mesh_quality.h>
+#include <CGAL/Advancing_front_surface_mesher/Mesher_result.h>
+#include <CGAL/Advancing_front_surface_mesher/Sizing/Locally_refined_mesh_size_3.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <unordered_map>
+#include <unordered_set>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Advancing_front_surface_mesher {
+namespace internal {
+
+struct Intersection_analysis {
+  std::size_t pairs = 0; ///< triangle pairs of one body that intersect
+  std::vector<Refinement_zone> zones;
+  std::vector<Cad_defect> defects;
+};
+
+/// What the intersecting pairs of a mesh (`points`, `triangles`, the CAD face of each) say.
+/// New zones halve the current size of `sizing` (a `Locally_refined_mesh_size_3`) around the
+/// pairs a finer mesh can mend.
+template <class BRepTraits, class Points, class Triangles, class Refined>
+class Intersection_classifier {
+  using Point_3 = typename BRepTraits::Point_3;
+
+public:
+  /// `group[f]`: the body of CAD face f; pairs between bodies are contacts of an assembly.
+  Intersection_classifier(const BRepTraits& brep, const Points& points, const Triangles& triangles,
+                          const std::vector<std::uint32_t>& triangle_face,
+                          const std::vector<std::size_t>& group, const Refined& sizing)
+      : m_brep(brep), m_p(points), m_t(triangles), m_face(triangle_face), m_group(group),
+        m_sizing(sizing) {}
+
+  Intersection_analysis run() {
+    Intersection_analysis out;
+    std::vector<std::array<double, 3>> pts(m_p.size());
+    for (std::size_t i = 0; i < m_p.size(); ++i)
+      pts[i] = {m_p[i].x(), m_p[i].y(), m_p[i].z()};
+    std::vector<std::array<std::size_t, 3>> tris(m_t.size());
+    for (std::size_t i = 0; i < m_t.size(); ++i)
+      tris[i] = {m_t[i][0], m_t[i][1], m_t[i][2]};
+    std::vector<std::pair<std::size_t, std::size_t>> pairs = self_intersecting_pairs(pts, tris);
+    pairs.erase(std::remove_if(pairs.begin(), pairs.end(),
+                               [&](const auto& q) {
+                                 return m_group[m_face[q.first]] != m_group[m_face[q.second]];
+                               }),
+                pairs.end());
+    std::sort(pairs.begin(), pairs.end()); // whatever order the search found them in
+    out.pairs = pairs.size();
+    if (pairs.empty())
+      return out;
+    index_vertex_faces(pairs);
+    // Pairs by face pair; the CAD is asked about a face pair once, on a sample of its pairs.
+    std::map<std::pair<std::uint32_t, std::uint32_t>, std::vector<std::size_t>> by_faces;
+    for (std::size_t k = 0; k < pairs.size(); ++k) {
+      const std::uint32_t f = m_face[pairs[k].first], g = m_face[pairs[k].second];
+      by_faces[{std::min(f, g), std::max(f, g)}].push_back(k);
+    }
+    std::unordered_set<std::uint64_t> zone_cells;
+    for (const auto& [fg, ks] : by_faces) {
+      if (fg.first != fg.second)
+        if (std::optional<Cad_defect> d = cad_defect(fg.first, fg.second, pairs, ks)) {
+          out.defects.push_back(*d);
+          continue;
+        }
+      for (std::size_t k : ks)
+        add_zone(pairs[k], zone_cells, out.zones);
+    }
+    return out;
+  }
+
+private:
+  // For the vertices of intersecting triangles, the CAD faces whose triangles use them: a
+  // vertex on face g's boundary lies on g's surface by construction and says nothing.
+  void index_vertex_faces(const std::vector<std::pair<std::size_t, std::size_t>>& pairs) {
+    for (const auto& [i, j] : pairs)
+      for (std::size_t t : {i, j})
+        for (std::uint32_t v : m_t[t])
+          m_vertex_faces[v];
+    for (std::size_t t = 0; t < m_t.size(); ++t)
+      for (std::uint32_t v : m_t[t]) {
+        auto it = m_vertex_faces.find(v);
+        if (it != m_vertex_faces.end() &&
+            std::find(it->second.begin(), it->second.end(), m_face[t]) == it->second.end())
+          it->second.push_back(m_face[t]);
+      }
+  }
+  bool on_face(std::uint32_t v, std::uint32_t f) const {
+    const auto& fs = m_vertex_faces.at(v);
+    return std::find(fs.begin(), fs.end(), f) != fs.end();
+  }
+
+  // The signed distances from surface g of the vertices of triangle t that are not g's own,
+  // found near triangle `near` of g (a foot far from it is another part of the surface); 0 for
+  // those within `eps` of it.
+  std::vector<double> sides(std::size_t t, std::uint32_t g, std::size_t near, double eps) const {
+    std::vector<double> s;
+    const auto& q = m_t[near];
+    const auto c = (m_p[q[0]] + m_p[q[1]] + m_p[q[2]]) / 3;
+    double reach = 0;
+    for (int k = 0; k < 3; ++k)
+      reach = std::max(reach, (m_p[q[k]] - m_p[q[(k + 1) % 3]]).norm());
+    for (std::uint32_t v : m_t[t]) {
+      if (on_face(v, g))
+        continue;
+      const auto& p = m_p[v];
+      const typename BRepTraits::Face_index face(g);
+      const auto r = m_brep.project(face, Point_3(p.x(), p.y(), p.z()));
+      // A foot past a pole (outside the bounds of a direction that does not wrap) has the
+      // surface's normal turned over.
+      if (!r.success || !inside_bounds(face, r.uv))
+        continue;
+      const auto foot = to_vec3(r.point);
+      if ((foot - c).norm() > 2 * reach + (p - c).norm())
+        continue;
+      // No side at a pole or a collapsed edge: the normal is not defined there.
+      const auto e = m_brep.evaluate(face, r.uv, 1);
+      const Vec3 du = to_vec3(e.du), dv = to_vec3(e.dv);
+      Vec3 n = du.cross(dv);
+      if (!(n.norm() > 1e-4 * std::max(du.squaredNorm(), dv.squaredNorm())))
+        continue;
+      n.normalize();
+      // A foot clamped to the face's parameter bounds is no orthogonal projection: its side
+      // says nothing about where p is.
+      const double along = (p - foot).dot(n), d = (p - foot).norm();
+      if (d <= eps)
+        s.push_back(0);
+      else if (std::abs(along) >= 0.99 * d)
+        s.push_back(along);
+    }
+    return s;
+  }
+
+  // Faces f and g at fault in the CAD: on a sample of their pairs, each triangle's vertices are
+  // tested against the other face's surface.
+  std::optional<Cad_defect>
+  cad_defect(std::uint32_t f, std::uint32_t g,
+             const std::vector<std::pair<std::size_t, std::size_t>>& pairs,
+             const std::vector<std::size_t>& ks) const {
+    const double eps = 100 * std::max(CGAL::to_double(m_brep.tolerance(face(f))),
+                                      CGAL::to_double(m_brep.tolerance(face(g))));
+    const std::size_t samples = std::min<std::size_t>(ks.size(), 12);
+    std::size_t crossing = 0, lying = 0;
+    double depth = 0;
+    for (std::size_t s = 0; s < samples; ++s) {
+      const auto [i, j] = pairs[ks[s * ks.size() / samples]];
+      const std::size_t a = m_face[i] == f ? i : j, b = a == i ? j : i;
+      bool crosses = false, lies = false;
+      for (const auto& [t, other, near] : {std::array<std::size_t, 3>{a, g, b}, {b, f, a}}) {
+        const std::vector<double> d = sides(t, std::uint32_t(other), near, eps);
+        if (d.empty())
+          continue;
+        const double hi = *std::max_element(d.begin(), d.end()),
+                     lo = *std::min_element(d.begin(), d.end());
+        if (hi > eps && lo < -eps) {
+          crosses = true;
+          depth = std::max(depth, std::min(hi, -lo));
+        }
+        if (hi <= eps && lo >= -eps)
+          lies = true;
+      }
+      crossing += crosses;
+      lying += lies && !crosses;
+    }
+    if (ks.size() < 3) // too little to blame the CAD for
+      return std::nullopt;
+    Cad_defect d;
+    d.faces = {f, g};
+    d.triangle_pairs = ks.size();
+    if (2 * lying > samples) {
+      d.kind = Cad_defect::coincident_faces;
+      d.measure = overlap_area(f, g, pairs, ks);
+      return d;
+    }
+    if (3 * crossing >= samples && crossing > 0) {
+      d.kind = Cad_defect::crossing_faces;
+      d.measure = depth;
+      return d;
+    }
+    return std::nullopt;
+  }
+
+  // The area of the triangles of either face that take part in the pairs, the smaller of the
+  // two: how much of one face lies on the other.
+  double overlap_area(std::uint32_t f, std::uint32_t g,
+                      const std::vector<std::pair<std::size_t, std::size_t>>& pairs,
+                      const std::vector<std::size_t>& ks) const {
+    std::unordered_set<std::size_t> seen;
+    double area[2] = {0, 0};
+    for (std::size_t k : ks)
+      for (std::size_t t : {pairs[k].first, pairs[k].second})
+        if (seen.insert(t).second) {
+          const auto& q = m_t[t];
+          area[m_face[t] == g && f != g] +=
+              0.5 * (m_p[q[1]] - m_p[q[0]]).cross(m_p[q[2]] - m_p[q[0]]).norm();
+        }
+    return std::min(area[0], area[1]);
+  }
+
+  // A ball around the pair at half the size there; one per cell of that size.
+  void add_zone(const std::pair<std::size_t, std::size_t>& pair,
+                std::unordered_set<std::uint64_t>& cells,
+                std::vector<Refinement_zone>& zones) const {
+    Vec3 c = Vec3::Zero();
+    double longest = 0;
+    for (std::size_t t : {pair.first, pair.second})
+      for (int k = 0; k < 3; ++k) {
+        c += m_p[m_t[t][k]] / 6;
+        longest = std::max(longest, (m_p[m_t[t][k]] - m_p[m_t[t][(k + 1) % 3]]).norm());
+      }
+    const double h = std::max(
+        longest, CGAL::to_double(m_sizing.spacing(typename Refined::Point_3(c.x(), c.y(), c.z()))));
+    const auto cell = [&](double x) { return std::uint64_t(std::int64_t(std::floor(x / h))); };
+    const std::uint64_t key =
+        (cell(c.x()) * 73856093u) ^ (cell(c.y()) * 19349663u) ^ (cell(c.z()) * 83492791u);
+    if (!cells.insert(key).second)
+      return;
+    const std::array<double, 3> centre{c.x(), c.y(), c.z()};
+    zones.push_back({centre, 1.5 * h, 0.5 * m_sizing.factor(centre)});
+  }
+
+  template <class Face, class Uv>
+  bool inside_bounds(Face f, const Uv& uv) const {
+    const auto b = m_brep.parameter_bounds(f);
+    const double u = CGAL::to_double(uv.x()), v = CGAL::to_double(uv.y());
+    const double mu = 1e-9 * (1 + b.u.length()), mv = 1e-9 * (1 + b.v.length());
+    return (m_brep.is_u_periodic(f) || (u >= b.u.min - mu && u <= b.u.max + mu)) &&
+           (m_brep.is_v_periodic(f) || (v >= b.v.min - mv && v <= b.v.max + mv));
+  }
+
+  static typename BRepTraits::Face_index face(std::uint32_t f) {
+    return typename BRepTraits::Face_index(f);
+  }
+
+  const BRepTraits& m_brep;
+  const Points& m_p;
+  const Triangles& m_t;
+  const std::vector<std::uint32_t>& m_face;
+  const std::vector<std::size_t>& m_group;
+  const Refined& m_sizing;
+  std::unordered_map<std::uint32_t, std::vector<std::uint32_t>> m_vertex_faces;
+};
+
+} // namespace internal
+} // namespace Advancing_front_surface_mesher
+} // namespace CGAL
+
+#endif
