@@ -428,6 +428,12 @@ int run_mesh(const Mesh_options& o) {
     }
     r.seconds.emplace_back("write", clock.lap());
   }
+  // What the CAD is blamed for, or was mended of, on the error stream too (with --quiet).
+  for (const auto& [f, g] : r.dropped_faces)
+    std::cerr << "afsm: " << o.input << ": CAD repair: face " << f << " left out, it lies on face "
+              << g << "\n";
+  for (const AFSM::Cad_defect& d : r.result.cad_defects)
+    std::cerr << "afsm: " << o.input << ": CAD defect: " << d.description() << "\n";
   return finish(r, o, r.success ? ok : r.cad_at_fault() ? cad_defect : failed);
 }
 

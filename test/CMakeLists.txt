@@ -210,6 +210,20 @@ if(AFSM_WITH_OCCT)
                 bug25837_S.igs)
     afsm_case(extended_${model} ${extended}/${model} NEEDS_FILE CHECK_REPORT)
   endforeach()
+  # Repairs of this session's kind: a sphere whose outer loop BRepTools mistakes for a hole
+  # (trj4_s1-ai), thin concentric spheres whose chords cut each other, meshed again finer
+  # (trj3_s1-ac), two interpenetrating boxes sewn into one shell named as a CAD defect (BIGES),
+  # a face given twice left out on request (trj1_t4m-pe).
+  afsm_case(extended_outer_loop ${extended}/trj4_s1-ai-214.stp NEEDS_FILE CHECK_REPORT
+            ARGS --relative-size 0.02)
+  afsm_case(extended_thin_walls ${extended}/trj3_s1-ac-214.stp NEEDS_FILE CHECK_REPORT
+            ARGS --relative-size 0.02)
+  afsm_case(extended_crossing_faces ${extended}/BIGES.igs NEEDS_FILE EXIT 5
+            MESSAGE "CAD defect: faces [0-9]+ and [0-9]+ cross each other")
+  afsm_case(extended_duplicate_face ${extended}/trj1_t4m-pe.stp NEEDS_FILE EXIT 5
+            MESSAGE "CAD defect: faces 6 and 10 lie on one another" ARGS --relative-size 0.02)
+  afsm_case(extended_drop_duplicates ${extended}/trj1_t4m-pe.stp NEEDS_FILE CHECK_REPORT
+            ARGS --relative-size 0.02 --drop-duplicates)
   # A face whose bound the file lacks: refused by name, not a crash inside the reader.
   afsm_case(extended_missing_bound ${extended}/bug33665.step NEEDS_FILE EXIT 2
             MESSAGE "face entity #17 refers to a bound the file does not hold")

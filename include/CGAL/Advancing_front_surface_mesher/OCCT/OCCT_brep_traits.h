@@ -20,6 +20,7 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
 #include <BRepTools.hxx>
+#include <ShapeAnalysis.hxx>
 #include <BRepTools_WireExplorer.hxx>
 #include <BRep_Tool.hxx>
 #include <Geom2d_Curve.hxx>
@@ -415,7 +416,12 @@ private:
     fc.v_period = fc.view.v_periodic ? fc.view.s->VPeriod() : 0;
     fc.tolerance = BRep_Tool::Tolerance(f);
     const Face_index fi(m_faces.size());
-    const TopoDS_Wire outer = BRepTools::OuterWire(f);
+    // BRepTools picks the wire of the largest box: on a closed surface (a sphere bounded by its
+    // seam and poles, with a hole as large as the face) that may be a hole. ShapeAnalysis picks
+    // the wire that its orientation makes the outer one.
+    TopoDS_Wire outer = ShapeAnalysis::OuterWire(f);
+    if (outer.IsNull())
+      outer = BRepTools::OuterWire(f);
     std::vector<TopoDS_Wire> wires;
     if (!outer.IsNull())
       wires.push_back(outer);
