@@ -149,8 +149,8 @@ inline std::vector<std::size_t> connected_faces(const Merged_mesh& m, std::size_
 
 // Triangle pairs that cut each other after the merge: the faces around those a finer mesh can
 // mend are meshed again with the size halved there, a bounded number of rounds; the face pairs
-// at fault in the CAD are reported instead. The round that left the fewest pairs is kept
-// (refining next to a CAD defect only multiplies its pairs).
+// at fault in the CAD are reported instead. The round that left the fewest pairs is kept, and
+// the rounds stop when the pairs multiply (refining next to a CAD defect only adds to them).
 template <class BRepTraits, class Mesher, class Refined, class FaceIndex, class Visitor>
 void repair_intersections(const BRepTraits& brep, Mesher& mesher, Refined& refined,
                           const std::vector<FaceIndex>& faces, std::vector<Face_mesh>& meshes,
@@ -171,7 +171,11 @@ void repair_intersections(const BRepTraits& brep, Mesher& mesher, Refined& refin
     result.cad_defects = std::move(a.defects);
     const bool better =
         !best || result.intersecting_pairs_left < best->second.intersecting_pairs_left;
-    if (a.zones.empty() || round == max_rounds || visitor.stop_requested()) {
+    // Pairs that multiply as the size shrinks (beyond the few a settling mesh moves around) are
+    // not a mesh's: stop there.
+    const bool diverging =
+        best && result.intersecting_pairs_left > 2 * best->second.intersecting_pairs_left + 100;
+    if (a.zones.empty() || round == max_rounds || diverging || visitor.stop_requested()) {
       if (!better) {
         const std::size_t rounds = result.repair_rounds, zones = result.refinement_zones;
         merged = std::move(best->first);
