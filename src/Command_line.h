@@ -50,6 +50,7 @@ struct Mesh_options {
   std::string priority = "old-sides-first";
   std::string ideal_point = "improved";
   bool enhance = true;
+  bool check_3d = false; ///< the 3D check on every candidate triangle
   bool allow_partial = false;
   bool self_intersections = true;
   std::size_t repair_rounds = 3; ///< meshing again finer around intersecting triangles
@@ -191,6 +192,8 @@ inline po::options_description mesh_option_descriptions(Mesh_options& o, std::st
       "front priority: old-sides-first or shortest-side-first")(
       "ideal-point", po::value(&o.ideal_point)->default_value(o.ideal_point),
       "ideal-point method: improved or standard")("no-enhance", "skip edge swaps and smoothing")(
+      "check-3d", "check every new triangle against its face's mesh in 3D (by default only "
+                  "where the parametrization is distorted)")(
       "report", po::value(&o.report), "write a JSON report (per face, stages, quality, checks)")(
       "allow-partial", "write the mesh even when faces failed or checks failed")(
       "no-self-intersection-check", "skip the (costly) self-intersection test and its repair")(
@@ -326,6 +329,7 @@ inline std::optional<Mesh_options> parse_mesh_options(const std::vector<std::str
   if (!faces.empty())
     o.faces = parse_id_list(faces, "faces");
   o.enhance = vm.count("no-enhance") == 0;
+  o.check_3d = vm.count("check-3d") > 0;
   o.allow_partial = vm.count("allow-partial") > 0;
   o.self_intersections = vm.count("no-self-intersection-check") == 0;
   o.drop_duplicates = vm.count("drop-duplicates") > 0;

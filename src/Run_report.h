@@ -139,6 +139,12 @@ inline nlohmann::ordered_json to_json(const Run_report& r) {
   j["failed_faces"] = r.result.failed_faces();
   j["fallback_faces"] = r.result.fallback_faces();
   j["boundary_splits"] = r.result.boundary_splits;
+  std::size_t checks_3d = 0, rejected_3d = 0;
+  for (const auto& f : r.result.faces) {
+    checks_3d += f.checks_3d;
+    rejected_3d += f.rejected_3d;
+  }
+  j["check_3d"] = {{"candidates", checks_3d}, {"rejected", rejected_3d}};
   j["intersection_repair"] = {{"pairs_found", r.result.intersecting_pairs_found},
                               {"pairs_left", r.result.intersecting_pairs_left},
                               {"rounds", r.result.repair_rounds},
@@ -200,6 +206,8 @@ inline nlohmann::ordered_json to_json(const Run_report& r) {
       jf["reason"] = f.reason;
     if (f.fallback_sides > 0)
       jf["fallback"] = {{"sides", f.fallback_sides}, {"nodes", f.fallback_nodes}};
+    if (f.checks_3d > 0)
+      jf["check_3d"] = {{"candidates", f.checks_3d}, {"rejected", f.rejected_3d}};
     faces.push_back(jf);
   }
   j["faces"] = faces;

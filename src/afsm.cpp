@@ -228,17 +228,20 @@ AFSM::Mesher_result mesh_with(const Traits& brep, const Sizing& size, Mesh& mesh
       AFSM_np::skip_invalid_faces(
           true,
           AFSM_np::faces_to_mesh(
-              faces, AFSM_np::front_priority(
-                         Priority(),
-                         AFSM_np::ideal_point_method(
-                             method, AFSM_np::enhance(
-                                         o.enhance, AFSM_np::maximum_number_of_triangles(
-                                                        o.max_triangles,
-                                                        AFSM_np::repair_intersections(
-                                                            o.self_intersections,
-                                                            AFSM_np::maximum_repair_rounds(
-                                                                o.repair_rounds,
-                                                                AFSM_np::face_groups(groups)))))))))
+              faces,
+              AFSM_np::front_priority(
+                  Priority(),
+                  AFSM_np::ideal_point_method(
+                      method, AFSM_np::enhance(o.enhance,
+                                               AFSM_np::maximum_number_of_triangles(
+                                                   o.max_triangles,
+                                                   AFSM_np::repair_intersections(
+                                                       o.self_intersections,
+                                                       AFSM_np::maximum_repair_rounds(
+                                                           o.repair_rounds,
+                                                           AFSM_np::face_groups(
+                                                               groups, AFSM_np::check_3d_everywhere(
+                                                                           o.check_3d))))))))))
           .visitor(std::ref(progress))
           .face_patch_map(fp));
 }

@@ -13,6 +13,7 @@
 
 #include <CGAL/Polygon_mesh_processing/orientation.h>
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
+#include <CGAL/Polygon_mesh_processing/shape_predicates.h>
 #include <CGAL/Polyhedron_3.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/helpers.h>
@@ -671,6 +672,60 @@ TEST_CASE("loops touching at a vertex mesh", "[mesher][robustness]") {
     CHECK(o.result.nonmanifold_edges == 0);
     CHECK_FALSE(PMP::does_self_intersect(o.mesh));
   }
+}
+
+TEST_CASE("the 3D check can be forced on every candidate and keeps the mesh valid",
+          "[mesher][robustness][3d check]") {
+  const AFSM::Brep_3 b = AFSM::make_nurbs_body();
+  const Traits t(b);
+  Output plain, forced;
+  mesh_into(t, 0.12, plain);
+  mesh_into(t, 0.12, forced, NP::check_3d_everywhere(true));
+  REQUIRE(forced.result.is_success());
+  std::size_t checked = 0, accepted_plain = 0;
+  for (const auto& f : forced.result.faces) {
+    CHECK(f.checks_3d >= f.triangles); // every triangle made by the front was checked
+    checked += f.checks_3d;
+  }
+  for (const auto& f : plain.result.faces)
+    accepted_plain += f.checks_3d;
+  CHECK(checked > accepted_plain); // by default only the distorted places are
+  CHECK(CGAL::is_closed(forced.mesh));
+  CHECK_FALSE(PMP::does_self_intersect(forced.mesh));
+}
+
+TEST_CASE("a pole reached through two vertices is one mesh vertex", "[mesher][robustness]") {
+  // A lune of the unit sphere, 0 <= u <= pi/2, whose meridians end at two vertices at the north
+  // pole, joined there by a degenerate edge (as CAD writers often give it).
+  constexpr double hp = AFSM::internal::pi / 2;
+  AFSM::Brep_3 b;
+  const auto s = b.add_vertex(Vec3(0, 0, -1)), n1 = b.add_vertex(Vec3(0, 0, 1)),
+             n2 = b.add_vertex(Vec3(0, 0, 1));
+  const auto m0 = b.add_edge(
+      AFSM::Circle_arc<3>(Vec3::Zero(), Vec3::UnitX(), Vec3::UnitZ(), 1, -hp, hp), s, n1);
+  const auto m1 = b.add_edge(
+      AFSM::Circle_arc<3>(Vec3::Zero(), Vec3::UnitY(), Vec3::UnitZ(), 1, -hp, hp), s, n2);
+  const auto ps = b.add_degenerate_edge(s, {0, hp});
+  const auto pn = b.add_degenerate_edge(n1, n2, {0, hp});
+  const auto f = b.add_face(AFSM::Sphere(AFSM::Frame(), 1));
+  b.add_loop(f,
+             {{ps, false, AFSM::Line_segment<2>(AFSM::Vec2(0, -hp), AFSM::Vec2(hp, -hp), 0, hp)},
+              {m1, false, AFSM::Line_segment<2>(AFSM::Vec2(hp, -hp), AFSM::Vec2(hp, hp), -hp, hp)},
+              {pn, true, AFSM::Line_segment<2>(AFSM::Vec2(0, hp), AFSM::Vec2(hp, hp), 0, hp)},
+              {m0, true, AFSM::Line_segment<2>(AFSM::Vec2(0, -hp), AFSM::Vec2(0, hp), -hp, hp)}});
+  const Traits t(b);
+  Output o;
+  mesh_into(t, 0.2, o);
+  REQUIRE(o.result.failed_faces() == 0);
+  std::size_t at_pole = 0;
+  for (auto v : o.mesh.vertices()) {
+    CHECK_FALSE(o.mesh.is_isolated(v));
+    at_pole += (o.mesh.point(v) - K::Point_3(0, 0, 1)).squared_length() < 1e-20;
+  }
+  CHECK(at_pole == 1);
+  for (auto fc : o.mesh.faces())
+    CHECK_FALSE(PMP::is_degenerate_triangle_face(fc, o.mesh));
+  CHECK_FALSE(PMP::does_self_intersect(o.mesh));
 }
 
 namespace {

@@ -11,6 +11,7 @@
 #include <CGAL/Advancing_front_surface_mesher/Sizing/Source_mesh_size_3.h>
 #include <CGAL/Advancing_front_surface_mesher/Sizing/Tetrahedral_background_mesh_size_3.h>
 #include <CGAL/Advancing_front_surface_mesher/Sizing/Uniform_mesh_size_3.h>
+#include <CGAL/Advancing_front_surface_mesher/internal/Triangle_hash_3.h>
 
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
 #include <CGAL/Random.h>
@@ -105,6 +106,38 @@ TEST_CASE("thousands of sources: the index finds what a linear scan finds", "[si
     const CGAL::Bbox_3 box(p.x() - 0.3, p.y() - 0.3, p.z() - 0.3, p.x(), p.y(), p.z());
     REQUIRE(s.min_spacing(box) <= s.spacing(p) * (1 + 1e-12));
   }
+}
+
+TEST_CASE("the front's 3D triangle index finds every box a linear scan finds", "[index]") {
+  // Boxes of mixed sizes (some far larger than a cell, as a coarse boundary's triangles are),
+  // inserted as a front makes them and queried in between.
+  CGAL::Random rnd(7);
+  AFSM::internal::Triangle_hash_3 index;
+  index.reset(0.1);
+  std::vector<std::pair<AFSM::Vec3, AFSM::Vec3>> boxes;
+  std::size_t checked = 0;
+  for (std::uint32_t id = 0; id < 3000; ++id) {
+    const AFSM::Vec3 lo(rnd.get_double(-1, 1), rnd.get_double(-1, 1), rnd.get_double(-1, 1));
+    const double e = id % 50 == 0 ? 1.5 : rnd.get_double(0, 0.15);
+    const AFSM::Vec3 hi = lo + AFSM::Vec3(e, rnd.get_double(0, e), e / 2);
+    boxes.push_back({lo, hi});
+    index.insert(id, lo, hi);
+    if (id % 100 != 0)
+      continue;
+    const AFSM::Vec3 q(rnd.get_double(-1, 1), rnd.get_double(-1, 1), rnd.get_double(-1, 1));
+    const AFSM::Vec3 qhi = q + AFSM::Vec3::Constant(0.2);
+    std::vector<int> seen(boxes.size(), 0);
+    index.for_each(q, qhi, [&](std::uint32_t i) { ++seen[i]; });
+    for (std::size_t i = 0; i < boxes.size(); ++i) {
+      const bool meets = (boxes[i].first.array() <= qhi.array()).all() &&
+                         (q.array() <= boxes[i].second.array()).all();
+      CHECK(seen[i] <= 1); // once, whatever the cells it is in
+      if (meets)
+        CHECK(seen[i] == 1);
+      checked += meets;
+    }
+  }
+  CHECK(checked > 100);
 }
 
 TEST_CASE("changes are seen by the next query and reported as changed regions", "[sizing]") {

@@ -325,6 +325,8 @@ Mesher_result advancing_front_surface_mesh(const BRepTraits& brep, const Sizing&
   opt.ideal_point = choose_parameter(get_parameter(np, internal_np::ideal_point_method),
                                      Ideal_point_method::improved);
   opt.enhance = choose_parameter(get_parameter(np, internal_np::enhance), true);
+  opt.check_3d_everywhere =
+      choose_parameter(get_parameter(np, internal_np::check_3d_everywhere), false);
   Mesher mesher(brep, refined, priority, visitor, opt);
 
   Mesher_result result;

@@ -88,7 +88,8 @@ public:
   struct Options {
     Ideal_point_method ideal_point = Ideal_point_method::improved;
     bool enhance = true;
-    std::size_t max_steps = 0; ///< per face; 0: from the face's expected triangle count
+    std::size_t max_steps = 0;        ///< per face; 0: from the face's expected triangle count
+    bool check_3d_everywhere = false; ///< the 3D check on every candidate, not only where distorted
   };
 
   Advancing_front_mesher(const BRepTraits& brep, const Sizing& sizing, const Priority& priority,
@@ -100,6 +101,7 @@ public:
     m_num = internal::Boundary_numbering();
     m_boundary_splits = 0;
     m_num.number_of_vertices = m_brep.number_of_vertices();
+    m_num.vertex = internal::pole_vertex_ids(m_brep);
     const std::vector<std::size_t> min_segments = internal::minimum_segments(m_brep);
     for (auto e : m_brep.edges())
       m_num.edges.push_back(
@@ -141,6 +143,7 @@ public:
       typename internal::Front_triangulator<Geometry, Priority, Visitor>::Options o;
       o.method = m_opt.ideal_point;
       o.max_steps = m_opt.max_steps;
+      o.check_3d_everywhere = m_opt.check_3d_everywhere;
       internal::Front_triangulator<Geometry, Priority, Visitor> tri(g, m_priority, m_visitor, o,
                                                                     rep);
       rep.status = tri.run(mesh, front);
@@ -259,8 +262,16 @@ public:
               typename GT::edges_size_type(num_edges(g) + 3 * m.triangles.size() / 2 +
                                            m.triangles.size() / 64 + 16),
               typename GT::faces_size_type(num_faces(g) + m.triangles.size()));
-    std::vector<typename GT::vertex_descriptor> vd(m.points.size());
+    // Only the points of triangles: a B-rep vertex joined to another (a pole) or on no meshed
+    // face is no mesh vertex.
+    std::vector<bool> used(m.points.size(), false);
+    for (const auto& t : m.triangles)
+      for (std::uint32_t v : t)
+        used[v] = true;
+    std::vector<typename GT::vertex_descriptor> vd(m.points.size(), GT::null_vertex());
     for (std::size_t i = 0; i < m.points.size(); ++i) {
+      if (!used[i])
+        continue;
       vd[i] = add_vertex(g);
       put(vpm, vd[i], P(m.points[i].x(), m.points[i].y(), m.points[i].z()));
       put(vem, vd[i], m.vertex_entity[i]);
@@ -495,8 +506,9 @@ private:
     const auto& d = m_num.edges[e.id()];
     const std::size_t n = d.t.size();
     auto gid = [&](std::size_t k) {
-      return k == 0 ? m_brep.source(e).id()
-                    : (k == n - 1 ? m_brep.target(e).id() : m_num.edge_offset[e.id()] + k - 1);
+      return k == 0       ? m_num.vertex_id(m_brep.source(e).id())
+             : k == n - 1 ? m_num.vertex_id(m_brep.target(e).id())
+                          : m_num.edge_offset[e.id()] + k - 1;
     };
     for (std::size_t k = 0; k + 1 < n; ++k)
       f(gid(k), gid(k + 1));

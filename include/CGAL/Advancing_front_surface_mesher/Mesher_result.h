@@ -102,7 +102,10 @@ struct Face_report {
   std::size_t peak_front_size = 0;     ///< the largest number of front sides during the run
   std::size_t rejected_candidates = 0; ///< candidate triangles found invalid
   std::size_t relaxations = 0;         ///< sides that needed relaxed criteria
-  std::size_t checks_3d = 0;         ///< candidates also checked in 3D (distorted parametrization)
+  /// Candidates also checked in 3D (where the parametrization is distorted, or everywhere when
+  /// asked), and those the 3D check rejected: too close to a front side, or cutting a triangle.
+  std::size_t checks_3d = 0;
+  std::size_t rejected_3d = 0;
   std::size_t anisotropic_sides = 0; ///< advances tried in a stretched metric (size or curvature)
   /// Front sides left open when the advancing front stopped (stalled or over its step budget)
   /// and closed by the constrained Delaunay fallback, and the nodes it added; 0 when not used.

@@ -28,6 +28,7 @@ enum skip_invalid_faces_t { skip_invalid_faces };
 enum repair_intersections_t { repair_intersections };
 enum maximum_repair_rounds_t { maximum_repair_rounds };
 enum face_groups_t { face_groups };
+enum check_3d_everywhere_t { check_3d_everywhere };
 } // namespace internal_np
 
 namespace parameters {
@@ -63,6 +64,9 @@ CGAL_AFSM_NAMED_PARAMETER(maximum_repair_rounds)
 /// A range (`std::size_t` per face id) naming each face's body: intersections between bodies
 /// are contacts of an assembly, not repaired.
 CGAL_AFSM_NAMED_PARAMETER(face_groups)
+/// `true`: every candidate triangle is checked in 3D against the face's triangles and front
+/// (exact predicates); by default only where the parametrization is measured to be distorted.
+CGAL_AFSM_NAMED_PARAMETER(check_3d_everywhere)
 
 #undef CGAL_AFSM_NAMED_PARAMETER
 

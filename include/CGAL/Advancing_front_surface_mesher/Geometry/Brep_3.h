@@ -128,11 +128,18 @@ public:
   /// A degenerate edge: a pole or collapsed side, a point in 3D but a curve in parameter space.
   Edge_index add_degenerate_edge(Vertex_index vertex, Interval range,
                                  double tolerance = default_tolerance) {
-    check(vertex, "degenerate edge vertex");
+    return add_degenerate_edge(vertex, vertex, range, tolerance);
+  }
+  /// The same between two vertices at one point (CAD writers give a pole a vertex per edge
+  /// that reaches it).
+  Edge_index add_degenerate_edge(Vertex_index source, Vertex_index target, Interval range,
+                                 double tolerance = default_tolerance) {
+    check(source, "degenerate edge vertex");
+    check(target, "degenerate edge vertex");
     if (!(range.max > range.min))
       throw std::invalid_argument("degenerate edge " + std::to_string(m_edges.size()) +
                                   ": parameter range is empty");
-    m_edges.push_back({std::nullopt, range, vertex, vertex, tolerance, {}});
+    m_edges.push_back({std::nullopt, range, source, target, tolerance, {}});
     return Edge_index(m_edges.size() - 1);
   }
 

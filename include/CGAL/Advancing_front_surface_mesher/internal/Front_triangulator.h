@@ -18,6 +18,7 @@
 #include <CGAL/Advancing_front_surface_mesher/Front_priority.h>
 #include <CGAL/Advancing_front_surface_mesher/Mesher_result.h>
 #include <CGAL/Advancing_front_surface_mesher/internal/Ideal_point.h>
+#include <CGAL/Advancing_front_surface_mesher/internal/Triangle_hash_3.h>
 #include <CGAL/Advancing_front_surface_mesher/internal/Uv_grid.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -129,7 +130,8 @@ public:
 
   struct Options {
     Ideal_point_method method = Ideal_point_method::improved;
-    std::size_t max_steps = 0; // 0: derived from the initial front
+    std::size_t max_steps = 0;        // 0: derived from the initial front
+    bool check_3d_everywhere = false; // else only where the parametrization is distorted
   };
 
   Front_triangulator(const Geometry& g, const Priority& p, Visitor& v, const Options& o,
@@ -257,6 +259,7 @@ private:
     for (const auto& s : sides)
       len += (node(s[0]).point - node(s[1]).point).norm();
     const double h = std::max(len / sides.size(), 1e-300);
+    m_side_length = h;
     m_grid = Uv_grid(b, h / su, h / sv, 4 * sides.size() * sides.size() + 4096);
   }
 
@@ -489,10 +492,99 @@ private:
     if (!cb_closes && !edge_clear(c, b, m, r, lv))
       return false;
     // Where the parametrization is distorted, 2D and 3D can disagree (paper section 3): the new
-    // edges must also keep a 3D distance from the nearby front sides.
-    if (distorted(m) && !clear_in_3d(a, b, c, ac_closes, cb_closes, lo, hi))
-      return false;
+    // edges must also keep a 3D distance from the nearby front sides, and the triangle must cut
+    // none of the face's triangles.
+    if (needs_3d_check(a, b, c, lm)) {
+      if (!clear_in_3d(a, b, c, ac_closes, cb_closes, lo, hi) || !clear_of_triangles(a, b, c)) {
+        ++m_report.rejected_3d;
+        return false;
+      }
+    }
     return true;
+  }
+
+  // The parametrization is distorted where the metric is stretched, or where a new edge's
+  // length through the side's metric in the parameter plane and its chord's length in 3D
+  // differ by more than a quarter: over one triangle, straight in (u, v) is then far from
+  // straight on the surface.
+  bool needs_3d_check(std::uint32_t a, std::uint32_t b, std::uint32_t c,
+                      const Local_metric& lm) const {
+    if (m_opt.check_3d_everywhere || distorted(lm.uv))
+      return true;
+    for (const auto& [i, j] : {std::pair{a, c}, std::pair{c, b}}) {
+      const Vec2 d = node(j).uv - node(i).uv;
+      const Vec3 e = node(j).point - node(i).point;
+      const double l2 = d.dot(lm.uv * d), l3 = e.dot(lm.xyz * e);
+      if (!(l2 < 1.5625 * l3 && l3 < 1.5625 * l2))
+        return true;
+    }
+    return false;
+  }
+
+  // The 3D index of the face's triangles, built when the first check needs it.
+  void ensure_triangle_index() {
+    if (m_tri_indexed)
+      return;
+    m_tri_indexed = true;
+    m_tri_index.reset(2 * m_side_length);
+    for (std::uint32_t t = 0; t < m_mesh->triangles.size(); ++t)
+      index_triangle(t);
+  }
+  void index_triangle(std::uint32_t t) {
+    const Triangle& tr = m_mesh->triangles[t];
+    const Vec3 &p = node(tr[0]).point, &q = node(tr[1]).point, &r = node(tr[2]).point;
+    m_tri_index.insert(t, p.cwiseMin(q).cwiseMin(r), p.cwiseMax(q).cwiseMax(r));
+  }
+
+  // Triangle (a, b, c) cuts no triangle of the face (CGAL's exact predicates): the disjoint
+  // ones are tested whole, those sharing a corner by the edges opposite it; those sharing an
+  // edge are judged by the orientation checks.
+  bool clear_of_triangles(std::uint32_t a, std::uint32_t b, std::uint32_t c) {
+    using P3 = K::Point_3;
+    const auto kp3 = [](const Vec3& v) { return P3(v.x(), v.y(), v.z()); };
+    const std::array<std::uint32_t, 3> t{a, b, c};
+    const P3 pa = kp3(node(a).point), pb = kp3(node(b).point), pc = kp3(node(c).point);
+    if (CGAL::collinear(pa, pb, pc))
+      return true; // a triangle on a pole side, collapsed at the merge by design
+    ensure_triangle_index();
+    const K::Triangle_3 nt(pa, pb, pc);
+    const Vec3 &A = node(a).point, &B = node(b).point, &C = node(c).point;
+    const Vec3 pad = Vec3::Constant(std::max(50 * m_g.tolerance(), 1e-12));
+    bool ok = true;
+    m_tri_index.for_each(A.cwiseMin(B).cwiseMin(C) - pad, A.cwiseMax(B).cwiseMax(C) + pad,
+                         [&](std::uint32_t id) {
+                           if (ok)
+                             ok = !triangles_cut(t, nt, m_mesh->triangles[id]);
+                         });
+    return ok;
+  }
+
+  bool triangles_cut(const std::array<std::uint32_t, 3>& t, const K::Triangle_3& nt,
+                     const Triangle& u) const {
+    const auto kp3 = [&](std::uint32_t i) {
+      const Vec3& v = node(i).point;
+      return K::Point_3(v.x(), v.y(), v.z());
+    };
+    // Corners shared by index or by mesh vertex (a seam, a pole).
+    int shared = 0, si = -1, sj = -1;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j)
+        if (t[i] == u[j] || same_vertex(t[i], u[j])) {
+          ++shared;
+          si = i;
+          sj = j;
+        }
+    if (shared >= 2)
+      return false;
+    const K::Point_3 q0 = kp3(u[0]), q1 = kp3(u[1]), q2 = kp3(u[2]);
+    if (CGAL::collinear(q0, q1, q2))
+      return false;
+    const K::Triangle_3 ut(q0, q1, q2);
+    if (shared == 0)
+      return CGAL::do_intersect(nt, ut);
+    const K::Segment_3 tn(nt.vertex(si + 1), nt.vertex(si + 2));
+    const K::Segment_3 un(ut.vertex(sj + 1), ut.vertex(sj + 2));
+    return CGAL::do_intersect(tn, ut) || CGAL::do_intersect(un, nt);
   }
 
   // No front node inside or on the triangle, and its new edges cross no front side.
@@ -683,6 +775,8 @@ private:
   void commit(std::uint32_t sid, std::uint32_t c) {
     const std::uint32_t a = m_sides[sid].a, b = m_sides[sid].b;
     m_mesh->triangles.push_back({a, b, c});
+    if (m_tri_indexed)
+      index_triangle(std::uint32_t(m_mesh->triangles.size() - 1));
     kill_side(sid);
     if (const std::uint32_t s = find_side(c, a); s != no_id)
       kill_side(s);
@@ -747,6 +841,9 @@ private:
   std::vector<std::pair<double, std::uint32_t>> m_cand; // reused: no allocation per step
   std::size_t m_alive_sides = 0;
   std::size_t m_steps = 0;
+  double m_side_length = 1; // the initial front's mean side length in 3D
+  Triangle_hash_3 m_tri_index;
+  bool m_tri_indexed = false;
 };
 
 } // namespace internal

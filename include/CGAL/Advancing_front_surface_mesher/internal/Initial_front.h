@@ -41,7 +41,34 @@ struct Boundary_numbering {
   std::vector<std::size_t> edge_offset; // first global id of an edge's interior nodes
   std::size_t number_of_vertices = 0;
   std::size_t total = 0;
+  // The mesh vertex of each B-rep vertex: the two ends of a degenerate edge (a pole reached
+  // from two vertices) are one point, so one vertex.
+  std::vector<std::size_t> vertex;
+
+  std::size_t vertex_id(std::size_t v) const { return v < vertex.size() ? vertex[v] : v; }
 };
+
+/// The mesh vertex of each B-rep vertex, the ends of every degenerate edge joined (the
+/// smallest id represents them).
+template <class Traits>
+std::vector<std::size_t> pole_vertex_ids(const Traits& tr) {
+  std::vector<std::size_t> rep(tr.number_of_vertices());
+  for (std::size_t v = 0; v < rep.size(); ++v)
+    rep[v] = v;
+  const auto root = [&](std::size_t v) {
+    while (rep[v] != v)
+      v = rep[v] = rep[rep[v]];
+    return v;
+  };
+  for (auto e : tr.edges())
+    if (tr.is_degenerate(e)) {
+      const std::size_t a = root(tr.source(e).id()), b = root(tr.target(e).id());
+      rep[std::max(a, b)] = std::min(a, b);
+    }
+  for (std::size_t v = 0; v < rep.size(); ++v)
+    rep[v] = root(v);
+  return rep;
+}
 
 template <class Traits, class Sizing>
 class Initial_front_builder {
@@ -114,9 +141,9 @@ private:
       const std::size_t i = rev ? n - 1 - k : k;
       std::size_t vertex;
       if (i == 0)
-        vertex = tr.source(e).id();
+        vertex = m_num.vertex_id(tr.source(e).id());
       else if (i == n - 1)
-        vertex = tr.target(e).id();
+        vertex = m_num.vertex_id(tr.target(e).id());
       else
         vertex = m_num.edge_offset[e.id()] + i - 1;
       const Vec2 p = uv(c, d.t[i]);
@@ -138,7 +165,7 @@ private:
       const double s = double(j) / k;
       const double t = rev ? t1 + (t0 - t1) * s : t0 + (t1 - t0) * s;
       const Vec2 p = uv(c, t);
-      mesh.nodes.push_back({p, pole, tr.source(e).id(), m_g.natural_normal(p)});
+      mesh.nodes.push_back({p, pole, m_num.vertex_id(tr.source(e).id()), m_g.natural_normal(p)});
     }
   }
 
