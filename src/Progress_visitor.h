@@ -15,6 +15,7 @@
 #include <cstddef>
 #include <cstdio>
 #include <optional>
+#include <vector>
 #include <unistd.h>
 
 namespace afsm_tool {
@@ -37,7 +38,13 @@ public:
       draw();
   }
   template <class FaceIndex, class Status>
-  void on_face_finished(FaceIndex, const Status&) {
+  void on_face_finished(FaceIndex f, const Status&) {
+    // A face meshed again by the intersection repair counts once.
+    if (f.id() >= m_finished.size())
+      m_finished.resize(f.id() + 1, false);
+    if (m_finished[f.id()])
+      return;
+    m_finished[f.id()] = true;
     ++m_done;
     if (m_quiet)
       return;
@@ -86,6 +93,7 @@ private:
   }
 
   std::size_t m_total, m_done = 0, m_triangles = 0;
+  std::vector<bool> m_finished;
   bool m_quiet, m_tty, m_drawn = false;
   std::chrono::steady_clock::time_point m_start;
   std::optional<std::chrono::steady_clock::time_point> m_deadline;

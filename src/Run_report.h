@@ -69,6 +69,8 @@ struct Run_report {
   }
   /// Faces left out by --drop-duplicates: (dropped, the face it lies on).
   std::vector<std::pair<std::size_t, std::size_t>> dropped_faces;
+  /// What the B-rep adapter mended while indexing the model (a pole's missing edge).
+  std::vector<std::string> cad_repairs;
 
   /// A failed check that faces at fault in the CAD explain: both faces of a defect in a solid
   /// that failed, every requested face meshed.
@@ -162,6 +164,7 @@ inline nlohmann::ordered_json to_json(const Run_report& r) {
   for (const auto& [f, g] : r.dropped_faces)
     dropped.push_back({{"face", f}, {"lies_on", g}});
   j["dropped_faces"] = dropped;
+  j["cad_repairs"] = r.cad_repairs;
   j["vertices"] = r.result.vertices;
   j["triangles"] = r.result.triangles;
   j["boundary_edges"] = r.quality.boundary_edges;
@@ -303,6 +306,8 @@ inline void print_summary(std::ostream& os, const Run_report& r) {
        << " intersecting triangle pairs after the merge; the faces around them meshed again "
        << "with the size halved in " << r.result.refinement_zones << " places, "
        << r.result.repair_rounds << " rounds: " << r.result.intersecting_pairs_left << " left\n";
+  for (const std::string& c : r.cad_repairs)
+    os << "  CAD REPAIR: " << c << "\n";
   for (const auto& [f, g] : r.dropped_faces)
     os << "  CAD REPAIR: face " << f << " left out: it lies on face " << g
        << " (--drop-duplicates)\n";

@@ -310,6 +310,7 @@ int run_mesh(const Mesh_options& o) {
     r.model = AFSM::read_cad_model(o.input, o.read);
     r.seconds.emplace_back("read", clock.lap());
     brep.emplace(r.model.shape);
+    r.cad_repairs = brep->repairs();
   } catch (const std::exception& e) {
     std::cerr << "afsm: " << e.what() << "\n";
     return bad_input;
@@ -432,6 +433,8 @@ int run_mesh(const Mesh_options& o) {
     r.seconds.emplace_back("write", clock.lap());
   }
   // What the CAD is blamed for, or was mended of, on the error stream too (with --quiet).
+  for (const std::string& c : r.cad_repairs)
+    std::cerr << "afsm: " << o.input << ": CAD repair: " << c << "\n";
   for (const auto& [f, g] : r.dropped_faces)
     std::cerr << "afsm: " << o.input << ": CAD repair: face " << f << " left out, it lies on face "
               << g << "\n";

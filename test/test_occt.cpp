@@ -15,6 +15,10 @@
 #include <CGAL/Surface_mesh.h>
 
 #include <BRepBndLib.hxx>
+#include <BRepBuilderAPI_MakeFace.hxx>
+#include <BRepBuilderAPI_MakeWire.hxx>
+#include <Geom_SphericalSurface.hxx>
+#include <gp_Ax3.hxx>
 #include <BRepPrimAPI_MakeBox.hxx>
 #include <BRepPrimAPI_MakeSphere.hxx>
 #include <BRep_Builder.hxx>
@@ -257,6 +261,41 @@ TEST_CASE("a face without a surface is named", "[occt][errors]") {
   b.MakeCompound(c);
   b.Add(c, f);
   CHECK_THROWS_WITH(Traits(c), Catch::Contains("face 0: no surface"));
+}
+
+TEST_CASE("a loop that passes a pole without its degenerate edge gets one, as a CAD repair",
+          "[occt][robustness]") {
+  // A quarter of the unit sphere's northern half; its wire rebuilt without the pole's
+  // degenerate edge: closed in 3D (both meridians end at the pole vertex), not in (u, v).
+  Handle(Geom_SphericalSurface) sphere = new Geom_SphericalSurface(gp_Ax3(), 1.0);
+  const double hp = M_PI / 2;
+  const TopoDS_Face full = BRepBuilderAPI_MakeFace(sphere, 0, hp, 0, hp, 1e-7);
+  BRepBuilderAPI_MakeWire wire;
+  std::size_t dropped = 0;
+  for (TopExp_Explorer e(full, TopAbs_EDGE); e.More(); e.Next()) {
+    if (BRep_Tool::Degenerated(TopoDS::Edge(e.Current()))) {
+      ++dropped;
+      continue;
+    }
+    wire.Add(TopoDS::Edge(e.Current()));
+  }
+  REQUIRE(dropped == 1);
+  REQUIRE(wire.IsDone());
+  const TopoDS_Face face = BRepBuilderAPI_MakeFace(sphere, wire.Wire(), true);
+  const Traits t(face);
+  REQUIRE(t.repairs().size() == 1);
+  CHECK_THAT(t.repairs()[0], Catch::Contains("degenerate edge") && Catch::Contains("pole"));
+  CHECK(AFSM::validate_brep(t).is_valid());
+  Mesh m;
+  const AFSM::Mesher_result r = CGAL::advancing_front_surface_mesh(t, 0.1, m);
+  REQUIRE(r.is_success());
+  CHECK_FALSE(PMP::does_self_intersect(m));
+  std::size_t at_pole = 0;
+  for (auto v : m.vertices())
+    at_pole += (m.point(v) - K::Point_3(0, 0, 1)).squared_length() < 1e-14;
+  CHECK(at_pole == 1);
+  // The sphere as OpenCASCADE makes it keeps its degenerate edges: nothing to mend.
+  CHECK(Traits(BRepPrimAPI_MakeSphere(1.0).Shape()).repairs().empty());
 }
 
 TEST_CASE("rasterization groups by STEP names, solids and faces, with their own lengths",

@@ -189,6 +189,10 @@ void repair_intersections(const BRepTraits& brep, Mesher& mesher, Refined& refin
       best.emplace(merged, result);
     refined.refine(a.zones);
     result.refinement_zones += a.zones.size();
+    // A face that cut itself is meshed again with the 3D check on every candidate: where its
+    // parametrization is distorted was not measured well enough.
+    for (std::uint32_t f : a.folded_faces)
+      mesher.check_3d_everywhere(FaceIndex(f));
     const Boundary_numbering before = mesher.boundary_numbering();
     mesher.discretize_curves();
     result.boundary_splits = mesher.boundary_splits();

@@ -143,7 +143,8 @@ public:
       typename internal::Front_triangulator<Geometry, Priority, Visitor>::Options o;
       o.method = m_opt.ideal_point;
       o.max_steps = m_opt.max_steps;
-      o.check_3d_everywhere = m_opt.check_3d_everywhere;
+      o.check_3d_everywhere =
+          m_opt.check_3d_everywhere || (f.id() < m_check_3d.size() && m_check_3d[f.id()]);
       internal::Front_triangulator<Geometry, Priority, Visitor> tri(g, m_priority, m_visitor, o,
                                                                     rep);
       rep.status = tri.run(mesh, front);
@@ -306,6 +307,14 @@ public:
     }
     result.vertices = num_vertices(g);
     result.triangles = num_faces(g);
+  }
+
+  /// The 3D check on every candidate of face `f` from now on (a face whose mesh cut itself
+  /// where the parametrization did not look distorted).
+  void check_3d_everywhere(Face_index f) {
+    if (f.id() >= m_check_3d.size())
+      m_check_3d.resize(f.id() + 1, false);
+    m_check_3d[f.id()] = true;
   }
 
   /// Step 6, after the size was refined in `zones` and the curves discretized again: meshes
@@ -595,6 +604,7 @@ private:
   const Priority& m_priority;
   Visitor& m_visitor;
   Options m_opt;
+  std::vector<bool> m_check_3d; // faces checked in 3D everywhere
   internal::Boundary_numbering m_num;
   bool m_discretized = false;
   std::size_t m_boundary_splits = 0;

@@ -24,6 +24,7 @@
 #include <BRepTools_WireExplorer.hxx>
 #include <BRep_Tool.hxx>
 #include <Geom2d_Curve.hxx>
+#include <Geom2d_Line.hxx>
 #include <GeomAdaptor_Curve.hxx>
 #include <GeomAdaptor_Surface.hxx>
 #include <GeomProjLib.hxx>
@@ -40,6 +41,7 @@
 #include <TopoDS_Vertex.hxx>
 #include <TopoDS_Wire.hxx>
 #include <gp_Pnt.hxx>
+#include <gp_Dir2d.hxx>
 #include <gp_Pnt2d.hxx>
 #include <gp_Vec.hxx>
 #include <gp_Vec2d.hxx>
@@ -341,6 +343,9 @@ public:
     return {r.success, Point_2(r.uv.x(), r.uv.y()), to_point(r.point), r.distance};
   }
 
+  /// What was mended while indexing the shape, one line each (entity and repair).
+  const std::vector<std::string>& repairs() const { return m_repairs; }
+
   /// The OpenCASCADE face of a face index (for messages and callers that need the shape).
   const TopoDS_Face& occt_face(Face_index f) const { return m_faces[f.id()].face; }
   /// The face index of an OpenCASCADE face of the shape (in any orientation), if it has one.
@@ -447,10 +452,85 @@ private:
         m_edges[ei].uses.push_back(c);
         loop.push_back(c);
       }
-      if (!loop.empty())
+      if (!loop.empty()) {
+        close_pole_gaps(fc, fi, loop);
         fc.loops.push_back(std::move(loop));
+      }
     }
     m_faces.push_back(std::move(fc));
+  }
+
+  gp_Pnt2d loop_end(Coedge_index c, bool at_start) const {
+    const Coedge& ce = m_coedges[c.id()];
+    const auto& r = m_edges[ce.edge.id()].view.range;
+    return ce.pcurve->Value(ce.reversed == at_start ? r.max : r.min);
+  }
+
+  // Some CAD writers leave out the degenerate edge where a loop passes through a pole of its
+  // surface: the loop then jumps in the parameter plane between two edges that meet in 3D. A
+  // jump whose whole image is the vertex (the surface collapses along it) becomes a degenerate
+  // edge, as OpenCASCADE's ShapeFix_Wire::FixDegenerated would add it, listed in repairs().
+  void close_pole_gaps(const Face& fc, Face_index fi, std::vector<Coedge_index>& loop) {
+    const Parameter_box& box = fc.view.box;
+    const double diag = std::hypot(box.u.length(), box.v.length());
+    for (std::size_t i = 0; i < loop.size(); ++i) {
+      const Coedge_index c = loop[i], next = loop[(i + 1) % loop.size()];
+      const gp_Pnt2d a = loop_end(c, false), b = loop_end(next, true);
+      const double gap = a.Distance(b);
+      const Vertex_index v = end_vertex(c);
+      if (!(gap > 1e-2 * diag) || v != start_vertex(next) || !collapses(fc, a, b, v, c, next))
+        continue;
+      Edge ed;
+      ed.view.range = {0, gap};
+      ed.source = ed.target = v;
+      ed.degenerate = true;
+      ed.tolerance = m_vertices[v.id()].tolerance;
+      const Edge_index ei(m_edges.size());
+      const Coedge_index ci(m_coedges.size());
+      ed.uses.push_back(ci);
+      m_edges.push_back(std::move(ed));
+      m_coedges.push_back({ei, fi, false, new Geom2d_Line(a, gp_Dir2d(b.XY() - a.XY()))});
+      loop.insert(loop.begin() + std::ptrdiff_t(i) + 1, ci);
+      m_repairs.push_back("face " + std::to_string(fi.id()) + " loop " +
+                          std::to_string(fc.loops.size()) + ": degenerate edge " +
+                          std::to_string(ei.id()) + " added at vertex " + std::to_string(v.id()) +
+                          ", where the loop passes through a pole of its surface (a jump of " +
+                          std::to_string(gap) + " in the parameter plane)");
+      ++i;
+    }
+  }
+
+  // The segment [a, b] of the parameter plane maps to vertex v: within the tolerances at the
+  // junction, and shorter in 3D than a thousandth of what the surface's speed at the centre of
+  // its box would give it.
+  bool collapses(const Face& fc, const gp_Pnt2d& a, const gp_Pnt2d& b, Vertex_index v,
+                 Coedge_index c, Coedge_index next) const {
+    const double tol =
+        std::max({m_vertices[v.id()].tolerance, fc.tolerance, m_edges[edge(c).id()].tolerance,
+                  m_edges[edge(next).id()].tolerance});
+    const Vec3 pv = m_vertices[v.id()].point;
+    const auto at = [&](double s) {
+      return fc.view.evaluate(Vec2(a.X() + s * (b.X() - a.X()), a.Y() + s * (b.Y() - a.Y())), 0)
+          .point;
+    };
+    double image = 0;
+    Vec3 prev = at(0);
+    for (int k = 0; k <= 8; ++k) {
+      const Vec3 p = at(k / 8.0);
+      if (!((p - pv).norm() <= tol))
+        return false;
+      image += (p - prev).norm();
+      prev = p;
+    }
+    const Parameter_box& box = fc.view.box;
+    const Vec2 mid(0.5 * (box.u.min + box.u.max), 0.5 * (box.v.min + box.v.max));
+    const Vec2 dir = Vec2(b.X() - a.X(), b.Y() - a.Y()) / a.Distance(b);
+    const double step = 1e-2 * std::hypot(box.u.length(), box.v.length());
+    const double speed = (fc.view.evaluate(mid + 0.5 * step * dir, 0).point -
+                          fc.view.evaluate(mid - 0.5 * step * dir, 0).point)
+                             .norm() /
+                         step;
+    return image <= 1e-3 * a.Distance(b) * speed;
   }
 
   // The largest distance between the surface image of `pc` and the edge's curve, sampled.
@@ -519,6 +599,7 @@ private:
   std::vector<Edge> m_edges;
   std::vector<Coedge> m_coedges;
   std::vector<Face> m_faces;
+  std::vector<std::string> m_repairs;
 };
 
 } // namespace Advancing_front_surface_mesher

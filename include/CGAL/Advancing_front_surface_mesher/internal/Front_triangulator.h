@@ -644,7 +644,12 @@ private:
         continue;
       if (!topologically_valid(a, b, c, find_side(c, a) != no_id, find_side(b, c) != no_id))
         continue;
-      const double score = corner_score(a, b, c);
+      // Closing triangles are the long ones of a mesh: those that cut nothing in 3D first
+      // (refusing the others would only hand the hole to the fallback, which is blind in 3D).
+      ++m_report.checks_3d;
+      const bool clear = clear_of_triangles(a, b, c);
+      m_report.rejected_3d += !clear;
+      const double score = corner_score(a, b, c) - (clear ? 0.0 : 2.0);
       if (score > best_score) {
         best_score = score;
         best = c;

@@ -35,6 +35,7 @@ struct Intersection_analysis {
   std::size_t pairs = 0; ///< triangle pairs of one body that intersect
   std::vector<Refinement_zone> zones;
   std::vector<Cad_defect> defects;
+  std::vector<std::uint32_t> folded_faces; ///< faces with intersecting pairs of their own
 };
 
 /// What the intersecting pairs of a mesh (`points`, `triangles`, the CAD face of each) say.
@@ -79,6 +80,8 @@ public:
     }
     std::unordered_set<std::uint64_t> zone_cells;
     for (const auto& [fg, ks] : by_faces) {
+      if (fg.first == fg.second)
+        out.folded_faces.push_back(fg.first);
       if (fg.first != fg.second)
         if (std::optional<Cad_defect> d = cad_defect(fg.first, fg.second, pairs, ks)) {
           out.defects.push_back(*d);
