@@ -306,8 +306,10 @@ inline void print_summary(std::ostream& os, const Run_report& r) {
        << " intersecting triangle pairs after the merge; the faces around them meshed again "
        << "with the size halved in " << r.result.refinement_zones << " places, "
        << r.result.repair_rounds << " rounds: " << r.result.intersecting_pairs_left << " left\n";
-  for (const std::string& c : r.cad_repairs)
-    os << "  CAD REPAIR: " << c << "\n";
+  for (std::size_t i = 0; i < r.cad_repairs.size() && i < 10; ++i)
+    os << "  CAD REPAIR: " << r.cad_repairs[i] << "\n";
+  if (r.cad_repairs.size() > 10)
+    os << "  CAD REPAIR: " << r.cad_repairs.size() - 10 << " more (see the report)\n";
   for (const auto& [f, g] : r.dropped_faces)
     os << "  CAD REPAIR: face " << f << " left out: it lies on face " << g
        << " (--drop-duplicates)\n";

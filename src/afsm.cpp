@@ -433,8 +433,13 @@ int run_mesh(const Mesh_options& o) {
     r.seconds.emplace_back("write", clock.lap());
   }
   // What the CAD is blamed for, or was mended of, on the error stream too (with --quiet).
-  for (const std::string& c : r.cad_repairs)
-    std::cerr << "afsm: " << o.input << ": CAD repair: " << c << "\n";
+  // A model may need many: the first ones here, all of them in the report.
+  constexpr std::size_t shown_repairs = 10;
+  for (std::size_t i = 0; i < r.cad_repairs.size() && i < shown_repairs; ++i)
+    std::cerr << "afsm: " << o.input << ": CAD repair: " << r.cad_repairs[i] << "\n";
+  if (r.cad_repairs.size() > shown_repairs)
+    std::cerr << "afsm: " << o.input << ": " << r.cad_repairs.size() - shown_repairs
+              << " more CAD repairs (see the report)\n";
   for (const auto& [f, g] : r.dropped_faces)
     std::cerr << "afsm: " << o.input << ": CAD repair: face " << f << " left out, it lies on face "
               << g << "\n";

@@ -15,9 +15,13 @@
 #include <CGAL/Surface_mesh.h>
 
 #include <BRepBndLib.hxx>
+#include <BRepBuilderAPI_MakeEdge.hxx>
 #include <BRepBuilderAPI_MakeFace.hxx>
 #include <BRepBuilderAPI_MakeWire.hxx>
+#include <Geom2d_Ellipse.hxx>
+#include <gp_Ax22d.hxx>
 #include <Geom_SphericalSurface.hxx>
+#include <gp_Circ.hxx>
 #include <gp_Ax3.hxx>
 #include <BRepPrimAPI_MakeBox.hxx>
 #include <BRepPrimAPI_MakeSphere.hxx>
@@ -296,6 +300,23 @@ TEST_CASE("a loop that passes a pole without its degenerate edge gets one, as a 
   CHECK(at_pole == 1);
   // The sphere as OpenCASCADE makes it keeps its degenerate edges: nothing to mend.
   CHECK(Traits(BRepPrimAPI_MakeSphere(1.0).Shape()).repairs().empty());
+}
+
+TEST_CASE("a parameter curve far from its edge is rebuilt from the edge, as a CAD repair",
+          "[occt][robustness]") {
+  // A unit disk whose boundary's parameter curve is an ellipse through the circle's ends:
+  // 0.05 off the edge halfway, five hundred thousand times its tolerance.
+  const TopoDS_Edge circle = BRepBuilderAPI_MakeEdge(gp_Circ(gp_Ax2(), 1.0));
+  TopoDS_Face disk = BRepBuilderAPI_MakeFace(BRepBuilderAPI_MakeWire(circle).Wire(), true);
+  TopoDS_Edge e = TopoDS::Edge(TopExp_Explorer(disk, TopAbs_EDGE).Current());
+  BRep_Builder().UpdateEdge(e, new Geom2d_Ellipse(gp_Ax22d(), 1.0, 0.95), disk, 1e-7);
+  const Traits t(disk);
+  REQUIRE(t.repairs().size() == 1);
+  CHECK_THAT(t.repairs()[0], Catch::Contains("parameter curve rebuilt"));
+  CHECK(AFSM::validate_brep(t).is_valid());
+  Mesh m;
+  REQUIRE(CGAL::advancing_front_surface_mesh(t, 0.1, m).is_success());
+  CHECK_FALSE(PMP::does_self_intersect(m));
 }
 
 TEST_CASE("rasterization groups by STEP names, solids and faces, with their own lengths",

@@ -24,7 +24,11 @@
 #include <BRepTools_WireExplorer.hxx>
 #include <BRep_Tool.hxx>
 #include <Geom2d_Curve.hxx>
+#include <Geom2d_BSplineCurve.hxx>
 #include <Geom2d_Line.hxx>
+#include <Geom2dAPI_Interpolate.hxx>
+#include <TColStd_HArray1OfReal.hxx>
+#include <TColgp_HArray1OfPnt2d.hxx>
 #include <GeomAdaptor_Curve.hxx>
 #include <GeomAdaptor_Surface.hxx>
 #include <GeomProjLib.hxx>
@@ -445,8 +449,16 @@ private:
         if (pc.IsNull() || ei < 0)
           throw std::invalid_argument("face " + std::to_string(id) + ": edge " +
                                       std::to_string(ei) + " has no parameter curve on it");
-        if (!BRep_Tool::IsClosed(e, f))
+        if (!BRep_Tool::IsClosed(e, f)) {
+          const Handle(Geom2d_Curve) stored = pc;
           pc = better_parameter_curve(m_edges[ei], fc, pc);
+          if (pc != stored)
+            m_repairs.push_back("face " + std::to_string(id) + " edge " + std::to_string(ei) +
+                                ": parameter curve rebuilt from the edge's curve (it lay " +
+                                std::to_string(deviation(m_edges[ei], fc, stored)) +
+                                " from the edge, now " +
+                                std::to_string(deviation(m_edges[ei], fc, pc)) + ")");
+        }
         const Coedge_index c(m_coedges.size());
         m_coedges.push_back({Edge_index(ei), fi, e.Orientation() == TopAbs_REVERSED, pc});
         m_edges[ei].uses.push_back(c);
@@ -555,22 +567,58 @@ private:
     const double off = deviation(ed, fc, pc);
     if (!(off > tol))
       return pc;
+    Handle(Geom2d_Curve) best = pc;
+    double best_off = off;
+    const auto consider = [&](Handle(Geom2d_Curve) c) {
+      if (c.IsNull())
+        return;
+      // A projection may land a period away from the stored curve (which the neighbouring
+      // curves of the loop meet), and must still end where the stored curve does.
+      shift_into_period(fc, pc, c, ed.view.range.min);
+      const double d = deviation(ed, fc, c);
+      if (d < best_off && same_ends(ed, fc, pc, c)) {
+        best = c;
+        best_off = d;
+      }
+    };
     try {
       double reached = tol;
       const Parameter_box& b = fc.view.box;
-      Handle(Geom2d_Curve) projected =
-          GeomProjLib::Curve2d(ed.view.c, ed.view.range.min, ed.view.range.max, fc.view.s, b.u.min,
-                               b.u.max, b.v.min, b.v.max, reached);
-      if (projected.IsNull())
-        return pc;
-      // A projection may land a period away from the stored curve (which the neighbouring
-      // curves of the loop meet), and must still end where the stored curve does.
-      shift_into_period(fc, pc, projected, ed.view.range.min);
-      if (deviation(ed, fc, projected) < off && same_ends(ed, fc, pc, projected))
-        return projected;
+      consider(GeomProjLib::Curve2d(ed.view.c, ed.view.range.min, ed.view.range.max, fc.view.s,
+                                    b.u.min, b.u.max, b.v.min, b.v.max, reached));
     } catch (const Standard_Failure&) {
     }
-    return pc;
+    if (best_off > tol)
+      consider(sampled_parameter_curve(ed, fc, pc));
+    return best;
+  }
+
+  // The feet of the edge's curve on the surface, each found from the stored curve's point
+  // (which keeps it in the stored curve's period), interpolated at the curve's parameters.
+  static Handle(Geom2d_Curve)
+      sampled_parameter_curve(const Edge& ed, const Face& fc, const Handle(Geom2d_Curve) & pc) {
+    constexpr int n = 48;
+    Handle(TColgp_HArray1OfPnt2d) uv = new TColgp_HArray1OfPnt2d(1, n + 1);
+    Handle(TColStd_HArray1OfReal) ts = new TColStd_HArray1OfReal(1, n + 1);
+    for (int k = 0; k <= n; ++k) {
+      const double t = ed.view.range.min + ed.view.range.length() * k / n;
+      const gp_Pnt2d h = pc->Value(t);
+      const gp_Pnt q = ed.view.c->Value(t);
+      const auto r = internal::newton_project_on_surface(fc.view, Vec3(q.X(), q.Y(), q.Z()),
+                                                         Vec2(h.X(), h.Y()));
+      if (!r.success || !r.uv.allFinite())
+        return nullptr;
+      uv->SetValue(k + 1, gp_Pnt2d(r.uv.x(), r.uv.y()));
+      ts->SetValue(k + 1, t);
+    }
+    try {
+      Geom2dAPI_Interpolate ip(uv, ts, false, 1e-12);
+      ip.Perform();
+      if (ip.IsDone())
+        return Handle(Geom2d_Curve)(ip.Curve().get());
+    } catch (const Standard_Failure&) {
+    }
+    return nullptr;
   }
 
   static void shift_into_period(const Face& fc, const Handle(Geom2d_Curve) & stored,

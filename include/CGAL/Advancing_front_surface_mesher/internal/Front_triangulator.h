@@ -161,6 +161,10 @@ public:
         m_opt.max_steps
             ? m_opt.max_steps
             : std::size_t(std::min(20 * expected_triangles(), 1e12)) + 100 * sides.size() + 20000;
+    // Steps cost more where the front is tangled (candidates by the hundred, 3D tests): the
+    // work they do is bounded too, by what ten candidates a step would cost. Counted, not
+    // timed, so that the same input stops at the same place on any machine.
+    const std::size_t max_work = 10 * max_steps;
     std::vector<std::uint32_t> deferred;
     std::size_t progress_mark = 0;
     while (m_alive_sides > 0) {
@@ -194,6 +198,11 @@ public:
         continue; // a side is in the heap at most once: pushed when created or re-queued
       if (++m_steps > max_steps) {
         m_report.reason = "more than " + std::to_string(max_steps) + " steps";
+        return Face_status::step_limit;
+      }
+      if (m_work > max_work) {
+        m_report.reason = "more than " + std::to_string(max_work) + " candidate tests in " +
+                          std::to_string(m_steps) + " steps";
         return Face_status::step_limit;
       }
       bool done = false;
@@ -231,6 +240,7 @@ private:
     double search, quality, cos_normal, clearance, node_clearance;
   };
   static constexpr double corner_cos_normal = 0.05;
+  static constexpr std::size_t max_candidates = 128;
   // The largest loop closed from its own nodes: always, and once the front has stalled.
   static constexpr std::size_t small_hole = 6, forced_hole = 256;
   std::size_t m_hole_limit = small_hole;
@@ -386,6 +396,13 @@ private:
     // distance.
     const std::uint32_t prev = m_in[a] != no_id ? m_sides[m_in[a]].a : no_id;
     const std::uint32_t next = m_out[b] != no_id ? m_sides[m_out[b]].b : no_id;
+    // A front tangled in the parameter plane (a face whose parameter curves overlap) can put
+    // thousands of nodes in the search box: the nearest ones are enough, in O(n).
+    m_work += cand.size();
+    if (cand.size() > max_candidates) {
+      std::nth_element(cand.begin(), cand.begin() + max_candidates, cand.end());
+      cand.resize(max_candidates);
+    }
     for (std::uint32_t i : {prev, next})
       if (i != no_id && i != a && i != b)
         cand.push_back({metric_dist(node(i).uv, centre), i});
@@ -553,6 +570,7 @@ private:
     bool ok = true;
     m_tri_index.for_each(A.cwiseMin(B).cwiseMin(C) - pad, A.cwiseMax(B).cwiseMax(C) + pad,
                          [&](std::uint32_t id) {
+                           ++m_work;
                            if (ok)
                              ok = !triangles_cut(t, nt, m_mesh->triangles[id]);
                          });
@@ -846,6 +864,7 @@ private:
   std::vector<std::pair<double, std::uint32_t>> m_cand; // reused: no allocation per step
   std::size_t m_alive_sides = 0;
   std::size_t m_steps = 0;
+  std::size_t m_work = 0;   // candidates gathered and triangles tested in 3D
   double m_side_length = 1; // the initial front's mean side length in 3D
   Triangle_hash_3 m_tri_index;
   bool m_tri_indexed = false;
