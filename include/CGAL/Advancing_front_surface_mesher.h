@@ -13,6 +13,7 @@
 #include <CGAL/Advancing_front_surface_mesher/Advancing_front_mesher.h>
 #include <CGAL/Advancing_front_surface_mesher/Brep_validation.h>
 #include <CGAL/Advancing_front_surface_mesher/internal/Intersection_repair.h>
+#include <CGAL/Advancing_front_surface_mesher/internal/Union_find.h>
 #include <CGAL/Advancing_front_surface_mesher/Front_priority.h>
 #include <CGAL/Advancing_front_surface_mesher/Geometry/Brep_3.h>
 #include <CGAL/Advancing_front_surface_mesher/Geometry/Brep_builders.h>
@@ -124,14 +125,7 @@ void exclude_invalid_faces(const Brep_validation_report& validation, std::vector
 // The bodies of an assembly when the caller does not name them: the faces joined through
 // shared mesh edges.
 inline std::vector<std::size_t> connected_faces(const Merged_mesh& m, std::size_t faces) {
-  std::vector<std::size_t> parent(faces);
-  for (std::size_t f = 0; f < faces; ++f)
-    parent[f] = f;
-  const auto root = [&](std::size_t f) {
-    while (parent[f] != f)
-      f = parent[f] = parent[parent[f]];
-    return f;
-  };
+  Union_find sets(faces);
   std::vector<std::pair<std::uint64_t, std::uint32_t>> edges; // (edge, CAD face)
   edges.reserve(3 * m.triangles.size());
   for (std::size_t t = 0; t < m.triangles.size(); ++t)
@@ -141,10 +135,8 @@ inline std::vector<std::size_t> connected_faces(const Merged_mesh& m, std::size_
   std::sort(edges.begin(), edges.end());
   for (std::size_t k = 1; k < edges.size(); ++k)
     if (edges[k].first == edges[k - 1].first)
-      parent[root(edges[k].second)] = root(edges[k - 1].second);
-  for (std::size_t f = 0; f < faces; ++f)
-    parent[f] = root(f);
-  return parent;
+      sets.join(edges[k].second, edges[k - 1].second);
+  return sets.roots();
 }
 
 // Triangle pairs that cut each other after the merge: the faces around those a finer mesh can

@@ -10,6 +10,8 @@
 // conformity to a target size, boundary and non-manifold edges, self-intersecting pairs. The
 // definitions are those of the independent meshstat tool (gamma = 16 A^2 / (a b c (a + b + c))).
 
+#include <CGAL/Advancing_front_surface_mesher/internal/Union_find.h>
+
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
 #include <CGAL/Surface_mesh.h>
@@ -107,14 +109,7 @@ inline double distance(const std::array<double, 3>& a, const std::array<double, 
 /// The edge-connected component of each triangle (triangles sharing an edge are joined).
 inline std::vector<std::size_t>
 edge_components(const std::vector<std::array<std::size_t, 3>>& triangles) {
-  std::vector<std::size_t> parent(triangles.size());
-  for (std::size_t i = 0; i < parent.size(); ++i)
-    parent[i] = i;
-  const auto root = [&](std::size_t i) {
-    while (parent[i] != i)
-      i = parent[i] = parent[parent[i]];
-    return i;
-  };
+  Union_find sets(triangles.size());
   std::vector<std::array<std::size_t, 3>> edges; // (smaller, larger, triangle)
   edges.reserve(3 * triangles.size());
   for (std::size_t i = 0; i < triangles.size(); ++i)
@@ -125,10 +120,8 @@ edge_components(const std::vector<std::array<std::size_t, 3>>& triangles) {
   std::sort(edges.begin(), edges.end());
   for (std::size_t k = 1; k < edges.size(); ++k)
     if (edges[k][0] == edges[k - 1][0] && edges[k][1] == edges[k - 1][1])
-      parent[root(edges[k][2])] = root(edges[k - 1][2]);
-  for (std::size_t i = 0; i < parent.size(); ++i)
-    parent[i] = root(i);
-  return parent;
+      sets.join(edges[k][2], edges[k - 1][2]);
+  return sets.roots();
 }
 
 /// The pairs of triangles (indices into `triangles`) that intersect other than along what they

@@ -14,6 +14,7 @@
 #include <CGAL/Advancing_front_surface_mesher/internal/Curve_discretizer.h>
 #include <CGAL/Advancing_front_surface_mesher/internal/Face_geometry.h>
 #include <CGAL/Advancing_front_surface_mesher/internal/Front_triangulator.h>
+#include <CGAL/Advancing_front_surface_mesher/internal/Union_find.h>
 
 #include <CGAL/number_utils.h>
 
@@ -52,22 +53,11 @@ struct Boundary_numbering {
 /// smallest id represents them).
 template <class Traits>
 std::vector<std::size_t> pole_vertex_ids(const Traits& tr) {
-  std::vector<std::size_t> rep(tr.number_of_vertices());
-  for (std::size_t v = 0; v < rep.size(); ++v)
-    rep[v] = v;
-  const auto root = [&](std::size_t v) {
-    while (rep[v] != v)
-      v = rep[v] = rep[rep[v]];
-    return v;
-  };
+  Union_find sets(tr.number_of_vertices());
   for (auto e : tr.edges())
-    if (tr.is_degenerate(e)) {
-      const std::size_t a = root(tr.source(e).id()), b = root(tr.target(e).id());
-      rep[std::max(a, b)] = std::min(a, b);
-    }
-  for (std::size_t v = 0; v < rep.size(); ++v)
-    rep[v] = root(v);
-  return rep;
+    if (tr.is_degenerate(e))
+      sets.join(tr.source(e).id(), tr.target(e).id());
+  return sets.roots();
 }
 
 template <class Traits, class Sizing>
