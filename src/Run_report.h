@@ -45,6 +45,10 @@ struct Auto_report {
 
 inline nlohmann::ordered_json auto_json(const Auto_report& a);
 
+// A model may need many CAD repairs: the summary and the error stream show the first ones, the
+// report all of them.
+constexpr std::size_t shown_cad_repairs = 10;
+
 struct Run_report {
   std::string input, output;
   Auto_report automatic;
@@ -306,10 +310,11 @@ inline void print_summary(std::ostream& os, const Run_report& r) {
        << " intersecting triangle pairs after the merge; the faces around them meshed again "
        << "with the size halved in " << r.result.refinement_zones << " places, "
        << r.result.repair_rounds << " rounds: " << r.result.intersecting_pairs_left << " left\n";
-  for (std::size_t i = 0; i < r.cad_repairs.size() && i < 10; ++i)
+  for (std::size_t i = 0; i < r.cad_repairs.size() && i < shown_cad_repairs; ++i)
     os << "  CAD REPAIR: " << r.cad_repairs[i] << "\n";
-  if (r.cad_repairs.size() > 10)
-    os << "  CAD REPAIR: " << r.cad_repairs.size() - 10 << " more (see the report)\n";
+  if (r.cad_repairs.size() > shown_cad_repairs)
+    os << "  CAD REPAIR: " << r.cad_repairs.size() - shown_cad_repairs
+       << " more (see the report)\n";
   for (const auto& [f, g] : r.dropped_faces)
     os << "  CAD REPAIR: face " << f << " left out: it lies on face " << g
        << " (--drop-duplicates)\n";

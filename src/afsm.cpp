@@ -223,27 +223,19 @@ AFSM::Mesher_result mesh_with(const Traits& brep, const Sizing& size, Mesh& mesh
       faces.push_back(f.id());
   const auto method = o.ideal_point == "standard" ? AFSM::Ideal_point_method::standard
                                                   : AFSM::Ideal_point_method::improved;
+  // Each named parameter wraps the ones before it.
+  const auto np0 = AFSM_np::check_3d_everywhere(o.check_3d);
+  const auto np1 = AFSM_np::face_groups(groups, np0);
+  const auto np2 = AFSM_np::maximum_repair_rounds(o.repair_rounds, np1);
+  const auto np3 = AFSM_np::repair_intersections(o.self_intersections, np2);
+  const auto np4 = AFSM_np::maximum_number_of_triangles(o.max_triangles, np3);
+  const auto np5 = AFSM_np::enhance(o.enhance, np4);
+  const auto np6 = AFSM_np::ideal_point_method(method, np5);
+  const auto np7 = AFSM_np::front_priority(Priority(), np6);
+  const auto np8 = AFSM_np::faces_to_mesh(faces, np7);
   return AFSM::advancing_front_surface_mesh(
       brep, size, mesh,
-      AFSM_np::skip_invalid_faces(
-          true,
-          AFSM_np::faces_to_mesh(
-              faces,
-              AFSM_np::front_priority(
-                  Priority(),
-                  AFSM_np::ideal_point_method(
-                      method, AFSM_np::enhance(o.enhance,
-                                               AFSM_np::maximum_number_of_triangles(
-                                                   o.max_triangles,
-                                                   AFSM_np::repair_intersections(
-                                                       o.self_intersections,
-                                                       AFSM_np::maximum_repair_rounds(
-                                                           o.repair_rounds,
-                                                           AFSM_np::face_groups(
-                                                               groups, AFSM_np::check_3d_everywhere(
-                                                                           o.check_3d))))))))))
-          .visitor(std::ref(progress))
-          .face_patch_map(fp));
+      AFSM_np::skip_invalid_faces(true, np8).visitor(std::ref(progress)).face_patch_map(fp));
 }
 
 // The later face of each pair that lies on one another in the CAD, left out of the mesh (the
@@ -433,12 +425,10 @@ int run_mesh(const Mesh_options& o) {
     r.seconds.emplace_back("write", clock.lap());
   }
   // What the CAD is blamed for, or was mended of, on the error stream too (with --quiet).
-  // A model may need many: the first ones here, all of them in the report.
-  constexpr std::size_t shown_repairs = 10;
-  for (std::size_t i = 0; i < r.cad_repairs.size() && i < shown_repairs; ++i)
+  for (std::size_t i = 0; i < r.cad_repairs.size() && i < shown_cad_repairs; ++i)
     std::cerr << "afsm: " << o.input << ": CAD repair: " << r.cad_repairs[i] << "\n";
-  if (r.cad_repairs.size() > shown_repairs)
-    std::cerr << "afsm: " << o.input << ": " << r.cad_repairs.size() - shown_repairs
+  if (r.cad_repairs.size() > shown_cad_repairs)
+    std::cerr << "afsm: " << o.input << ": " << r.cad_repairs.size() - shown_cad_repairs
               << " more CAD repairs (see the report)\n";
   for (const auto& [f, g] : r.dropped_faces)
     std::cerr << "afsm: " << o.input << ": CAD repair: face " << f << " left out, it lies on face "

@@ -512,15 +512,10 @@ private:
   void for_each_segment(typename BRepTraits::Edge_index e, F f) const {
     if (m_brep.is_degenerate(e))
       return;
-    const auto& d = m_num.edges[e.id()];
-    const std::size_t n = d.t.size();
-    auto gid = [&](std::size_t k) {
-      return k == 0       ? m_num.vertex_id(m_brep.source(e).id())
-             : k == n - 1 ? m_num.vertex_id(m_brep.target(e).id())
-                          : m_num.edge_offset[e.id()] + k - 1;
-    };
+    const std::size_t n = m_num.edges[e.id()].t.size();
+    const std::size_t s = m_brep.source(e).id(), t = m_brep.target(e).id();
     for (std::size_t k = 0; k + 1 < n; ++k)
-      f(gid(k), gid(k + 1));
+      f(m_num.node_id(e.id(), k, s, t), m_num.node_id(e.id(), k + 1, s, t));
   }
 
   void mark_brep_edges(Merged_mesh& out) const {

@@ -249,6 +249,7 @@ private:
 
   const Face_node& node(std::uint32_t i) const { return m_mesh->nodes[i]; }
   static K::Point_2 kp(const Vec2& p) { return K::Point_2(p.x(), p.y()); }
+  static K::Point_3 kp3(const Vec3& p) { return K::Point_3(p.x(), p.y(), p.z()); }
 
   void setup_grid(const std::vector<std::array<std::uint32_t, 2>>& sides) {
     const Parameter_box& b = m_g.box();
@@ -557,10 +558,8 @@ private:
   // ones are tested whole, those sharing a corner by the edges opposite it; those sharing an
   // edge are judged by the orientation checks.
   bool clear_of_triangles(std::uint32_t a, std::uint32_t b, std::uint32_t c) {
-    using P3 = K::Point_3;
-    const auto kp3 = [](const Vec3& v) { return P3(v.x(), v.y(), v.z()); };
     const std::array<std::uint32_t, 3> t{a, b, c};
-    const P3 pa = kp3(node(a).point), pb = kp3(node(b).point), pc = kp3(node(c).point);
+    const K::Point_3 pa = kp3(node(a).point), pb = kp3(node(b).point), pc = kp3(node(c).point);
     if (CGAL::collinear(pa, pb, pc))
       return true; // a triangle on a pole side, collapsed at the merge by design
     ensure_triangle_index();
@@ -579,10 +578,6 @@ private:
 
   bool triangles_cut(const std::array<std::uint32_t, 3>& t, const K::Triangle_3& nt,
                      const Triangle& u) const {
-    const auto kp3 = [&](std::uint32_t i) {
-      const Vec3& v = node(i).point;
-      return K::Point_3(v.x(), v.y(), v.z());
-    };
     // Corners shared by index or by mesh vertex (a seam, a pole).
     int shared = 0, si = -1, sj = -1;
     for (int i = 0; i < 3; ++i)
@@ -594,7 +589,8 @@ private:
         }
     if (shared >= 2)
       return false;
-    const K::Point_3 q0 = kp3(u[0]), q1 = kp3(u[1]), q2 = kp3(u[2]);
+    const K::Point_3 q0 = kp3(node(u[0]).point), q1 = kp3(node(u[1]).point),
+                     q2 = kp3(node(u[2]).point);
     if (CGAL::collinear(q0, q1, q2))
       return false;
     const K::Triangle_3 ut(q0, q1, q2);

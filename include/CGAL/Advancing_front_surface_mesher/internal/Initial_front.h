@@ -47,6 +47,13 @@ struct Boundary_numbering {
   std::vector<std::size_t> vertex;
 
   std::size_t vertex_id(std::size_t v) const { return v < vertex.size() ? vertex[v] : v; }
+  /// The global id of node k of the edge `e` from B-rep vertex `source` to `target`: its ends
+  /// are the vertices' mesh vertices, its interior nodes are numbered after them.
+  std::size_t node_id(std::size_t e, std::size_t k, std::size_t source, std::size_t target) const {
+    return k == 0                       ? vertex_id(source)
+           : k + 1 == edges[e].t.size() ? vertex_id(target)
+                                        : edge_offset[e] + k - 1;
+  }
 };
 
 /// The mesh vertex of each B-rep vertex, the ends of every degenerate edge joined (the
@@ -129,13 +136,7 @@ private:
     const std::size_t n = d.t.size();
     for (std::size_t k = 0; k + 1 < n; ++k) {
       const std::size_t i = rev ? n - 1 - k : k;
-      std::size_t vertex;
-      if (i == 0)
-        vertex = m_num.vertex_id(tr.source(e).id());
-      else if (i == n - 1)
-        vertex = m_num.vertex_id(tr.target(e).id());
-      else
-        vertex = m_num.edge_offset[e.id()] + i - 1;
+      const std::size_t vertex = m_num.node_id(e.id(), i, tr.source(e).id(), tr.target(e).id());
       const Vec2 p = uv(c, d.t[i]);
       mesh.nodes.push_back({p, d.points[i], vertex, m_g.natural_normal(p)});
       if (sources)
