@@ -157,8 +157,7 @@ inline nlohmann::ordered_json to_json(const Run_report& r) {
                               {"refinement_zones", r.result.refinement_zones}};
   nlohmann::ordered_json defects = nlohmann::ordered_json::array();
   for (const AFSM::Cad_defect& d : r.result.cad_defects)
-    defects.push_back({{"kind", d.kind == AFSM::Cad_defect::coincident_faces ? "coincident faces"
-                                                                             : "crossing faces"},
+    defects.push_back({{"kind", d.kind_name()},
                        {"faces", {d.faces[0], d.faces[1]}},
                        {"measure", d.measure},
                        {"triangle_pairs", d.triangle_pairs},

@@ -836,4 +836,27 @@ TEST_CASE("faces that cross or coincide in the CAD are named, not refined",
     CHECK(r.cad_defects[0].measure > 1); // of the sphere's 12.6
     CHECK(r.refinement_zones == 0);
   }
+  SECTION("a surface that passes through itself") {
+    // A looped cubic profile swept along y: the sheets for v = 0.17 and v = 0.83 cross along
+    // a line, as a folded parametrization does. A fold of the mesh alone would be repaired.
+    const double x[4] = {0, 3, -1, 2}, z[4] = {0, 2, 2, 0};
+    std::vector<Vec3> pts;
+    for (int i = 0; i < 2; ++i)
+      for (int j = 0; j < 4; ++j)
+        pts.emplace_back(x[j], 2.0 * i, z[j]);
+    const AFSM::Brep_3 b = AFSM::make_nurbs_patch(
+        AFSM::Nurbs_surface(1, {0, 0, 1, 1}, 3, {0, 0, 0, 0, 1, 1, 1, 1}, 2, 4, pts));
+    const Traits t(b);
+    Mesh m;
+    const AFSM::Mesher_result r = AFSM::advancing_front_surface_mesh(t, 0.1, m);
+    REQUIRE(r.failed_faces() == 0);
+    CHECK(r.intersecting_pairs_found > 0);
+    REQUIRE(r.cad_defects.size() == 1);
+    const AFSM::Cad_defect& d = r.cad_defects[0];
+    CHECK(d.kind == AFSM::Cad_defect::self_crossing_face);
+    CHECK(d.faces == std::array<std::size_t, 2>{0, 0});
+    CHECK(d.measure > 0.01);
+    CHECK(d.description().find("face 0 crosses itself") != std::string::npos);
+    CHECK(r.refinement_zones == 0);
+  }
 }

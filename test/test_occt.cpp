@@ -10,6 +10,7 @@
 #include <CGAL/Advancing_front_surface_mesher/OCCT/read_cad.h>
 #include <CGAL/Advancing_front_surface_mesher/Rasterization/Rasterize_brep.h>
 
+#include <CGAL/Polygon_mesh_processing/measure.h>
 #include <CGAL/Polygon_mesh_processing/orientation.h>
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
 #include <CGAL/Surface_mesh.h>
@@ -36,7 +37,10 @@
 #include <TopoDS.hxx>
 #include <TopoDS_Shell.hxx>
 #include <TopoDS_Solid.hxx>
+#include <gp_Pln.hxx>
 #include <gp_Pnt.hxx>
+#include <TopoDS_Vertex.hxx>
+#include <TopoDS_Wire.hxx>
 
 #include "../src/Auto_sizing.h"
 
@@ -317,6 +321,38 @@ TEST_CASE("a parameter curve far from its edge is rebuilt from the edge, as a CA
   Mesh m;
   REQUIRE(CGAL::advancing_front_surface_mesh(t, 0.1, m).is_success());
   CHECK_FALSE(PMP::does_self_intersect(m));
+}
+
+TEST_CASE("a spike that returns to its vertex within the tolerance is dropped, as a CAD repair",
+          "[occt][robustness]") {
+  // A unit square whose loop, at corner a (tolerance 1e-3), runs out to a vertex 2.2e-4 away
+  // and back along a second edge: a hair of no width that no front can close.
+  BRep_Builder b;
+  const auto vertex = [&](double x, double y) {
+    TopoDS_Vertex v;
+    b.MakeVertex(v, gp_Pnt(x, y, 0), 1e-7);
+    return v;
+  };
+  const TopoDS_Vertex a = vertex(0, 0), c1 = vertex(1, 0), c2 = vertex(1, 1), c3 = vertex(0, 1),
+                      tip = vertex(2e-4, 1e-4);
+  TopoDS_Wire w;
+  b.MakeWire(w);
+  for (const auto& [from, to] : {std::pair{a, c1}, {c1, c2}, {c2, c3}, {c3, a}, {a, tip}, {tip, a}})
+    b.Add(w, BRepBuilderAPI_MakeEdge(from, to).Edge());
+  b.UpdateVertex(a, 1e-3);
+  const TopoDS_Face face = BRepBuilderAPI_MakeFace(gp_Pln(), w, true);
+  const Traits t(face);
+  REQUIRE(t.repairs().size() == 1);
+  CHECK_THAT(t.repairs()[0], Catch::Contains("spike") && Catch::Contains("dropped"));
+  CHECK(t.loop(Traits::Face_index(0), 0).size() == 4);
+  CHECK(AFSM::validate_brep(t).is_valid());
+  Mesh m;
+  const AFSM::Mesher_result r = CGAL::advancing_front_surface_mesh(t, 0.1, m);
+  REQUIRE(r.is_success());
+  CHECK_FALSE(PMP::does_self_intersect(m));
+  CHECK(std::abs(PMP::area(m) - 1.0) < 1e-9);
+  // The square without the spike: nothing to mend.
+  CHECK(Traits(BRepBuilderAPI_MakeFace(gp_Pln(), 0, 1, 0, 1).Face()).repairs().empty());
 }
 
 TEST_CASE("rasterization groups by STEP names, solids and faces, with their own lengths",

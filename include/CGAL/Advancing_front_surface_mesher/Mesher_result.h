@@ -118,15 +118,37 @@ struct Face_report {
 /// mesh can mend it: their surfaces cross inside both faces, or one lies on the other (a face
 /// given twice, a sheet overlapping another).
 struct Cad_defect {
-  enum Kind { crossing_faces, coincident_faces } kind = crossing_faces;
+  /// A face crossing itself: its surface passes through itself inside the face (a folded
+  /// parametrization); `faces` holds the face twice.
+  /// Coincident edges: the faces meet along one curve given as two edges (`edges`), not one.
+  enum Kind {
+    crossing_faces,
+    coincident_faces,
+    self_crossing_face,
+    coincident_edges
+  } kind = crossing_faces;
   std::array<std::size_t, 2> faces{};
-  /// Crossing: how far one face passes through the other's surface; coincident: the area of
-  /// one that lies on the other (of the triangles that overlap).
+  std::array<std::size_t, 2> edges{}; ///< coincident edges: the first face's, the second's
+  std::size_t faces_on_curve = 0;     ///< coincident edges: the faces those edges bound
+  /// Crossing: how far one face (or one sheet of a face) passes through the other's surface;
+  /// coincident faces: the area of one that lies on the other (of the triangles that overlap);
+  /// coincident edges: the largest distance found between their curves.
   double measure = 0;
   std::size_t triangle_pairs = 0; ///< intersecting triangle pairs between the two faces
 
   std::string description() const {
     const std::string a = std::to_string(faces[0]), b = std::to_string(faces[1]);
+    if (kind == coincident_edges)
+      return "faces " + a + " and " + b + " meet along edges " + std::to_string(edges[0]) +
+             " and " + std::to_string(edges[1]) + ", which lie on one another (" +
+             std::to_string(measure) + " apart) but are not one edge" +
+             (faces_on_curve > 2 ? ": " + std::to_string(faces_on_curve) +
+                                       " faces meet along that curve, which no manifold mesh joins"
+                                 : ": the faces are not sewn there") +
+             " (" + std::to_string(triangle_pairs) + " intersecting triangle pairs)";
+    if (kind == self_crossing_face)
+      return "face " + a + " crosses itself (its surface passes " + std::to_string(measure) +
+             " through itself, " + std::to_string(triangle_pairs) + " intersecting triangle pairs)";
     if (kind == coincident_faces)
       return "faces " + a + " and " + b + " lie on one another (overlap of area " +
              std::to_string(measure) + ", " + std::to_string(triangle_pairs) +
@@ -134,6 +156,13 @@ struct Cad_defect {
     return "faces " + a + " and " + b + " cross each other (one passes " + std::to_string(measure) +
            " through the other's surface, " + std::to_string(triangle_pairs) +
            " intersecting triangle pairs)";
+  }
+  /// The kind in words, as the report writes it.
+  const char* kind_name() const {
+    return kind == coincident_faces     ? "coincident faces"
+           : kind == self_crossing_face ? "self-crossing face"
+           : kind == coincident_edges   ? "coincident edges"
+                                        : "crossing faces";
   }
 };
 

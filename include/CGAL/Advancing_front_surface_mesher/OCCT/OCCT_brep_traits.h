@@ -50,6 +50,7 @@
 #include <gp_Vec.hxx>
 #include <gp_Vec2d.hxx>
 
+#include <algorithm>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -465,11 +466,68 @@ private:
         loop.push_back(c);
       }
       if (!loop.empty()) {
+        drop_spikes(fi, fc.loops.size(), loop);
         close_pole_gaps(fc, fi, loop);
         fc.loops.push_back(std::move(loop));
       }
     }
     m_faces.push_back(std::move(fc));
+  }
+
+  // A stretch of a loop that leaves a vertex and comes back to it without leaving the vertex's
+  // tolerance ball (a hair of zero width, left by a writer's trimming) bounds nothing: the front
+  // would have to close a region it cannot see. It is dropped, listed in repairs(); a whole
+  // loop is never dropped.
+  void drop_spikes(Face_index fi, std::size_t loop_number, std::vector<Coedge_index>& loop) {
+    const std::size_t n = loop.size();
+    std::vector<bool> drop(n, false);
+    for (std::size_t i = 0; i < n; ++i) {
+      if (drop[i])
+        continue;
+      const Vertex_index v = start_vertex(loop[i]);
+      for (std::size_t k = 0; k + 1 < n && !drop[(i + k) % n]; ++k) {
+        const Coedge_index c = loop[(i + k) % n];
+        if (!within(edge(c), m_vertices[v.id()].point, m_vertices[v.id()].tolerance))
+          break;
+        if (end_vertex(c) != v)
+          continue;
+        std::string edges;
+        for (std::size_t j = 0; j <= k; ++j) {
+          drop[(i + j) % n] = true;
+          edges += (j ? ", " : "") + std::to_string(edge(loop[(i + j) % n]).id());
+        }
+        m_repairs.push_back("face " + std::to_string(fi.id()) + " loop " +
+                            std::to_string(loop_number) + ": edges " + edges +
+                            " dropped, a spike that leaves vertex " + std::to_string(v.id()) +
+                            " and returns to it within its tolerance (" +
+                            std::to_string(m_vertices[v.id()].tolerance) + ")");
+        break;
+      }
+    }
+    std::vector<Coedge_index> kept;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!drop[i]) {
+        kept.push_back(loop[i]);
+        continue;
+      }
+      auto& uses = m_edges[edge(loop[i]).id()].uses;
+      uses.erase(std::remove(uses.begin(), uses.end(), loop[i]), uses.end());
+    }
+    loop = std::move(kept);
+  }
+
+  // Edge e's curve stays within distance r of p (sampled). Not a degenerate edge: its image is
+  // a point, but it spans its pole in the parameter plane.
+  bool within(Edge_index e, const Vec3& p, double r) const {
+    const Edge& ed = m_edges[e.id()];
+    if (ed.degenerate)
+      return false;
+    for (int k = 0; k <= 8; ++k) {
+      const gp_Pnt q = ed.view.c->Value(ed.view.range.min + ed.view.range.length() * k / 8);
+      if (!((Vec3(q.X(), q.Y(), q.Z()) - p).norm() <= r))
+        return false;
+    }
+    return true;
   }
 
   gp_Pnt2d loop_end(Coedge_index c, bool at_start) const {

@@ -8,13 +8,16 @@
 // The triangle pairs of a merged mesh that cut each other, sorted into what a finer mesh mends
 // (chords of curved faces cutting a close neighbour: thin walls, small dihedral angles, folds)
 // and what it cannot, because the CAD itself is at fault: two faces whose surfaces cross, or
-// that lie on one another. The test is on the CAD, not on the mesh: the vertices of a mesh
-// triangle lie exactly on their own face's surface, so when those of one face are found on both
-// sides of the other face's surface, well beyond the tolerances, the surfaces cross.
+// that lie on one another, or one face whose surface passes through itself, or two faces that
+// meet along one curve given twice (coincident edges). The test is on the CAD, not on the mesh: the
+// vertices of a mesh triangle lie exactly on their own face's surface, so when those of one face
+// are found on both sides of the other face's surface, well beyond the tolerances, the surfaces
+// cross.
 
 #include <CGAL/Advancing_front_surface_mesher/Mesh_quality.h>
 #include <CGAL/Advancing_front_surface_mesher/Mesher_result.h>
 #include <CGAL/Advancing_front_surface_mesher/Sizing/Locally_refined_mesh_size_3.h>
+#include <CGAL/Advancing_front_surface_mesher/internal/Coincident_edges.h>
 
 #include <algorithm>
 #include <array>
@@ -80,13 +83,12 @@ public:
     }
     std::unordered_set<std::uint64_t> zone_cells;
     for (const auto& [fg, ks] : by_faces) {
+      if (std::optional<Cad_defect> d = cad_defect(fg.first, fg.second, pairs, ks)) {
+        out.defects.push_back(*d);
+        continue;
+      }
       if (fg.first == fg.second)
         out.folded_faces.push_back(fg.first);
-      if (fg.first != fg.second)
-        if (std::optional<Cad_defect> d = cad_defect(fg.first, fg.second, pairs, ks)) {
-          out.defects.push_back(*d);
-          continue;
-        }
       for (std::size_t k : ks)
         add_zone(pairs[k], zone_cells, out.zones);
     }
@@ -116,7 +118,9 @@ private:
 
   // The signed distances from surface g of the vertices of triangle t that are not g's own,
   // found near triangle `near` of g (a foot far from it is another part of the surface); 0 for
-  // those within `eps` of it.
+  // those within `eps` of it. When t is a triangle of g too, the distances are to the sheet of
+  // g that `near` lies on: the feet are sought from the parameters of one of its corners, and
+  // only the corners it shares with t are skipped.
   std::vector<double> sides(std::size_t t, std::uint32_t g, std::size_t near, double eps) const {
     std::vector<double> s;
     const auto& q = m_t[near];
@@ -124,12 +128,21 @@ private:
     double reach = 0;
     for (int k = 0; k < 3; ++k)
       reach = std::max(reach, (m_p[q[k]] - m_p[q[(k + 1) % 3]]).norm());
+    const typename BRepTraits::Face_index face(g);
+    const bool same_face = m_face[t] == g;
+    std::optional<typename BRepTraits::Point_2> sheet;
+    if (same_face) {
+      const auto& p = m_p[q[0]];
+      const auto r = m_brep.project(face, Point_3(p.x(), p.y(), p.z()));
+      if (!r.success)
+        return s;
+      sheet = r.uv;
+    }
     for (std::uint32_t v : m_t[t]) {
-      if (on_face(v, g))
+      if (same_face ? std::count(q.begin(), q.end(), v) > 0 : on_face(v, g))
         continue;
       const auto& p = m_p[v];
-      const typename BRepTraits::Face_index face(g);
-      const auto r = m_brep.project(face, Point_3(p.x(), p.y(), p.z()));
+      const auto r = m_brep.project(face, Point_3(p.x(), p.y(), p.z()), sheet);
       // A foot past a pole (outside the bounds of a direction that does not wrap) has the
       // surface's normal turned over.
       if (!r.success || !inside_bounds(face, r.uv))
@@ -156,7 +169,8 @@ private:
   }
 
   // Faces f and g at fault in the CAD: on a sample of their pairs, each triangle's vertices are
-  // tested against the other face's surface.
+  // tested against the other face's surface. Within one face (f == g) only a crossing counts:
+  // the triangles of a fold of the mesh lie on one sheet, those of a folded surface on two.
   std::optional<Cad_defect>
   cad_defect(std::uint32_t f, std::uint32_t g,
              const std::vector<std::pair<std::size_t, std::size_t>>& pairs,
@@ -191,6 +205,13 @@ private:
     Cad_defect d;
     d.faces = {f, g};
     d.triangle_pairs = ks.size();
+    if (f == g) {
+      if (3 * crossing < samples || crossing == 0)
+        return std::nullopt;
+      d.kind = Cad_defect::self_crossing_face;
+      d.measure = depth;
+      return d;
+    }
     if (2 * lying > samples) {
       d.kind = Cad_defect::coincident_faces;
       d.measure = overlap_area(f, g, pairs, ks);
@@ -201,7 +222,42 @@ private:
       d.measure = depth;
       return d;
     }
-    return std::nullopt;
+    return met_twice(f, g, pairs, ks, eps, d);
+  }
+
+  // Faces f and g meeting along two coincident edges, most of the sampled pairs along them.
+  std::optional<Cad_defect> met_twice(std::uint32_t f, std::uint32_t g,
+                                      const std::vector<std::pair<std::size_t, std::size_t>>& pairs,
+                                      const std::vector<std::size_t>& ks, double eps,
+                                      Cad_defect d) const {
+    const auto e = coincident_edges(m_brep, face(f), face(g), eps);
+    if (!e)
+      return std::nullopt;
+    const std::size_t samples = std::min<std::size_t>(ks.size(), 12);
+    std::size_t along = 0;
+    for (std::size_t s = 0; s < samples; ++s) {
+      const auto [i, j] = pairs[ks[s * ks.size() / samples]];
+      const auto& q = m_t[m_face[i] == f ? i : j];
+      const Vec3 c = (m_p[q[0]] + m_p[q[1]] + m_p[q[2]]) / 3;
+      double longest = 0;
+      for (int k = 0; k < 3; ++k)
+        longest = std::max(longest, (m_p[q[k]] - m_p[q[(k + 1) % 3]]).norm());
+      const auto r = m_brep.project(e->a, Point_3(c.x(), c.y(), c.z()));
+      along += r.success && CGAL::to_double(r.distance) <= longest;
+    }
+    if (2 * along < samples)
+      return std::nullopt;
+    d.kind = Cad_defect::coincident_edges;
+    d.edges = {e->a.id(), e->b.id()};
+    d.measure = e->distance;
+    std::vector<std::size_t> on_curve;
+    for (const auto edge : {e->a, e->b})
+      for (const auto& c : m_brep.coedges(edge))
+        on_curve.push_back(m_brep.face(c).id());
+    std::sort(on_curve.begin(), on_curve.end());
+    d.faces_on_curve =
+        std::size_t(std::unique(on_curve.begin(), on_curve.end()) - on_curve.begin());
+    return d;
   }
 
   // The area of the triangles of either face that take part in the pairs, the smaller of the
