@@ -120,8 +120,10 @@ watertight, manifold, outward, free of self-intersections; a failed check names 
 1 bad command line, or a size asking for more than --max-triangles; 2 the input
 cannot be read or holds no usable face; 3 faces failed or checks failed (nothing written
 unless --allow-partial); 4 the output cannot be written; 5 the CAD is at fault: faces that
-cross each other or lie on one another, named with their ids (nothing written unless
---allow-partial; --drop-duplicates leaves out the second of two coincident faces);
+cross each other or lie on one another, a face crossing itself, faces meeting along two
+coincident edges, faces refused by validation or for a boundary whose curves cross, named with
+their ids (nothing written unless --allow-partial; --drop-duplicates leaves out the second of
+two coincident faces);
 130 interrupted.
 
 Examples:

@@ -76,11 +76,15 @@ struct Run_report {
   /// What the B-rep adapter mended while indexing the model (a pole's missing edge).
   std::vector<std::string> cad_repairs;
 
-  /// A failed check that faces at fault in the CAD explain: both faces of a defect in a solid
-  /// that failed, every requested face meshed.
+  /// A failed run that the CAD explains: every face that failed refused for a named fault of
+  /// its own (validation, a boundary crossing itself), or, with every requested face meshed,
+  /// a failed check with both faces of a defect in the solid that failed.
   bool cad_at_fault() const {
     if (result.failed_faces() > 0)
-      return false;
+      return std::all_of(result.faces.begin(), result.faces.end(), [](const auto& f) {
+        return f.status == AFSM::Face_status::meshed || f.status == AFSM::Face_status::not_meshed ||
+               f.status == AFSM::Face_status::invalid_brep;
+      });
     for (const Solid_check& s : solids) {
       if (s.passed())
         continue;

@@ -224,6 +224,14 @@ if(AFSM_WITH_OCCT)
             MESSAGE "CAD defect: faces 6 and 10 lie on one another" ARGS --relative-size 0.02)
   afsm_case(extended_drop_duplicates ${extended}/trj1_t4m-pe.stp NEEDS_FILE CHECK_REPORT
             ARGS --relative-size 0.02 --drop-duplicates)
+  # A surface that passes through itself (OCC131-2 face 0), a curve given as two edges that three
+  # faces meet along (bm2_pe_t4-A): named, exit 5; a loop's spike within its vertex's tolerance
+  # dropped (bug8363, at its 20 k size, where the front could not close it).
+  afsm_case(extended_self_crossing_face ${extended}/OCC131-2.igs NEEDS_FILE EXIT 5
+            MESSAGE "CAD defect: face 0 crosses itself")
+  afsm_case(extended_coincident_edges ${extended}/bm2_pe_t4-A.stp NEEDS_FILE EXIT 5
+            MESSAGE "CAD defect: faces 1 and 2 meet along edges 6 and 8")
+  afsm_case(extended_spike ${extended}/bug8363_f45.igs NEEDS_FILE CHECK_REPORT ARGS --size 0.333)
   # A face whose bound the file lacks: refused by name, not a crash inside the reader.
   afsm_case(extended_missing_bound ${extended}/bug33665.step NEEDS_FILE EXIT 2
             MESSAGE "face entity #17 refers to a bound the file does not hold")

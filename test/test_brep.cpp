@@ -259,6 +259,21 @@ TEST_CASE("malformed B-reps fail validation with the right error", "[brep][valid
     CHECK_THAT(r.to_string(),
                Catch::Contains("ends at vertex 2 but coedge 2 (edge 2) starts at vertex 3"));
   }
+  SECTION("inner loop outside the outer loop") {
+    // The unit square with a clockwise circle as its hole, once inside, once beside it.
+    for (const double cx : {0.5, 2.0}) {
+      Brep_3 b = square(false);
+      const auto v = b.add_vertex(Vec3(cx + 0.2, 0.5, 0));
+      const auto hole = b.add_edge(
+          AFSM::Circle_arc<3>(Vec3(cx, 0.5, 0), Vec3::UnitX(), -Vec3::UnitY(), 0.2), v, v);
+      b.add_loop(AFSM::Brep_3::Face_index(0),
+                 {{hole, false, AFSM::Circle_arc<2>(Vec2(cx, 0.5), Vec2(1, 0), Vec2(0, -1), 0.2)}});
+      const auto r = AFSM::validate_brep(Traits(b));
+      INFO("hole centre x " << cx);
+      CHECK(r.has(Brep_error::inner_loop_outside) == (cx > 1));
+      CHECK(r.is_valid() == (cx < 1));
+    }
+  }
   SECTION("edge used by more than two faces") {
     Brep_3 b = AFSM::make_box(Vec3(0, 0, 0), Vec3(1, 1, 1));
     // A fin: a third face on the box's edge from (0,0,0) to (1,0,0).

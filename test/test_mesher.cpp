@@ -674,6 +674,22 @@ TEST_CASE("loops touching at a vertex mesh", "[mesher][robustness]") {
   }
 }
 
+TEST_CASE("a boundary whose curves cross is refused at once, naming its edges",
+          "[mesher][robustness]") {
+  // A loop of positive area whose fourth side crosses the first: no halving parts two curves
+  // that cross, and no front closes the region.
+  const AFSM::Brep_3 b = make_polygon_face({{0, 0}, {3, 0}, {3, 3}, {1, 3}, {2, -1}});
+  const Traits t(b);
+  REQUIRE(AFSM::validate_brep(t).is_valid()); // closed, counter-clockwise: only the mesher sees it
+  Output o;
+  mesh_into(t, 0.2, o);
+  REQUIRE(o.result.faces.size() == 1);
+  const AFSM::Face_report& f = o.result.faces[0];
+  CHECK(f.status == AFSM::Face_status::invalid_brep);
+  CHECK_THAT(f.reason, Catch::Contains("crosses itself") && Catch::Contains("edges 0 3"));
+  CHECK(f.triangles == 0);
+}
+
 TEST_CASE("the 3D check can be forced on every candidate and keeps the mesh valid",
           "[mesher][robustness][3d check]") {
   const AFSM::Brep_3 b = AFSM::make_nurbs_body();

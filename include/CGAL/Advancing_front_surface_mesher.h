@@ -152,10 +152,13 @@ void repair_intersections(const BRepTraits& brep, Mesher& mesher, Refined& refin
     groups = connected_faces(merged, brep.number_of_faces());
   std::optional<std::pair<Merged_mesh, Mesher_result>> best;
   for (std::size_t round = 0;; ++round) {
+    std::vector<bool> interior(merged.points.size());
+    for (std::size_t v = 0; v < interior.size(); ++v)
+      interior[v] = merged.vertex_entity[v].kind == Brep_entity::face;
     Intersection_analysis a =
         Intersection_classifier<BRepTraits, std::vector<Vec3>,
                                 std::vector<std::array<std::uint32_t, 3>>, Refined>(
-            brep, merged.points, merged.triangles, merged.triangle_face, groups, refined)
+            brep, merged.points, merged.triangles, merged.triangle_face, groups, interior, refined)
             .run();
     if (round == 0)
       result.intersecting_pairs_found = long(a.pairs);

@@ -112,8 +112,14 @@ public:
     // A front whose polygon crosses itself cannot be meshed: the crossing segments are halved
     // (in both faces of the edge) until no face's initial front crosses, a bounded number of
     // times. Then the nodes are final and shared.
-    for (int round = 0; round < 10 && split_crossing_segments(); ++round)
-      number_boundary_nodes();
+    m_crossed.assign(m_brep.number_of_faces(), {});
+    bool crossing = true;
+    for (int round = 0; round < 10 && crossing; ++round)
+      if ((crossing = split_crossing_segments()))
+        number_boundary_nodes();
+    // Crossings that ten halvings did not separate are the curves': those faces are refused.
+    if (crossing)
+      m_crossed = crossing_edges();
     for (auto e : m_brep.edges())
       m_visitor.on_edge_discretized(e, m_num.edges[e.id()].t.size());
   }
@@ -138,7 +144,14 @@ public:
     const Geometry g(m_brep, f, m_sizing);
     m_visitor.on_face_started(f);
     auto t0 = std::chrono::steady_clock::now();
-    {
+    if (f.id() < m_crossed.size() && !m_crossed[f.id()].empty()) {
+      // No front closes a region whose boundary crosses itself; the CAD is at fault.
+      rep.status = Face_status::invalid_brep;
+      rep.reason = "its boundary crosses itself in the parameter plane (edges";
+      for (std::size_t e : m_crossed[f.id()])
+        rep.reason += " " + std::to_string(e);
+      rep.reason += ": their curves cross, ten halvings of the segments did not part them)";
+    } else {
       // Scoped: the front's index and queues are gone before the enhancer allocates its own.
       typename internal::Front_triangulator<Geometry, Priority, Visitor>::Options o;
       o.method = m_opt.ideal_point;
@@ -413,11 +426,10 @@ private:
     m_num.total = next;
   }
 
-  // One round: every face's initial front checked for crossing sides, each crossing segment
-  // split at its parameter midpoint. Whether any was split.
-  bool split_crossing_segments() {
-    std::vector<std::vector<std::size_t>> split(m_num.edges.size());
-    bool any = false;
+  // Calls found(face, edge, segment) for each segment of a face's initial front that crosses
+  // another side.
+  template <class Found>
+  void for_each_crossing_segment(Found found) const {
     for (auto f : m_brep.faces()) {
       Face_mesh mesh;
       std::vector<internal::Segment_source> source;
@@ -425,11 +437,32 @@ private:
       const Front sides =
           internal::Initial_front_builder<BRepTraits, Sizing>(g, m_num).build(mesh, &source);
       for (std::size_t s : internal::crossing_sides(mesh.nodes, sides))
-        if (source[s].edge != internal::Segment_source::none) {
-          split[source[s].edge].push_back(source[s].segment);
-          any = true;
-        }
+        if (source[s].edge != internal::Segment_source::none)
+          found(f, source[s].edge, source[s].segment);
     }
+  }
+
+  // For each face, the edges whose segments cross another side of its initial front, sorted.
+  std::vector<std::vector<std::size_t>> crossing_edges() const {
+    std::vector<std::vector<std::size_t>> out(m_brep.number_of_faces());
+    for_each_crossing_segment(
+        [&](Face_index f, std::size_t e, std::size_t) { out[f.id()].push_back(e); });
+    for (auto& edges : out) {
+      std::sort(edges.begin(), edges.end());
+      edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+    }
+    return out;
+  }
+
+  // One round: every face's initial front checked for crossing sides, each crossing segment
+  // split at its parameter midpoint. Whether any was split.
+  bool split_crossing_segments() {
+    std::vector<std::vector<std::size_t>> split(m_num.edges.size());
+    bool any = false;
+    for_each_crossing_segment([&](Face_index, std::size_t e, std::size_t segment) {
+      split[e].push_back(segment);
+      any = true;
+    });
     for (auto e : m_brep.edges()) {
       std::vector<std::size_t>& k = split[e.id()];
       std::sort(k.begin(), k.end());
@@ -603,6 +636,7 @@ private:
   internal::Boundary_numbering m_num;
   bool m_discretized = false;
   std::size_t m_boundary_splits = 0;
+  std::vector<std::vector<std::size_t>> m_crossed; ///< per face: edges whose curves cross
   double m_seconds_triangulate = 0, m_seconds_enhance = 0;
 };
 

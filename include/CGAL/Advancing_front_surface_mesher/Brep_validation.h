@@ -21,6 +21,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <functional>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -35,7 +36,8 @@ enum class Brep_error {
   inverted_loop, ///< an outer loop runs clockwise or an inner one counter-clockwise
   edge_used_by_more_than_two_faces, ///< a non-manifold edge
   parameter_curve_off_edge,         ///< the surface image of a parameter curve leaves its edge
-  vertex_off_curve                  ///< an edge's curve does not end at its vertices
+  vertex_off_curve,                 ///< an edge's curve does not end at its vertices
+  inner_loop_outside                ///< an inner loop lies outside the outer loop
 };
 
 inline const char* to_string(Brep_error e) {
@@ -54,6 +56,8 @@ inline const char* to_string(Brep_error e) {
     return "parameter curve off its edge";
   case Brep_error::vertex_off_curve:
     return "vertex off its curve";
+  case Brep_error::inner_loop_outside:
+    return "inner loop outside the outer loop";
   }
   return "unknown";
 }
@@ -190,6 +194,77 @@ private:
     }
     for (std::size_t l = 0; l < nl; ++l)
       check_loop(f, l);
+    // On a periodic surface, loops need not nest in the parameter plane (a cylinder's two rims).
+    if (m_t.is_u_periodic(f) || m_t.is_v_periodic(f))
+      return;
+    double sagitta = 0;
+    const std::vector<Vec2> outer = loop_polygon(f, 0, sagitta);
+    if (outer.size() < 3)
+      return;
+    for (std::size_t l = 1; l < nl; ++l) {
+      if (m_t.loop(f, l).empty())
+        continue;
+      // A point inside the loop's first edge: a vertex may touch the outer loop. Outside the
+      // sampled polygon by more than its chords' sagitta: outside the loop.
+      const Coedge_index c = m_t.loop(f, l).front();
+      const auto [t0, t1] = m_t.parameter_range(m_t.edge(c));
+      const Point_2 q = m_t.parameter_point(c, 0.5 * (t0 + t1));
+      const Vec2 p(CGAL::to_double(q.x()), CGAL::to_double(q.y()));
+      if (!inside(outer, p) && distance(outer, p) > 2 * sagitta + 1e-9 * uv_diag(f))
+        add(Brep_error::inner_loop_outside, name("face", f.id()) + " loop " + std::to_string(l),
+            "its point (" + num(p.x()) + ", " + num(p.y()) +
+                ") is outside the outer loop in the parameter plane, " + num(distance(outer, p)) +
+                " from it",
+            {f.id()});
+    }
+  }
+
+  double uv_diag(Face_index f) const {
+    const auto box = m_t.parameter_bounds(f);
+    return std::hypot(box.u.length(), box.v.length());
+  }
+
+  // Loop l of face f sampled in the parameter plane, in loop order, and the largest distance
+  // of a chord's midpoint from the curve.
+  std::vector<Vec2> loop_polygon(Face_index f, std::size_t l, double& sagitta) const {
+    std::vector<Vec2> out;
+    const auto at = [&](Coedge_index c, double t) {
+      const Point_2 q = m_t.parameter_point(c, t);
+      return Vec2(CGAL::to_double(q.x()), CGAL::to_double(q.y()));
+    };
+    const int n = 4 * samples;
+    for (const Coedge_index c : m_t.loop(f, l)) {
+      const auto [t0, t1] = m_t.parameter_range(m_t.edge(c));
+      const double a = m_t.is_reversed(c) ? t1 : t0, b = m_t.is_reversed(c) ? t0 : t1;
+      for (int k = 0; k < n; ++k) {
+        const double s = a + (b - a) * k / n, e = a + (b - a) * (k + 1) / n;
+        out.push_back(at(c, s));
+        sagitta = std::max(sagitta, (at(c, 0.5 * (s + e)) - 0.5 * (at(c, s) + at(c, e))).norm());
+      }
+    }
+    return out;
+  }
+
+  static double distance(const std::vector<Vec2>& polygon, const Vec2& p) {
+    double d = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0, j = polygon.size() - 1; i < polygon.size(); j = i++) {
+      const Vec2 a = polygon[j], ab = polygon[i] - a;
+      const double t = std::clamp((p - a).dot(ab) / std::max(ab.squaredNorm(), 1e-300), 0.0, 1.0);
+      d = std::min(d, (a + t * ab - p).norm());
+    }
+    return d;
+  }
+
+  // Even-odd rule, half-open crossings.
+  static bool inside(const std::vector<Vec2>& polygon, const Vec2& p) {
+    bool in = false;
+    for (std::size_t i = 0, j = polygon.size() - 1; i < polygon.size(); j = i++) {
+      const Vec2 a = polygon[i], b = polygon[j];
+      if ((a.y() > p.y()) != (b.y() > p.y()) &&
+          p.x() < a.x() + (p.y() - a.y()) * (b.x() - a.x()) / (b.y() - a.y()))
+        in = !in;
+    }
+    return in;
   }
 
   // uv of a coedge where the loop enters it and where it leaves it.

@@ -28,7 +28,8 @@ enum class Face_status {
   step_limit,    ///< the number of steps exceeded the limit derived from the face's area
   invalid_front, ///< the boundary discretization gives no closable front (too few sides)
   stopped,       ///< the visitor asked to stop
-  invalid_brep   ///< validation found the face unfit to mesh (see the reason)
+  invalid_brep   ///< the CAD makes the face unfit to mesh: validation, or its boundary crosses
+                 ///< itself (see the reason)
 };
 
 inline const char* to_string(Face_status s) {

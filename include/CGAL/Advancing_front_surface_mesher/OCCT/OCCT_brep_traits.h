@@ -481,6 +481,7 @@ private:
   void drop_spikes(Face_index fi, std::size_t loop_number, std::vector<Coedge_index>& loop) {
     const std::size_t n = loop.size();
     std::vector<bool> drop(n, false);
+    std::vector<std::string> found;
     for (std::size_t i = 0; i < n; ++i) {
       if (drop[i])
         continue;
@@ -496,14 +497,16 @@ private:
           drop[(i + j) % n] = true;
           edges += (j ? ", " : "") + std::to_string(edge(loop[(i + j) % n]).id());
         }
-        m_repairs.push_back("face " + std::to_string(fi.id()) + " loop " +
-                            std::to_string(loop_number) + ": edges " + edges +
-                            " dropped, a spike that leaves vertex " + std::to_string(v.id()) +
-                            " and returns to it within its tolerance (" +
-                            std::to_string(m_vertices[v.id()].tolerance) + ")");
+        found.push_back("face " + std::to_string(fi.id()) + " loop " + std::to_string(loop_number) +
+                        ": edges " + edges + " dropped, a spike that leaves vertex " +
+                        std::to_string(v.id()) + " and returns to it within its tolerance (" +
+                        std::to_string(m_vertices[v.id()].tolerance) + ")");
         break;
       }
     }
+    if (std::find(drop.begin(), drop.end(), false) == drop.end())
+      return; // spikes all round: the loop is a small one of its own, kept
+    m_repairs.insert(m_repairs.end(), found.begin(), found.end());
     std::vector<Coedge_index> kept;
     for (std::size_t i = 0; i < n; ++i) {
       if (!drop[i]) {

@@ -70,8 +70,8 @@ bool same_ends(const BRepTraits& brep, typename BRepTraits::Edge_index a,
 }
 
 /// An edge of face f and an edge of face g, neither bounding both faces, whose curves lie within
-/// `eps` (or 100 times the larger of their tolerances) of one another end to end; the first
-/// such pair.
+/// `eps` (or twice the larger of their tolerances) of one another end to end; the first such
+/// pair.
 template <class BRepTraits>
 std::optional<Coincident_edge_pair<BRepTraits>>
 coincident_edges(const BRepTraits& brep, typename BRepTraits::Face_index f,
@@ -85,7 +85,7 @@ coincident_edges(const BRepTraits& brep, typename BRepTraits::Face_index f,
       continue;
     for (const auto b : eg) {
       const double reach =
-          std::max(eps, 100 * CGAL::to_double(std::max(brep.tolerance(a), brep.tolerance(b))));
+          std::max(eps, 2 * CGAL::to_double(std::max(brep.tolerance(a), brep.tolerance(b))));
       if (in(ef, b) || !same_ends(brep, a, b, reach))
         continue;
       const double d = std::max(curve_deviation(brep, a, b), curve_deviation(brep, b, a));

@@ -50,11 +50,13 @@ class Intersection_classifier {
 
 public:
   /// `group[f]`: the body of CAD face f; pairs between bodies are contacts of an assembly.
+  /// `interior[v]`: whether vertex v lies inside its face (not on a B-rep edge or vertex).
   Intersection_classifier(const BRepTraits& brep, const Points& points, const Triangles& triangles,
                           const std::vector<std::uint32_t>& triangle_face,
-                          const std::vector<std::size_t>& group, const Refined& sizing)
+                          const std::vector<std::size_t>& group, const std::vector<bool>& interior,
+                          const Refined& sizing)
       : m_brep(brep), m_p(points), m_t(triangles), m_face(triangle_face), m_group(group),
-        m_sizing(sizing) {}
+        m_interior(interior), m_sizing(sizing) {}
 
   Intersection_analysis run() {
     Intersection_analysis out;
@@ -120,7 +122,8 @@ private:
   // found near triangle `near` of g (a foot far from it is another part of the surface); 0 for
   // those within `eps` of it. When t is a triangle of g too, the distances are to the sheet of
   // g that `near` lies on: the feet are sought from the parameters of one of its corners, and
-  // only the corners it shares with t are skipped.
+  // only t's corners inside the face count (those on its edges lie off the surface by up to the
+  // edges' tolerances, far more than the face's).
   std::vector<double> sides(std::size_t t, std::uint32_t g, std::size_t near, double eps) const {
     std::vector<double> s;
     const auto& q = m_t[near];
@@ -139,7 +142,7 @@ private:
       sheet = r.uv;
     }
     for (std::uint32_t v : m_t[t]) {
-      if (same_face ? std::count(q.begin(), q.end(), v) > 0 : on_face(v, g))
+      if (same_face ? !m_interior[v] || std::count(q.begin(), q.end(), v) > 0 : on_face(v, g))
         continue;
       const auto& p = m_p[v];
       const auto r = m_brep.project(face, Point_3(p.x(), p.y(), p.z()), sheet);
@@ -317,6 +320,7 @@ private:
   const Triangles& m_t;
   const std::vector<std::uint32_t>& m_face;
   const std::vector<std::size_t>& m_group;
+  const std::vector<bool>& m_interior;
   const Refined& m_sizing;
   std::unordered_map<std::uint32_t, std::vector<std::uint32_t>> m_vertex_faces;
 };
