@@ -82,13 +82,15 @@ def afsm_class(rc, out, report):
         return "refused: " + (out.strip().splitlines() or ["?"])[-1][:120]
     if r is None:
         return f"exit {rc}: " + (out.strip().splitlines() or ["?"])[-1][:120]
+    reasons = [f.get("reason", f["status"]) for f in r.get("faces", [])
+               if f["status"] not in ("meshed", "not meshed")]
     if rc == 5:
         d = r.get("cad_defects", [])
+        if not d and reasons:  # faces refused for faults of their own
+            return f"CAD defect [refused faces]: {len(reasons)} faces: {reasons[0][:120]}"
         kinds = sorted({x["kind"] for x in d})
         return (f"CAD defect [{', '.join(kinds)}]: {len(d)} face pairs: "
                 + (d[0]["description"][:120] if d else "?"))
-    reasons = [f.get("reason", f["status"]) for f in r.get("faces", [])
-               if f["status"] not in ("meshed", "not meshed")]
     if reasons:
         statuses = sorted({f["status"] for f in r["faces"]
                            if f["status"] not in ("meshed", "not meshed")})
