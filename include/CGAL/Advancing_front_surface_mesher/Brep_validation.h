@@ -11,6 +11,8 @@
 
 #include <CGAL/Advancing_front_surface_mesher/Geometry/Types.h>
 
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_2_algorithms.h>
 #include <CGAL/number_utils.h>
 
 #include <algorithm>
@@ -198,7 +200,7 @@ private:
     if (m_t.is_u_periodic(f) || m_t.is_v_periodic(f))
       return;
     double sagitta = 0;
-    const std::vector<Vec2> outer = loop_polygon(f, 0, sagitta);
+    const std::vector<Uv> outer = loop_polygon(f, 0, sagitta);
     if (outer.size() < 3)
       return;
     for (std::size_t l = 1; l < nl; ++l) {
@@ -208,16 +210,21 @@ private:
       // sampled polygon by more than its chords' sagitta: outside the loop.
       const Coedge_index c = m_t.loop(f, l).front();
       const auto [t0, t1] = m_t.parameter_range(m_t.edge(c));
-      const Point_2 q = m_t.parameter_point(c, 0.5 * (t0 + t1));
-      const Vec2 p(CGAL::to_double(q.x()), CGAL::to_double(q.y()));
-      if (!inside(outer, p) && distance(outer, p) > 2 * sagitta + 1e-9 * uv_diag(f))
+      const Uv p = uv(m_t.parameter_point(c, 0.5 * (t0 + t1)));
+      if (CGAL::bounded_side_2(outer.begin(), outer.end(), p, Epick()) != CGAL::ON_UNBOUNDED_SIDE)
+        continue;
+      const double d = distance(outer, p);
+      if (d > 2 * sagitta + 1e-9 * uv_diag(f))
         add(Brep_error::inner_loop_outside, name("face", f.id()) + " loop " + std::to_string(l),
             "its point (" + num(p.x()) + ", " + num(p.y()) +
-                ") is outside the outer loop in the parameter plane, " + num(distance(outer, p)) +
-                " from it",
+                ") is outside the outer loop in the parameter plane, " + num(d) + " from it",
             {f.id()});
     }
   }
+
+  using Epick = CGAL::Exact_predicates_inexact_constructions_kernel;
+  using Uv = Epick::Point_2;
+  static Uv uv(const Point_2& q) { return Uv(CGAL::to_double(q.x()), CGAL::to_double(q.y())); }
 
   double uv_diag(Face_index f) const {
     const auto box = m_t.parameter_bounds(f);
@@ -226,45 +233,31 @@ private:
 
   // Loop l of face f sampled in the parameter plane, in loop order, and the largest distance
   // of a chord's midpoint from the curve.
-  std::vector<Vec2> loop_polygon(Face_index f, std::size_t l, double& sagitta) const {
-    std::vector<Vec2> out;
-    const auto at = [&](Coedge_index c, double t) {
-      const Point_2 q = m_t.parameter_point(c, t);
-      return Vec2(CGAL::to_double(q.x()), CGAL::to_double(q.y()));
-    };
+  std::vector<Uv> loop_polygon(Face_index f, std::size_t l, double& sagitta) const {
+    std::vector<Uv> out;
     const int n = 4 * samples;
     for (const Coedge_index c : m_t.loop(f, l)) {
       const auto [t0, t1] = m_t.parameter_range(m_t.edge(c));
       const double a = m_t.is_reversed(c) ? t1 : t0, b = m_t.is_reversed(c) ? t0 : t1;
+      Uv from = uv(m_t.parameter_point(c, a));
       for (int k = 0; k < n; ++k) {
         const double s = a + (b - a) * k / n, e = a + (b - a) * (k + 1) / n;
-        out.push_back(at(c, s));
-        sagitta = std::max(sagitta, (at(c, 0.5 * (s + e)) - 0.5 * (at(c, s) + at(c, e))).norm());
+        const Uv to = uv(m_t.parameter_point(c, e)),
+                 mid = uv(m_t.parameter_point(c, 0.5 * (s + e)));
+        sagitta =
+            std::max(sagitta, std::sqrt(CGAL::squared_distance(mid, CGAL::midpoint(from, to))));
+        out.push_back(from);
+        from = to;
       }
     }
     return out;
   }
 
-  static double distance(const std::vector<Vec2>& polygon, const Vec2& p) {
-    double d = std::numeric_limits<double>::infinity();
-    for (std::size_t i = 0, j = polygon.size() - 1; i < polygon.size(); j = i++) {
-      const Vec2 a = polygon[j], ab = polygon[i] - a;
-      const double t = std::clamp((p - a).dot(ab) / std::max(ab.squaredNorm(), 1e-300), 0.0, 1.0);
-      d = std::min(d, (a + t * ab - p).norm());
-    }
-    return d;
-  }
-
-  // Even-odd rule, half-open crossings.
-  static bool inside(const std::vector<Vec2>& polygon, const Vec2& p) {
-    bool in = false;
-    for (std::size_t i = 0, j = polygon.size() - 1; i < polygon.size(); j = i++) {
-      const Vec2 a = polygon[i], b = polygon[j];
-      if ((a.y() > p.y()) != (b.y() > p.y()) &&
-          p.x() < a.x() + (p.y() - a.y()) * (b.x() - a.x()) / (b.y() - a.y()))
-        in = !in;
-    }
-    return in;
+  static double distance(const std::vector<Uv>& polygon, const Uv& p) {
+    double d2 = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0, j = polygon.size() - 1; i < polygon.size(); j = i++)
+      d2 = std::min(d2, CGAL::squared_distance(p, Epick::Segment_2(polygon[j], polygon[i])));
+    return std::sqrt(d2);
   }
 
   // uv of a coedge where the loop enters it and where it leaves it.
@@ -307,8 +300,7 @@ private:
     const auto& loop = m_t.loop(f, l);
     const std::string where = name("face", f.id()) + " loop " + std::to_string(l);
     const double ftol = CGAL::to_double(m_t.tolerance(f));
-    const auto box = m_t.parameter_bounds(f);
-    const double uv_diag = std::hypot(box.u.length(), box.v.length());
+    const double uv_diag = this->uv_diag(f);
     double area = 0;
     const std::size_t n = loop.size();
     for (std::size_t i = 0; i < n; ++i) {

@@ -127,10 +127,8 @@ private:
   std::vector<double> sides(std::size_t t, std::uint32_t g, std::size_t near, double eps) const {
     std::vector<double> s;
     const auto& q = m_t[near];
-    const auto c = (m_p[q[0]] + m_p[q[1]] + m_p[q[2]]) / 3;
-    double reach = 0;
-    for (int k = 0; k < 3; ++k)
-      reach = std::max(reach, (m_p[q[k]] - m_p[q[(k + 1) % 3]]).norm());
+    const Vec3 c = centroid(near);
+    const double reach = longest_side(near);
     const typename BRepTraits::Face_index face(g);
     const bool same_face = m_face[t] == g;
     std::optional<typename BRepTraits::Point_2> sheet;
@@ -240,13 +238,10 @@ private:
     std::size_t along = 0;
     for (std::size_t s = 0; s < samples; ++s) {
       const auto [i, j] = pairs[ks[s * ks.size() / samples]];
-      const auto& q = m_t[m_face[i] == f ? i : j];
-      const Vec3 c = (m_p[q[0]] + m_p[q[1]] + m_p[q[2]]) / 3;
-      double longest = 0;
-      for (int k = 0; k < 3; ++k)
-        longest = std::max(longest, (m_p[q[k]] - m_p[q[(k + 1) % 3]]).norm());
+      const std::size_t t = m_face[i] == f ? i : j;
+      const Vec3 c = centroid(t);
       const auto r = m_brep.project(e->a, Point_3(c.x(), c.y(), c.z()));
-      along += r.success && CGAL::to_double(r.distance) <= longest;
+      along += r.success && CGAL::to_double(r.distance) <= longest_side(t);
     }
     if (2 * along < samples)
       return std::nullopt;
@@ -285,12 +280,10 @@ private:
                 std::unordered_set<std::uint64_t>& cells,
                 std::vector<Refinement_zone>& zones) const {
     Vec3 c = Vec3::Zero();
-    double longest = 0;
     for (std::size_t t : {pair.first, pair.second})
-      for (int k = 0; k < 3; ++k) {
+      for (int k = 0; k < 3; ++k)
         c += m_p[m_t[t][k]] / 6;
-        longest = std::max(longest, (m_p[m_t[t][k]] - m_p[m_t[t][(k + 1) % 3]]).norm());
-      }
+    const double longest = std::max(longest_side(pair.first), longest_side(pair.second));
     const double h = std::max(
         longest, CGAL::to_double(m_sizing.spacing(typename Refined::Point_3(c.x(), c.y(), c.z()))));
     const auto cell = [&](double x) { return std::uint64_t(std::int64_t(std::floor(x / h))); };
@@ -300,6 +293,18 @@ private:
       return;
     const std::array<double, 3> centre{c.x(), c.y(), c.z()};
     zones.push_back({centre, 1.5 * h, 0.5 * m_sizing.factor(centre)});
+  }
+
+  Vec3 centroid(std::size_t t) const {
+    const auto& q = m_t[t];
+    return (m_p[q[0]] + m_p[q[1]] + m_p[q[2]]) / 3;
+  }
+  double longest_side(std::size_t t) const {
+    const auto& q = m_t[t];
+    double longest = 0;
+    for (int k = 0; k < 3; ++k)
+      longest = std::max(longest, (m_p[q[k]] - m_p[q[(k + 1) % 3]]).norm());
+    return longest;
   }
 
   template <class Face, class Uv>
