@@ -20,6 +20,10 @@
 #include <BRepBuilderAPI_MakeFace.hxx>
 #include <BRepBuilderAPI_MakeWire.hxx>
 #include <Geom2d_Ellipse.hxx>
+#include <Geom_BSplineCurve.hxx>
+#include <TColStd_Array1OfInteger.hxx>
+#include <TColStd_Array1OfReal.hxx>
+#include <TColgp_Array1OfPnt.hxx>
 #include <gp_Ax22d.hxx>
 #include <Geom_SphericalSurface.hxx>
 #include <gp_Circ.hxx>
@@ -353,6 +357,44 @@ TEST_CASE("a spike that returns to its vertex within the tolerance is dropped, a
   CHECK(std::abs(PMP::area(m) - 1.0) < 1e-9);
   // The square without the spike: nothing to mend.
   CHECK(Traits(BRepBuilderAPI_MakeFace(gp_Pln(), 0, 1, 0, 1).Face()).repairs().empty());
+}
+
+TEST_CASE("an edge's curve that leaves its face is rebuilt from the face, as a CAD repair",
+          "[occt][robustness]") {
+  // A unit square whose side y = 0 has a 3D curve bowing 0.02 above the plane (within its
+  // tolerance, 0.03), at the same parameters as the side's parameter curve.
+  TopoDS_Face face = BRepBuilderAPI_MakeFace(gp_Pln(), 0, 1, 0, 1).Face();
+  TopoDS_Edge side;
+  for (TopExp_Explorer x(face, TopAbs_EDGE); x.More(); x.Next()) {
+    double t0, t1;
+    const Handle(Geom_Curve) c = BRep_Tool::Curve(TopoDS::Edge(x.Current()), t0, t1);
+    if (c->Value(t0).Y() == 0 && c->Value(t1).Y() == 0)
+      side = TopoDS::Edge(x.Current());
+  }
+  REQUIRE_FALSE(side.IsNull());
+  double t0, t1;
+  const Handle(Geom_Curve) line = BRep_Tool::Curve(side, t0, t1);
+  TColgp_Array1OfPnt poles(1, 3);
+  poles(1) = line->Value(t0);
+  poles(2) = gp_Pnt(0.5, 0, 0.04);
+  poles(3) = line->Value(t1);
+  TColStd_Array1OfReal knots(1, 2);
+  knots(1) = t0;
+  knots(2) = t1;
+  TColStd_Array1OfInteger mults(1, 2);
+  mults(1) = mults(2) = 3;
+  BRep_Builder().UpdateEdge(side, new Geom_BSplineCurve(poles, knots, mults, 2), 0.03);
+  const Traits t(face);
+  REQUIRE(t.repairs().size() == 1);
+  CHECK_THAT(t.repairs()[0], Catch::Contains("curve rebuilt from its faces"));
+  Mesh m;
+  REQUIRE(CGAL::advancing_front_surface_mesh(t, 0.1, m).is_success());
+  // Every node on the plane, the side's included: the faces, not the curve, are the surface.
+  double worst = 0;
+  for (auto v : m.vertices())
+    worst = std::max(worst, std::abs(m.point(v).z()));
+  CHECK(worst < 1e-9);
+  CHECK(std::abs(PMP::area(m) - 1.0) < 1e-9);
 }
 
 TEST_CASE("rasterization groups by STEP names, solids and faces, with their own lengths",

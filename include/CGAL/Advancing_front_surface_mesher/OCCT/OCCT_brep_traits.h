@@ -27,6 +27,8 @@
 #include <Geom2d_BSplineCurve.hxx>
 #include <Geom2d_Line.hxx>
 #include <Geom2dAPI_Interpolate.hxx>
+#include <GeomAPI_Interpolate.hxx>
+#include <TColgp_HArray1OfPnt.hxx>
 #include <TColStd_HArray1OfReal.hxx>
 #include <TColgp_HArray1OfPnt2d.hxx>
 #include <GeomAdaptor_Curve.hxx>
@@ -224,6 +226,8 @@ public:
       add_edge(TopoDS::Edge(m_emap(i).Oriented(TopAbs_FORWARD)), i - 1);
     for (int i = 1; i <= m_fmap.Extent(); ++i)
       add_face(TopoDS::Face(m_fmap(i)), i - 1);
+    for (std::size_t i = 0; i < m_edges.size(); ++i)
+      rebuild_curve_from_faces(Edge_index(i));
   }
 
   // Topology
@@ -472,6 +476,67 @@ private:
       }
     }
     m_faces.push_back(std::move(fc));
+  }
+
+  // Some writers store an edge's 3D curve that leaves the faces it bounds (a hook at a vertex,
+  // within a loose tolerance) while its parameter curves agree with each other: nodes placed on
+  // that curve fold the faces' triangles. Such a curve is replaced by the mean of its parameter
+  // curves' images, at the same parameters, listed in repairs().
+  void rebuild_curve_from_faces(Edge_index e) {
+    Edge& ed = m_edges[e.id()];
+    if (ed.degenerate || ed.uses.empty())
+      return;
+    constexpr int n = 64;
+    Handle(TColgp_HArray1OfPnt) mean = new TColgp_HArray1OfPnt(1, n + 1);
+    Handle(TColStd_HArray1OfReal) ts = new TColStd_HArray1OfReal(1, n + 1);
+    double off = 0, spread = 0, length = 0;
+    for (int k = 0; k <= n; ++k) {
+      const double t = ed.view.range.min + ed.view.range.length() * k / n;
+      Vec3 m = Vec3::Zero();
+      for (Coedge_index c : ed.uses)
+        m += image(c, t);
+      m /= double(ed.uses.size());
+      for (Coedge_index c : ed.uses)
+        spread = std::max(spread, (image(c, t) - m).norm());
+      const Vec3 p = internal::to_vec(ed.view.c->Value(t));
+      off = std::max(off, (p - m).norm());
+      if (k > 0)
+        length += (m - internal::to_vec(mean->Value(k))).norm();
+      mean->SetValue(k + 1, gp_Pnt(m.x(), m.y(), m.z()));
+      ts->SetValue(k + 1, t);
+    }
+    // The images must agree with each other far better than with the curve, and end at the
+    // edge's vertices: then they, not the curve, are what the faces meet along.
+    const bool ends = ends_at_vertices(ed, mean->Value(1), mean->Value(n + 1));
+    if (!(off > 1e-2 * length) || !(off > 4 * spread) || !ends)
+      return;
+    try {
+      GeomAPI_Interpolate ip(mean, ts, false, 1e-12);
+      ip.Perform();
+      if (!ip.IsDone())
+        return;
+      ed.view.c = ip.Curve();
+    } catch (const Standard_Failure&) {
+      return;
+    }
+    m_repairs.push_back("edge " + std::to_string(e.id()) +
+                        ": curve rebuilt from its faces' parameter curves (it lay " +
+                        std::to_string(off) + " from them, they agree within " +
+                        std::to_string(spread) + ")");
+  }
+
+  Vec3 image(Coedge_index c, double t) const {
+    const Coedge& ce = m_coedges[c.id()];
+    const gp_Pnt2d uv = ce.pcurve->Value(t);
+    return internal::to_vec(m_faces[ce.face.id()].view.s->Value(uv.X(), uv.Y()));
+  }
+
+  bool ends_at_vertices(const Edge& ed, const gp_Pnt& a, const gp_Pnt& b) const {
+    const auto near = [&](const gp_Pnt& p, Vertex_index v) {
+      const Vertex& vx = m_vertices[v.id()];
+      return (internal::to_vec(p) - vx.point).norm() <= std::max(vx.tolerance, ed.tolerance);
+    };
+    return near(a, ed.source) && near(b, ed.target);
   }
 
   // A stretch of a loop that leaves a vertex and comes back to it without leaving the vertex's
