@@ -20,6 +20,9 @@
 #include <BRepBuilderAPI_MakeFace.hxx>
 #include <BRepBuilderAPI_MakeWire.hxx>
 #include <Geom2d_Ellipse.hxx>
+#include <Geom2d_BSplineCurve.hxx>
+#include <TColgp_Array1OfPnt2d.hxx>
+#include <TopTools_IndexedDataMapOfShapeListOfShape.hxx>
 #include <Geom_BSplineCurve.hxx>
 #include <TColStd_Array1OfInteger.hxx>
 #include <TColStd_Array1OfReal.hxx>
@@ -395,6 +398,48 @@ TEST_CASE("an edge's curve that leaves its face is rebuilt from the face, as a C
     worst = std::max(worst, std::abs(m.point(v).z()));
   CHECK(worst < 1e-9);
   CHECK(std::abs(PMP::area(m) - 1.0) < 1e-9);
+}
+
+TEST_CASE("a parameter curve that strays from an edge its other face follows is rebuilt",
+          "[occt][robustness]") {
+  // A unit box; on one face, the parameter curve of one side bows 0.02 into the face (a bump
+  // within the side's raised tolerance, 0.03), while the other face follows the side.
+  const TopoDS_Shape box = BRepPrimAPI_MakeBox(1, 1, 1).Shape();
+  TopTools_IndexedDataMapOfShapeListOfShape faces_of;
+  TopExp::MapShapesAndAncestors(box, TopAbs_EDGE, TopAbs_FACE, faces_of);
+  const TopoDS_Edge side = TopoDS::Edge(faces_of.FindKey(1));
+  const TopoDS_Face face = TopoDS::Face(faces_of.FindFromIndex(1).First());
+  double t0, t1;
+  const Handle(Geom2d_Curve) line = BRep_Tool::CurveOnSurface(side, face, t0, t1);
+  gp_Pnt2d a, mid, b;
+  gp_Vec2d d;
+  line->D1(0.5 * (t0 + t1), mid, d);
+  a = line->Value(t0);
+  b = line->Value(t1);
+  TColgp_Array1OfPnt2d poles(1, 3);
+  poles(1) = a;
+  poles(2) = mid.Translated(0.04 * gp_Vec2d(-d.Y(), d.X()).Normalized());
+  poles(3) = b;
+  TColStd_Array1OfReal knots(1, 2);
+  knots(1) = t0;
+  knots(2) = t1;
+  TColStd_Array1OfInteger mults(1, 2);
+  mults(1) = mults(2) = 3;
+  BRep_Builder().UpdateEdge(side, new Geom2d_BSplineCurve(poles, knots, mults, 2), face, 0.03);
+  const Traits t(box);
+  REQUIRE(t.repairs().size() == 1);
+  CHECK_THAT(t.repairs()[0], Catch::Contains("edge 0: parameter curve rebuilt") &&
+                                 Catch::Contains("strayed"));
+  // Both faces' parameter curves now map onto the side.
+  for (auto c : t.coedges(Traits::Edge_index(0))) {
+    const double tm = 0.5 * (t0 + t1);
+    const auto on_face = t.point(t.face(c), t.parameter_point(c, tm));
+    CHECK(CGAL::squared_distance(on_face, t.point(Traits::Edge_index(0), tm)) < 1e-12);
+  }
+  Mesh m;
+  REQUIRE(CGAL::advancing_front_surface_mesh(t, 0.1, m).is_success());
+  CHECK(CGAL::is_closed(m));
+  CHECK_FALSE(PMP::does_self_intersect(m));
 }
 
 TEST_CASE("rasterization groups by STEP names, solids and faces, with their own lengths",

@@ -226,8 +226,10 @@ public:
       add_edge(TopoDS::Edge(m_emap(i).Oriented(TopAbs_FORWARD)), i - 1);
     for (int i = 1; i <= m_fmap.Extent(); ++i)
       add_face(TopoDS::Face(m_fmap(i)), i - 1);
-    for (std::size_t i = 0; i < m_edges.size(); ++i)
+    for (std::size_t i = 0; i < m_edges.size(); ++i) {
+      mend_stray_parameter_curve(Edge_index(i));
       rebuild_curve_from_faces(Edge_index(i));
+    }
   }
 
   // Topology
@@ -674,8 +676,9 @@ private:
   // The largest distance between the surface image of `pc` and the edge's curve, sampled.
   static double deviation(const Edge& ed, const Face& fc, const Handle(Geom2d_Curve) & pc) {
     double worst = 0;
-    for (int k = 0; k <= 16; ++k) {
-      const double t = ed.view.range.min + ed.view.range.length() * k / 16;
+    // Dense: a stray near a sphere's pole spans a few hundredths of the edge.
+    for (int k = 0; k <= 64; ++k) {
+      const double t = ed.view.range.min + ed.view.range.length() * k / 64;
       const gp_Pnt2d uv = pc->Value(t);
       worst = std::max(worst, fc.view.s->Value(uv.X(), uv.Y()).Distance(ed.view.c->Value(t)));
     }
@@ -691,10 +694,17 @@ private:
       return pc;
     const double tol = 10 * std::max(ed.tolerance, fc.tolerance);
     const double off = deviation(ed, fc, pc);
-    if (!(off > tol))
-      return pc;
+    return off > tol ? closer_parameter_curve(ed, fc, pc, off, tol) : pc;
+  }
+
+  // The projection of the edge's curve, or else its sampled feet, when one lies closer to the
+  // curve than `must_beat`; the sampled feet are tried when the projection is not within
+  // `enough`. `pc` itself otherwise.
+  static Handle(Geom2d_Curve) closer_parameter_curve(const Edge& ed, const Face& fc,
+                                                     const Handle(Geom2d_Curve) & pc,
+                                                     double must_beat, double enough) {
     Handle(Geom2d_Curve) best = pc;
-    double best_off = off;
+    double best_off = must_beat;
     const auto consider = [&](Handle(Geom2d_Curve) c) {
       if (c.IsNull())
         return;
@@ -708,15 +718,52 @@ private:
       }
     };
     try {
-      double reached = tol;
+      double reached = enough;
       const Parameter_box& b = fc.view.box;
       consider(GeomProjLib::Curve2d(ed.view.c, ed.view.range.min, ed.view.range.max, fc.view.s,
                                     b.u.min, b.u.max, b.v.min, b.v.max, reached));
     } catch (const Standard_Failure&) {
     }
-    if (best_off > tol)
+    if (best_off > enough)
       consider(sampled_parameter_curve(ed, fc, pc));
     return best;
+  }
+
+  // A parameter curve whose image strays from the edge's curve by a hundredth of its length
+  // while the edge's other faces follow the curve (a tolerance raised to cover the stray, so
+  // that the rule above does not see it, wobbling near a sphere's poles): rebuilt from the
+  // curve when that lies four times closer, listed in repairs().
+  void mend_stray_parameter_curve(Edge_index e) {
+    const Edge& ed = m_edges[e.id()];
+    if (ed.degenerate || ed.view.c.IsNull() || ed.uses.size() < 2)
+      return;
+    std::size_t worst = 0;
+    double worst_off = -1, others = 0;
+    for (std::size_t k = 0; k < ed.uses.size(); ++k) {
+      const Coedge& ce = m_coedges[ed.uses[k].id()];
+      const double d = deviation(ed, m_faces[ce.face.id()], ce.pcurve);
+      others = std::max(others, std::min(d, worst_off));
+      if (d > worst_off) {
+        worst = k;
+        worst_off = d;
+      }
+    }
+    const Coedge_index c = ed.uses[worst];
+    const double length = internal::arc_length(ed.view, ed.view.range.min, ed.view.range.max);
+    if (!(worst_off > 1e-2 * length) || !(worst_off > 4 * others) || is_seam(c))
+      return;
+    Coedge& ce = m_coedges[c.id()];
+    const Handle(Geom2d_Curve) pc = closer_parameter_curve(ed, m_faces[ce.face.id()], ce.pcurve,
+                                                           worst_off / 4, worst_off / 40);
+    if (pc == ce.pcurve)
+      return;
+    m_repairs.push_back("face " + std::to_string(ce.face.id()) + " edge " +
+                        std::to_string(e.id()) +
+                        ": parameter curve rebuilt from the edge's curve (it strayed " +
+                        std::to_string(worst_off) + " from it, the edge's other faces " +
+                        std::to_string(others) + "; now " +
+                        std::to_string(deviation(ed, m_faces[ce.face.id()], pc)) + ")");
+    ce.pcurve = pc;
   }
 
   // The feet of the edge's curve on the surface, each found from the stored curve's point

@@ -56,6 +56,36 @@ std::vector<std::size_t> minimum_segments(const Traits& tr) {
 /// The largest angle a boundary segment may turn through: ten segments on a full circle.
 constexpr double max_segment_angle = 2 * 3.14159265358979323846 / 10;
 
+/// Within the tolerance of an end vertex the CAD does not know where its curve runs (a writer's
+/// hook or overshoot at the vertex, covered by a tolerance raised to span it), and nodes there
+/// make slivers that fold against the neighbouring faces: the interior nodes inside either end's
+/// ball are dropped, unless the edge would keep fewer than `fewest` segments. The ball holds
+/// what lies within the tolerance of the vertex or of the point where the curve itself ends.
+template <class Traits>
+void drop_nodes_at_vertices(const Traits& tr, typename Traits::Edge_index e, std::size_t fewest,
+                            Edge_discretization& d) {
+  const Vec3 ps = d.points.front(), pt = d.points.back();
+  const Vec3 cs = to_vec3(tr.point(e, d.t.front())), ct = to_vec3(tr.point(e, d.t.back()));
+  const double rs = CGAL::to_double(tr.tolerance(tr.source(e))) + (cs - ps).norm();
+  const double rt = CGAL::to_double(tr.tolerance(tr.target(e))) + (ct - pt).norm();
+  auto inside = [&](const Vec3& p) { return (p - ps).norm() <= rs || (p - pt).norm() <= rt; };
+  const std::size_t n = d.points.size();
+  const auto dropped = static_cast<std::size_t>(std::count_if(
+      d.points.begin() + 1, d.points.end() - 1, [&](const Vec3& p) { return inside(p); }));
+  if (dropped == 0 || d.segments() - dropped < fewest)
+    return;
+  std::size_t w = 1;
+  for (std::size_t k = 1; k + 1 < n; ++k)
+    if (!inside(d.points[k])) {
+      d.points[w] = d.points[k];
+      d.t[w++] = d.t[k];
+    }
+  d.points[w] = d.points[n - 1];
+  d.t[w++] = d.t[n - 1];
+  d.points.resize(w);
+  d.t.resize(w);
+}
+
 /// Depends only on the edge, the size specification and `min_segments` (from the B-rep's
 /// topology): the same nodes whichever face or process asks.
 template <class Traits, class Sizing>
@@ -125,12 +155,13 @@ Edge_discretization discretize_edge(const Traits& tr, typename Traits::Edge_inde
   // two edges between the same vertices never collapse onto one chord.
   const double chord = (ps - pt).norm();
   const double length = CGAL::to_double(tr.arc_length(e, t0, t1));
-  std::size_t segs = static_cast<std::size_t>(std::max(1.0, std::round(total)));
-  segs = std::max(segs, min_segments);
+  std::size_t fewest = min_segments;
   if (closed)
-    segs = std::max<std::size_t>(segs, 3);
+    fewest = std::max<std::size_t>(fewest, 3);
   else if (chord < 0.9 * length)
-    segs = std::max<std::size_t>(segs, 2);
+    fewest = std::max<std::size_t>(fewest, 2);
+  const std::size_t segs =
+      std::max(static_cast<std::size_t>(std::max(1.0, std::round(total))), fewest);
   d.t.push_back(t0);
   std::size_t j = 0;
   for (std::size_t k = 1; k < segs; ++k) {
@@ -147,6 +178,7 @@ Edge_discretization discretize_edge(const Traits& tr, typename Traits::Edge_inde
   for (std::size_t k = 1; k + 1 < d.t.size(); ++k)
     d.points.push_back(to_vec3(tr.point(e, d.t[k])));
   d.points.push_back(pt);
+  drop_nodes_at_vertices(tr, e, fewest, d);
   return d;
 }
 
