@@ -625,6 +625,40 @@ TEST_CASE("a loop of two edges gets a front of four sides", "[mesher][robustness
   CHECK(o.result.nonmanifold_edges == 0);
 }
 
+TEST_CASE("no node is placed where an edge's curve hooks inside its vertex's tolerance",
+          "[mesher][robustness]") {
+  // A triangle whose first side's curve starts 0.001 from vertex a (tolerance 0.0015) and
+  // swings through a hook 0.002 across before it heads for c: at a size of 0.1, the hook's
+  // turning alone would put several nodes there, slivers at a.
+  const double tol = 1.5e-3;
+  const std::vector<double> knots{0, 0, 0, 0.1, 0.2, 1, 1, 1};
+  const std::vector<AFSM::Vec2> hook{{0.001, 0}, {0.0005, 0.0008}, {0.002, 0.0012},
+                                     {0.1, 0.001}, {1, 0}};
+  std::vector<Vec3> hook3;
+  for (const auto& p : hook)
+    hook3.emplace_back(p.x(), p.y(), 0);
+  AFSM::Brep_3 b;
+  const auto a = b.add_vertex(Vec3(0, 0, 0), tol), c = b.add_vertex(Vec3(1, 0, 0)),
+             d = b.add_vertex(Vec3(0, 1, 0));
+  const auto ac = b.add_edge(AFSM::Nurbs_curve<3>(2, knots, hook3), a, c, std::nullopt, tol);
+  const auto cd = b.add_edge(AFSM::Line_segment<3>(Vec3(1, 0, 0), Vec3(0, 1, 0)), c, d);
+  const auto da = b.add_edge(AFSM::Line_segment<3>(Vec3(0, 1, 0), Vec3(0, 0, 0)), d, a);
+  const auto f = b.add_face(AFSM::Plane());
+  b.add_loop(f, {{ac, false, AFSM::Nurbs_curve<2>(2, knots, hook)},
+                 {cd, false, AFSM::Line_segment<2>(AFSM::Vec2(1, 0), AFSM::Vec2(0, 1))},
+                 {da, false, AFSM::Line_segment<2>(AFSM::Vec2(0, 1), AFSM::Vec2(0, 0))}});
+  const Traits t(b);
+  const auto nodes =
+      AFSM::internal::discretize_edge(t, ac, AFSM::Uniform_mesh_size_3<K>(0.1));
+  REQUIRE(nodes.segments() >= 9);
+  for (std::size_t k = 1; k + 1 < nodes.points.size(); ++k)
+    CHECK(nodes.points[k].norm() > tol + 0.001);
+  Output o;
+  mesh_into(t, 0.1, o);
+  REQUIRE(o.result.failed_faces() == 0);
+  CHECK_FALSE(PMP::does_self_intersect(o.mesh));
+}
+
 TEST_CASE("curves closer than their chords' sagitta are refined until the front is valid",
           "[mesher][robustness]") {
   // An annulus 0.001 wide whose circles start at different angles: at the size, the outer
