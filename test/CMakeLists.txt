@@ -232,6 +232,15 @@ if(AFSM_WITH_OCCT)
   afsm_case(extended_coincident_edges ${extended}/bm2_pe_t4-A.stp NEEDS_FILE EXIT 5
             MESSAGE "CAD defect: faces 1 and 2 meet along edges 6 and 8")
   afsm_case(extended_spike ${extended}/bug8363_f45.igs NEEDS_FILE CHECK_REPORT ARGS --size 0.333)
+  # Edges judged against their faces: curves with a hook at a vertex rebuilt from the faces
+  # (bug25013_25013faces), a sphere's parameter curve straying near its poles rebuilt from the
+  # edge (trj5_k1-ec, automatic size), a curve that ends inside its vertex's raised tolerance
+  # meshed without nodes there (trj6_pm4, at its 20 k size).
+  afsm_case(extended_curve_off_faces ${extended}/bug25013_25013faces.stp NEEDS_FILE CHECK_REPORT
+            ARGS --size 0.0777)
+  afsm_case(extended_stray_parameter_curve ${extended}/trj5_k1-ec-214.stp NEEDS_FILE CHECK_REPORT)
+  afsm_case(extended_hook_in_tolerance ${extended}/trj6_pm4-ec-203.stp NEEDS_FILE CHECK_REPORT
+            ARGS --size 5.573)
   # A face whose bound the file lacks: refused by name, not a crash inside the reader.
   afsm_case(extended_missing_bound ${extended}/bug33665.step NEEDS_FILE EXIT 2
             MESSAGE "face entity #17 refers to a bound the file does not hold")

@@ -770,7 +770,7 @@ private:
   // (which keeps it in the stored curve's period), interpolated at the curve's parameters.
   static Handle(Geom2d_Curve)
       sampled_parameter_curve(const Edge& ed, const Face& fc, const Handle(Geom2d_Curve) & pc) {
-    constexpr int n = 48;
+    constexpr int n = 192;
     Handle(TColgp_HArray1OfPnt2d) uv = new TColgp_HArray1OfPnt2d(1, n + 1);
     Handle(TColStd_HArray1OfReal) ts = new TColStd_HArray1OfReal(1, n + 1);
     for (int k = 0; k <= n; ++k) {

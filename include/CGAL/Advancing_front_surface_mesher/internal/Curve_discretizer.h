@@ -56,32 +56,59 @@ std::vector<std::size_t> minimum_segments(const Traits& tr) {
 /// The largest angle a boundary segment may turn through: ten segments on a full circle.
 constexpr double max_segment_angle = 2 * 3.14159265358979323846 / 10;
 
-/// Within the tolerance of an end vertex the CAD does not know where its curve runs (a writer's
-/// hook or overshoot at the vertex, covered by a tolerance raised to span it), and nodes there
-/// make slivers that fold against the neighbouring faces: the interior nodes inside either end's
-/// ball are dropped, unless the edge would keep fewer than `fewest` segments. The ball holds
-/// what lies within the tolerance of the vertex or of the point where the curve itself ends.
+/// Whether the curve turns through more than `max_segment_angle` against the chord from
+/// `from` to `to` somewhere between parameters ta and tb (sampled): a hook, not an arc.
+template <class Traits>
+bool hooks(const Traits& tr, typename Traits::Edge_index e, double ta, double tb, const Vec3& from,
+           const Vec3& to) {
+  const Vec3 chord = (to - from).normalized();
+  constexpr int n = 16;
+  for (int k = 0; k <= n; ++k) {
+    const auto ev = tr.evaluate(e, ta + (tb - ta) * k / n, 1);
+    const Vec3 d1 = to_vec3(ev.d1);
+    if (!(d1.norm() > 0) || !chord.allFinite())
+      continue;
+    if (std::abs(d1.normalized().dot(chord)) < std::cos(max_segment_angle))
+      return true;
+  }
+  return false;
+}
+
+/// Within the tolerance of an end vertex (of the vertex, or of the point where the curve itself
+/// ends when the tolerance was raised to span a gap) the CAD does not know where the curve runs.
+/// Where it hooks there (a writer's zig-zag or overshoot), the turning alone puts nodes in the
+/// ball that make slivers folding against the neighbouring faces: the run of interior nodes in
+/// the ball next to that end is dropped, unless the edge would keep fewer than `fewest`
+/// segments. An arc through the ball keeps its nodes, whatever the tolerance.
 template <class Traits>
 void drop_nodes_at_vertices(const Traits& tr, typename Traits::Edge_index e, std::size_t fewest,
                             Edge_discretization& d) {
-  const Vec3 ps = d.points.front(), pt = d.points.back();
-  const Vec3 cs = to_vec3(tr.point(e, d.t.front())), ct = to_vec3(tr.point(e, d.t.back()));
-  const double rs = CGAL::to_double(tr.tolerance(tr.source(e))) + (cs - ps).norm();
-  const double rt = CGAL::to_double(tr.tolerance(tr.target(e))) + (ct - pt).norm();
-  auto inside = [&](const Vec3& p) { return (p - ps).norm() <= rs || (p - pt).norm() <= rt; };
   const std::size_t n = d.points.size();
-  const auto dropped = static_cast<std::size_t>(std::count_if(
-      d.points.begin() + 1, d.points.end() - 1, [&](const Vec3& p) { return inside(p); }));
+  std::vector<bool> drop(n, false);
+  std::size_t dropped = 0;
+  for (const bool at_source : {true, false}) {
+    const std::size_t end = at_source ? 0 : n - 1;
+    const auto node = [&](std::size_t i) { return at_source ? i : n - 1 - i; };
+    const Vec3 v = d.points[end], c = to_vec3(tr.point(e, d.t[end]));
+    const double r =
+        CGAL::to_double(tr.tolerance(at_source ? tr.source(e) : tr.target(e))) + (c - v).norm();
+    std::size_t run = 0;
+    while (run + 2 < n && !drop[node(run + 1)] && (d.points[node(run + 1)] - v).norm() <= r)
+      ++run;
+    if (run == 0 || !hooks(tr, e, d.t[end], d.t[node(run)], v, d.points[node(run + 1)]))
+      continue;
+    for (std::size_t i = 1; i <= run; ++i)
+      drop[node(i)] = true;
+    dropped += run;
+  }
   if (dropped == 0 || d.segments() - dropped < fewest)
     return;
-  std::size_t w = 1;
-  for (std::size_t k = 1; k + 1 < n; ++k)
-    if (!inside(d.points[k])) {
+  std::size_t w = 0;
+  for (std::size_t k = 0; k < n; ++k)
+    if (!drop[k]) {
       d.points[w] = d.points[k];
       d.t[w++] = d.t[k];
     }
-  d.points[w] = d.points[n - 1];
-  d.t[w++] = d.t[n - 1];
   d.points.resize(w);
   d.t.resize(w);
 }
@@ -118,7 +145,10 @@ Edge_discretization discretize_edge(const Traits& tr, typename Traits::Edge_inde
   };
   // Nodes per unit length: the size specification's, and at least one per max_segment_angle of
   // turning, so that a hole or fillet much smaller than the size is still a polygon that keeps
-  // its shape (and its distance to the loops around it).
+  // its shape (and its distance to the loops around it). Turning on a radius below the edge's
+  // tolerance is not the CAD's shape (a writer's cusp or zig-zag, where the curvature has no
+  // bound): it is not followed.
+  const double max_curvature = 1 / CGAL::to_double(tr.tolerance(e));
   auto density = [&](double t) {
     const auto ev = tr.evaluate(e, t, 2);
     const Vec3 d1(CGAL::to_double(ev.d1.x()), CGAL::to_double(ev.d1.y()),
@@ -127,7 +157,8 @@ Edge_discretization discretize_edge(const Traits& tr, typename Traits::Edge_inde
                   CGAL::to_double(ev.d2.z()));
     const double speed = d1.norm();
     const double curvature = speed > 0 ? d1.cross(d2).norm() / (speed * speed * speed) : 0.0;
-    return std::max(size_density(to_vec3(ev.point), d1 / speed), curvature / max_segment_angle);
+    return std::max(size_density(to_vec3(ev.point), d1 / speed),
+                    std::min(curvature, max_curvature) / max_segment_angle);
   };
   // Samples dense enough that h varies little between them: a first coarse estimate of the
   // segment count sets the final sampling.
