@@ -629,7 +629,7 @@ TEST_CASE("no node is placed where an edge's curve hooks inside its vertex's tol
           "[mesher][robustness]") {
   // A triangle whose first side's curve starts 0.001 from vertex a (tolerance 0.0015) and
   // swings through a hook 0.002 across before it heads for c: at a size of 0.1, the hook's
-  // turning alone would put several nodes there, slivers at a.
+  // turning alone would put a node there, 0.0013 from a: slivers.
   const double tol = 1.5e-3;
   const std::vector<double> knots{0, 0, 0, 0.1, 0.2, 1, 1, 1};
   const std::vector<AFSM::Vec2> hook{{0.001, 0}, {0.0005, 0.0008}, {0.002, 0.0012},
