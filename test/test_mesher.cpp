@@ -24,6 +24,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <string>
 #include <vector>
@@ -632,8 +633,8 @@ TEST_CASE("no node is placed where an edge's curve hooks inside its vertex's tol
   // turning alone would put a node there, 0.0013 from a: slivers.
   const double tol = 1.5e-3;
   const std::vector<double> knots{0, 0, 0, 0.1, 0.2, 1, 1, 1};
-  const std::vector<AFSM::Vec2> hook{{0.001, 0}, {0.0005, 0.0008}, {0.002, 0.0012},
-                                     {0.1, 0.001}, {1, 0}};
+  const std::vector<AFSM::Vec2> hook{
+      {0.001, 0}, {0.0005, 0.0008}, {0.002, 0.0012}, {0.1, 0.001}, {1, 0}};
   std::vector<Vec3> hook3;
   for (const auto& p : hook)
     hook3.emplace_back(p.x(), p.y(), 0);
@@ -648,8 +649,7 @@ TEST_CASE("no node is placed where an edge's curve hooks inside its vertex's tol
                  {cd, false, AFSM::Line_segment<2>(AFSM::Vec2(1, 0), AFSM::Vec2(0, 1))},
                  {da, false, AFSM::Line_segment<2>(AFSM::Vec2(0, 1), AFSM::Vec2(0, 0))}});
   const Traits t(b);
-  const auto nodes =
-      AFSM::internal::discretize_edge(t, ac, AFSM::Uniform_mesh_size_3<K>(0.1));
+  const auto nodes = AFSM::internal::discretize_edge(t, ac, AFSM::Uniform_mesh_size_3<K>(0.1));
   REQUIRE(nodes.segments() >= 9);
   for (std::size_t k = 1; k + 1 < nodes.points.size(); ++k)
     CHECK(nodes.points[k].norm() > tol + 0.001);
@@ -657,6 +657,25 @@ TEST_CASE("no node is placed where an edge's curve hooks inside its vertex's tol
   mesh_into(t, 0.1, o);
   REQUIRE(o.result.failed_faces() == 0);
   CHECK_FALSE(PMP::does_self_intersect(o.mesh));
+}
+
+TEST_CASE("a curve's turns tighter than its tolerance gather no nodes", "[mesher][robustness]") {
+  // A hairpin 1e-4 wide on an edge of tolerance 1e-3: its curvature (2e4) would ask for a node
+  // every few nanometres at the turn; the CAD does not know its shape at that scale.
+  const double tol = 1e-3;
+  AFSM::Brep_3 b;
+  const auto a = b.add_vertex(Vec3(0, 0, 0)), c = b.add_vertex(Vec3(0, 1e-4, 0));
+  const auto e = b.add_edge(
+      AFSM::Nurbs_curve<3>(2, {0, 0, 0, 1, 2, 2, 2},
+                           {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(1, 1e-4, 0), Vec3(0, 1e-4, 0)}),
+      a, c, std::nullopt, tol);
+  const Traits t(b);
+  const auto nodes = AFSM::internal::discretize_edge(t, e, AFSM::Uniform_mesh_size_3<K>(0.1));
+  REQUIRE(nodes.segments() >= 19); // the size still rules along the strands
+  double closest = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 1; k < nodes.points.size(); ++k)
+    closest = std::min(closest, (nodes.points[k] - nodes.points[k - 1]).norm());
+  CHECK(closest > 0.1 * tol);
 }
 
 TEST_CASE("curves closer than their chords' sagitta are refined until the front is valid",
