@@ -488,18 +488,19 @@ private:
     Edge& ed = m_edges[e.id()];
     if (ed.degenerate || ed.uses.empty())
       return;
-    constexpr int n = 64;
+    constexpr int n = edge_samples;
     Handle(TColgp_HArray1OfPnt) mean = new TColgp_HArray1OfPnt(1, n + 1);
     Handle(TColStd_HArray1OfReal) ts = new TColStd_HArray1OfReal(1, n + 1);
+    std::vector<Vec3> images(ed.uses.size());
     double off = 0, spread = 0, length = 0;
     for (int k = 0; k <= n; ++k) {
       const double t = ed.view.range.min + ed.view.range.length() * k / n;
       Vec3 m = Vec3::Zero();
-      for (Coedge_index c : ed.uses)
-        m += image(c, t);
-      m /= double(ed.uses.size());
-      for (Coedge_index c : ed.uses)
-        spread = std::max(spread, (image(c, t) - m).norm());
+      for (std::size_t u = 0; u < images.size(); ++u)
+        m += images[u] = image(ed.uses[u], t);
+      m /= double(images.size());
+      for (const Vec3& q : images)
+        spread = std::max(spread, (q - m).norm());
       const Vec3 p = internal::to_vec(ed.view.c->Value(t));
       off = std::max(off, (p - m).norm());
       if (k > 0)
@@ -673,12 +674,15 @@ private:
     return image <= 1e-3 * a.Distance(b) * speed;
   }
 
+  // Samples along an edge when its curve and its parameter curves are compared: dense, as a
+  // stray near a sphere's pole spans a few hundredths of the edge.
+  static constexpr int edge_samples = 64;
+
   // The largest distance between the surface image of `pc` and the edge's curve, sampled.
   static double deviation(const Edge& ed, const Face& fc, const Handle(Geom2d_Curve) & pc) {
     double worst = 0;
-    // Dense: a stray near a sphere's pole spans a few hundredths of the edge.
-    for (int k = 0; k <= 64; ++k) {
-      const double t = ed.view.range.min + ed.view.range.length() * k / 64;
+    for (int k = 0; k <= edge_samples; ++k) {
+      const double t = ed.view.range.min + ed.view.range.length() * k / edge_samples;
       const gp_Pnt2d uv = pc->Value(t);
       worst = std::max(worst, fc.view.s->Value(uv.X(), uv.Y()).Distance(ed.view.c->Value(t)));
     }
@@ -700,9 +704,9 @@ private:
   // The projection of the edge's curve, or else its sampled feet, when one lies closer to the
   // curve than `must_beat`; the sampled feet are tried when the projection is not within
   // `enough`. `pc` itself otherwise.
-  static Handle(Geom2d_Curve) closer_parameter_curve(const Edge& ed, const Face& fc,
-                                                     const Handle(Geom2d_Curve) & pc,
-                                                     double must_beat, double enough) {
+  static Handle(Geom2d_Curve)
+      closer_parameter_curve(const Edge& ed, const Face& fc, const Handle(Geom2d_Curve) & pc,
+                             double must_beat, double enough) {
     Handle(Geom2d_Curve) best = pc;
     double best_off = must_beat;
     const auto consider = [&](Handle(Geom2d_Curve) c) {
@@ -753,12 +757,11 @@ private:
     if (!(worst_off > 1e-2 * length) || !(worst_off > 4 * others) || is_seam(c))
       return;
     Coedge& ce = m_coedges[c.id()];
-    const Handle(Geom2d_Curve) pc = closer_parameter_curve(ed, m_faces[ce.face.id()], ce.pcurve,
-                                                           worst_off / 4, worst_off / 40);
+    const Handle(Geom2d_Curve) pc =
+        closer_parameter_curve(ed, m_faces[ce.face.id()], ce.pcurve, worst_off / 4, worst_off / 40);
     if (pc == ce.pcurve)
       return;
-    m_repairs.push_back("face " + std::to_string(ce.face.id()) + " edge " +
-                        std::to_string(e.id()) +
+    m_repairs.push_back("face " + std::to_string(ce.face.id()) + " edge " + std::to_string(e.id()) +
                         ": parameter curve rebuilt from the edge's curve (it strayed " +
                         std::to_string(worst_off) + " from it, the edge's other faces " +
                         std::to_string(others) + "; now " +

@@ -62,11 +62,12 @@ template <class Traits>
 bool hooks(const Traits& tr, typename Traits::Edge_index e, double ta, double tb, const Vec3& from,
            const Vec3& to) {
   const Vec3 chord = (to - from).normalized();
+  if (!chord.allFinite())
+    return false;
   constexpr int n = 16;
   for (int k = 0; k <= n; ++k) {
-    const auto ev = tr.evaluate(e, ta + (tb - ta) * k / n, 1);
-    const Vec3 d1 = to_vec3(ev.d1);
-    if (!(d1.norm() > 0) || !chord.allFinite())
+    const Vec3 d1 = to_vec3(tr.evaluate(e, ta + (tb - ta) * k / n, 1).d1);
+    if (!(d1.norm() > 0))
       continue;
     if (std::abs(d1.normalized().dot(chord)) < std::cos(max_segment_angle))
       return true;
