@@ -167,6 +167,16 @@ inline nlohmann::ordered_json to_json(const Run_report& r) {
                        {"triangle_pairs", d.triangle_pairs},
                        {"description", d.description()}});
   j["cad_defects"] = defects;
+  nlohmann::ordered_json close = nlohmann::ordered_json::array();
+  for (const AFSM::Close_sheets& c : r.result.close_sheets)
+    close.push_back({{"faces", {c.faces[0], c.faces[1]}},
+                     {"clearance", c.clearance},
+                     {"sagitta", c.sagitta},
+                     {"size", c.size},
+                     {"needed_size", c.needed_size},
+                     {"triangle_pairs", c.triangle_pairs},
+                     {"description", c.description()}});
+  j["close_sheets"] = close;
   nlohmann::ordered_json dropped = nlohmann::ordered_json::array();
   for (const auto& [f, g] : r.dropped_faces)
     dropped.push_back({{"face", f}, {"lies_on", g}});
@@ -323,6 +333,11 @@ inline void print_summary(std::ostream& os, const Run_report& r) {
        << " (--drop-duplicates)\n";
   for (const AFSM::Cad_defect& d : r.result.cad_defects)
     os << "  CAD DEFECT: " << d.description() << "\n";
+  for (std::size_t i = 0; i < r.result.close_sheets.size() && i < shown_cad_repairs; ++i)
+    os << "  CLOSE SHEETS: " << r.result.close_sheets[i].description() << "\n";
+  if (r.result.close_sheets.size() > shown_cad_repairs)
+    os << "  CLOSE SHEETS: " << r.result.close_sheets.size() - shown_cad_repairs
+       << " more face pairs (see the report)\n";
   std::size_t closed = 0;
   for (const Solid_check& s : r.solids) {
     closed += s.closed_expected && s.passed();

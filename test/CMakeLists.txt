@@ -241,6 +241,11 @@ if(AFSM_WITH_OCCT)
   afsm_case(extended_stray_parameter_curve ${extended}/trj5_k1-ec-214.stp NEEDS_FILE CHECK_REPORT)
   afsm_case(extended_hook_in_tolerance ${extended}/trj6_pm4-ec-203.stp NEEDS_FILE CHECK_REPORT
             ARGS --size 5.573)
+  # Slits 0.001 wide between coaxial cylinders: the pairs left are named with the gap and the
+  # size that would end them.
+  afsm_case(extended_close_sheets ${extended}/bug27453_165-174_piattello.stp NEEDS_FILE EXIT 3
+            ARGS --size 3.062
+            MESSAGE "CLOSE SHEETS: faces [0-9]+ and [0-9]+ lie 0.001 apart, less than their chords. sagitta .[0-9.]+ at size [0-9.]+.: their meshes cross .[0-9]+ triangle pairs. unless the size there is below about 0.1")
   # A face whose bound the file lacks: refused by name, not a crash inside the reader.
   afsm_case(extended_missing_bound ${extended}/bug33665.step NEEDS_FILE EXIT 2
             MESSAGE "face entity #17 refers to a bound the file does not hold")

@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # Runs `afsm mesh INPUT -o OUTPUT --report REPORT ARGS` and checks what a user relies on.
 #   EXPECT_EXIT     the exit code (default 0)
-#   EXPECT_MESSAGE  a regular expression the error output must match
+#   EXPECT_MESSAGE  a regular expression the error output or the summary must match
 #   NEEDS_FILE      skip with a message when INPUT is absent (the shared corpus)
 #   CHECK_REPORT    the report must show every face meshed and every solid checked and passed
 #   MIN_CONFORMITY  with CHECK_REPORT: the least share of edges within [0.707, 1.414] of the local
@@ -36,7 +36,7 @@ message("${out}")
 if(NOT rc EQUAL EXPECT_EXIT)
   message(FATAL_ERROR "afsm exited with ${rc}, expected ${EXPECT_EXIT}:\n${err}")
 endif()
-if(DEFINED EXPECT_MESSAGE AND NOT err MATCHES "${EXPECT_MESSAGE}")
+if(DEFINED EXPECT_MESSAGE AND NOT "${err}${out}" MATCHES "${EXPECT_MESSAGE}")
   message(FATAL_ERROR "the error output does not match '${EXPECT_MESSAGE}':\n${err}")
 endif()
 if(NOT EXPECT_EXIT EQUAL 0)

@@ -799,17 +799,18 @@ TEST_CASE("a pole reached through two vertices is one mesh vertex", "[mesher][ro
 
 namespace {
 
-// A sphere face added to `b`, centred at `c`; `reversed` makes it bound a cavity.
-void add_sphere(AFSM::Brep_3& b, const Vec3& c, double radius, bool reversed) {
+// A sphere face added to `b`, centred at `c`, its seam towards `towards` (a unit vector normal
+// to z); `reversed` makes it bound a cavity.
+void add_sphere(AFSM::Brep_3& b, const Vec3& c, double radius, bool reversed,
+                const Vec3& towards = Vec3::UnitX()) {
   constexpr double tp = AFSM::internal::two_pi, hp = AFSM::internal::pi / 2;
   const auto south = b.add_vertex(c - radius * Vec3::UnitZ()),
              north = b.add_vertex(c + radius * Vec3::UnitZ());
-  const auto seam = b.add_edge(
-      AFSM::Circle_arc<3>(c, Vec3::UnitX(), Vec3::UnitZ(), radius, -hp, hp), south, north);
+  const auto seam =
+      b.add_edge(AFSM::Circle_arc<3>(c, towards, Vec3::UnitZ(), radius, -hp, hp), south, north);
   const auto ps = b.add_degenerate_edge(south, {0, tp});
   const auto pn = b.add_degenerate_edge(north, {0, tp});
-  const auto f =
-      b.add_face(AFSM::Sphere(AFSM::Frame(c, Vec3::UnitZ(), Vec3::UnitX()), radius), reversed);
+  const auto f = b.add_face(AFSM::Sphere(AFSM::Frame(c, Vec3::UnitZ(), towards), radius), reversed);
   b.add_loop(
       f, {{ps, false, AFSM::Line_segment<2>(AFSM::Vec2(0, -hp), AFSM::Vec2(tp, -hp), 0, tp)},
           {seam, false, AFSM::Line_segment<2>(AFSM::Vec2(tp, -hp), AFSM::Vec2(tp, hp), -hp, hp)},
@@ -870,6 +871,52 @@ TEST_CASE("a thin wall's chords that cut the other side are meshed again finer",
   for (auto v : m.vertices())
     same = same && m.point(v) == again.point(v);
   CHECK(same);
+}
+
+TEST_CASE("sheets closer than their chords' sagitta are named with the size that ends it",
+          "[mesher][robustness][repair]") {
+  // A hollow ball 0.001 thick at size 0.8: the chords sag about 0.06, sixty times the gap; the
+  // crossing ends below a size of about 0.07. The inner sphere's seam is turned, so that its
+  // vertices are not those of the outer one scaled (such matched meshes never cross).
+  AFSM::Brep_3 b;
+  add_sphere(b, Vec3::Zero(), 1.0, false);
+  add_sphere(b, Vec3::Zero(), 0.999, true, Vec3(0.6, 0.8, 0));
+  const Traits t(b);
+  const std::vector<std::size_t> one_body{0, 0};
+  Mesh checked;
+  const AFSM::Mesher_result r = AFSM::advancing_front_surface_mesh(
+      t, 0.8, checked, NP::face_groups(one_body, NP::maximum_repair_rounds(0)));
+  REQUIRE(r.intersecting_pairs_left > 0);
+  REQUIRE(r.close_sheets.size() == 1);
+  const AFSM::Close_sheets& c = r.close_sheets[0];
+  CHECK(c.faces == std::array<std::size_t, 2>{0, 1});
+  CHECK(c.clearance == Approx(0.001).epsilon(0.2));
+  CHECK(c.sagitta > 10 * c.clearance);
+  CHECK(c.needed_size > 0.03);
+  CHECK(c.needed_size < 0.12);
+  CHECK(c.triangle_pairs == std::size_t(r.intersecting_pairs_left));
+  CHECK(c.description().find("faces 0 and 1 lie 0.001 apart") != std::string::npos);
+  CHECK(r.cad_defects.empty());
+
+  // A wall 0.05 thick at the same size is mended by the repair: nothing is left to name.
+  AFSM::Brep_3 thick;
+  add_sphere(thick, Vec3::Zero(), 1.0, false);
+  add_sphere(thick, Vec3::Zero(), 0.95, true);
+  Mesh m;
+  const AFSM::Mesher_result mended =
+      AFSM::advancing_front_surface_mesh(Traits(thick), 0.8, m, NP::face_groups(one_body));
+  CHECK(mended.intersecting_pairs_found > 0);
+  CHECK(mended.intersecting_pairs_left == 0);
+  CHECK(mended.close_sheets.empty());
+
+  // Two spheres that pass through each other are no close sheets.
+  AFSM::Brep_3 crossing;
+  add_sphere(crossing, Vec3::Zero(), 1.0, false);
+  add_sphere(crossing, Vec3(1, 0, 0), 1.0, false);
+  Mesh x;
+  const AFSM::Mesher_result rx =
+      AFSM::advancing_front_surface_mesh(Traits(crossing), 0.2, x, NP::face_groups(one_body));
+  CHECK(rx.close_sheets.empty());
 }
 
 TEST_CASE("faces that cross or coincide in the CAD are named, not refined",

@@ -164,6 +164,7 @@ void repair_intersections(const BRepTraits& brep, Mesher& mesher, Refined& refin
       result.intersecting_pairs_found = long(a.pairs);
     result.intersecting_pairs_left = long(a.pairs);
     result.cad_defects = std::move(a.defects);
+    result.close_sheets = std::move(a.close_sheets);
     const bool better =
         !best || result.intersecting_pairs_left < best->second.intersecting_pairs_left;
     // Pairs that multiply as the size shrinks (beyond the few a settling mesh moves around) are

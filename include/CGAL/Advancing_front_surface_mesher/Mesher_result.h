@@ -13,7 +13,9 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <iomanip>
 #include <limits>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -167,6 +169,28 @@ struct Cad_defect {
   }
 };
 
+/// Two faces whose triangles cut each other because their surfaces lie closer than the
+/// sagitta of their chords (a slit between coaxial cylinders, a thin curved wall): each mesh lies
+/// on its own surface at its vertices only, so independently placed vertices cross until the
+/// chords sag less than the gap. Not a CAD fault; the size that would end it is given.
+struct Close_sheets {
+  std::array<std::size_t, 2> faces{};
+  double clearance = 0;   ///< the distance between the surfaces where the triangles cut
+  double sagitta = 0;     ///< how far the chords there lie off their surfaces
+  double size = 0;        ///< the longest side of those triangles
+  double needed_size = 0; ///< the size at which both sheets' chords sag less than the clearance
+  std::size_t triangle_pairs = 0;
+
+  std::string description() const {
+    std::ostringstream os;
+    os << std::setprecision(3) << "faces " << faces[0] << " and " << faces[1] << " lie "
+       << clearance << " apart, less than their chords' sagitta (" << sagitta << " at size " << size
+       << "): their meshes cross (" << triangle_pairs
+       << " triangle pairs) unless the size there is below about " << needed_size;
+    return os.str();
+  }
+};
+
 /// The report of a whole run.
 struct Mesher_result {
   std::vector<Face_report> faces;
@@ -184,6 +208,7 @@ struct Mesher_result {
   std::size_t repair_rounds = 0;
   std::size_t refinement_zones = 0; ///< balls in which the size was halved
   std::vector<Cad_defect> cad_defects;
+  std::vector<Close_sheets> close_sheets; ///< pairs left where the surfaces lie too close
   double seconds_discretize = 0, seconds_triangulate = 0, seconds_enhance = 0, seconds_merge = 0;
   double seconds_repair = 0; ///< finding intersections and meshing again around them
   Ideal_point_statistics ideal_point;

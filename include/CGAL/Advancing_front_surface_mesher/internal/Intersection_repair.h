@@ -38,6 +38,7 @@ struct Intersection_analysis {
   std::size_t pairs = 0; ///< triangle pairs of one body that intersect
   std::vector<Refinement_zone> zones;
   std::vector<Cad_defect> defects;
+  std::vector<Close_sheets> close_sheets;
   std::vector<std::uint32_t> folded_faces; ///< faces with intersecting pairs of their own
 };
 
@@ -91,6 +92,8 @@ public:
       }
       if (fg.first == fg.second)
         out.folded_faces.push_back(fg.first);
+      else if (std::optional<Close_sheets> c = close_sheets(fg.first, fg.second, pairs, ks))
+        out.close_sheets.push_back(*c);
       for (std::size_t k : ks)
         add_zone(pairs[k], zone_cells, out.zones);
     }
@@ -224,6 +227,68 @@ private:
       return d;
     }
     return met_twice(f, g, pairs, ks, eps, d);
+  }
+
+  // Faces f and g whose surfaces lie closer than their chords sag: on a sample of their pairs,
+  // each triangle's vertices lie on one side of the other face's surface, and its centroid lies
+  // off its own surface by at least half that distance. Medians, so that a few pairs near the
+  // faces' common edge do not decide.
+  std::optional<Close_sheets>
+  close_sheets(std::uint32_t f, std::uint32_t g,
+               const std::vector<std::pair<std::size_t, std::size_t>>& pairs,
+               const std::vector<std::size_t>& ks) const {
+    const std::size_t samples = std::min<std::size_t>(ks.size(), 12);
+    std::vector<double> clearance, sag, size;
+    for (std::size_t s = 0; s < samples; ++s) {
+      const auto [i, j] = pairs[ks[s * ks.size() / samples]];
+      const std::size_t a = m_face[i] == f ? i : j, b = a == i ? j : i;
+      for (const auto& [t, other, near] : {std::array<std::size_t, 3>{a, g, b}, {b, f, a}}) {
+        const std::vector<double> d = sides(t, std::uint32_t(other), near, 0);
+        const std::optional<double> off = sagitta(t);
+        if (d.empty() || !off)
+          continue;
+        const auto [lo, hi] = std::minmax_element(d.begin(), d.end());
+        if (*lo < 0 && *hi > 0)
+          continue;
+        clearance.push_back(std::min(std::abs(*lo), std::abs(*hi)));
+        sag.push_back(*off);
+        size.push_back(longest_side(t));
+      }
+    }
+    if (2 * clearance.size() < samples) // most samples on one side: the test applies
+      return std::nullopt;
+    Close_sheets c;
+    c.faces = {f, g};
+    c.clearance = median(clearance);
+    c.sagitta = median(sag);
+    c.size = median(size);
+    c.triangle_pairs = ks.size();
+    if (!(c.sagitta >= 0.5 * c.clearance) || !(c.sagitta > 0))
+      return std::nullopt;
+    // Both sheets' chords may sag towards each other: together less than the gap.
+    c.needed_size = c.size * std::sqrt(c.clearance / (2 * c.sagitta));
+    return c;
+  }
+
+  // How far the centroid of triangle t lies off its own face's surface, on the sheet its first
+  // corner lies on.
+  std::optional<double> sagitta(std::size_t t) const {
+    const typename BRepTraits::Face_index f(m_face[t]);
+    const auto& p = m_p[m_t[t][0]];
+    const auto corner = m_brep.project(f, Point_3(p.x(), p.y(), p.z()));
+    if (!corner.success)
+      return std::nullopt;
+    const Vec3 c = centroid(t);
+    const auto r = m_brep.project(f, Point_3(c.x(), c.y(), c.z()),
+                                  std::optional<typename BRepTraits::Point_2>(corner.uv));
+    if (!r.success)
+      return std::nullopt;
+    return (to_vec3(r.point) - c).norm();
+  }
+
+  static double median(std::vector<double> x) {
+    std::nth_element(x.begin(), x.begin() + std::ptrdiff_t(x.size() / 2), x.end());
+    return x[x.size() / 2];
   }
 
   // Faces f and g meeting along two coincident edges, most of the sampled pairs along them.
