@@ -188,8 +188,10 @@ inline po::options_description mesh_option_descriptions(Mesh_options& o, std::st
       "auto", "the size from the geometry (the default when no size is given): curves and "
               "faces rasterized by --lmin, --lmax, --angle, graded by --slope")(
       "time-limit", po::value<double>(),
-      "stop after this many seconds: the faces not meshed by then fail (exit 3)")(
-      "faces", po::value(&faces), "mesh only these face ids, e.g. 0,4,7-9 (see `afsm info`)")(
+      "stop after this many seconds: the faces not meshed by then fail (exit 3, also when "
+      "reading is not done by then); a stage stuck inside OpenCASCADE is ended a tenth later "
+      "(at least 5 s)")("faces", po::value(&faces),
+                        "mesh only these face ids, e.g. 0,4,7-9 (see `afsm info`)")(
       "priority", po::value(&o.priority)->default_value(o.priority),
       "front priority: old-sides-first or shortest-side-first")(
       "ideal-point", po::value(&o.ideal_point)->default_value(o.ideal_point),

@@ -15,6 +15,7 @@
 #include <CGAL/Advancing_front_surface_mesher/OCCT/read_cad.h>
 
 #include "Command_line.h"
+#include "Isolated_read.h"
 #include "Run_report.h"
 #include "Write_file.h"
 
@@ -134,7 +135,7 @@ inline Grade_reference& reference_of(const std::string& cad,
     ro.sew = AFSM::Cad_read_options::Sewing::never;
     ro.remove_stray_cavities = false;
     auto r = std::make_unique<Grade_reference>();
-    r->model = AFSM::read_cad_model(cad, ro);
+    r->model = read_cad_model_isolated(cad, ro, default_read_seconds(cad));
     r->reference = std::make_unique<AFSM::Cad_reference>(
         r->model.shape, AFSM::Cad_distance_options{}.relative_deflection);
     cache = std::move(r);

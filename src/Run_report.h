@@ -281,6 +281,31 @@ inline void print_auto_summary(std::ostream& os, const Auto_report& a) {
   os << line;
 }
 
+/// What failed, a line each, for --quiet (whose error stream must still say why).
+inline void print_failures(std::ostream& os, const Run_report& r) {
+  std::size_t shown = 0, failed = 0;
+  for (const auto& f : r.result.faces)
+    if (f.status != AFSM::Face_status::meshed && f.status != AFSM::Face_status::not_meshed &&
+        failed++ < shown_cad_repairs) {
+      os << "afsm: " << r.input << ": face " << f.face << " (" << f.surface_type
+         << ") failed: " << AFSM::to_string(f.status) << ": " << f.reason << "\n";
+      ++shown;
+    }
+  if (failed > shown)
+    os << "afsm: " << r.input << ": " << failed - shown << " more faces failed\n";
+  if (r.timed_out)
+    os << "afsm: " << r.input << ": time limit of " << r.time_limit << " s reached\n";
+  for (const Solid_check& s : r.solids)
+    if (!s.passed())
+      os << "afsm: " << r.input << ": check failed on "
+         << (s.closed_expected ? "solid " : "open faces ") << s.solid << ": " << s.problems()
+         << "\n";
+  for (const AFSM::Close_sheets& c : r.result.close_sheets)
+    os << "afsm: " << r.input << ": close sheets: " << c.description() << "\n";
+  if (!r.written && !r.interrupted)
+    os << "afsm: " << r.input << ": not written (use --allow-partial to write it anyway)\n";
+}
+
 inline void print_summary(std::ostream& os, const Run_report& r) {
   char line[512];
   const auto& q = r.quality;

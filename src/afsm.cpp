@@ -21,10 +21,12 @@
 #include "Auto_sizing.h"
 #include "Command_line.h"
 #include "Grade_command.h"
+#include "Isolated_read.h"
 #include "Progress_visitor.h"
 #include "Run_report.h"
 #include "Sizing_file.h"
 #include "Solid_checks.h"
+#include "Watchdog.h"
 
 #include <Message.hxx>
 #include <Message_Messenger.hxx>
@@ -276,6 +278,8 @@ int finish(Run_report& r, const Mesh_options& o, int code) {
   r.exit_code = code;
   if (!o.quiet)
     print_summary(std::cout, r);
+  else if (code != ok)
+    print_failures(std::cerr, r);
   if (!o.report.empty()) {
     try {
       write_json(o.report, to_json(r));
@@ -296,13 +300,26 @@ int run_mesh(const Mesh_options& o) {
   r.self_intersections_checked = o.self_intersections;
   r.time_limit = o.time_limit;
   const auto started = std::chrono::steady_clock::now();
+  std::optional<Watchdog> watchdog;
+  if (o.time_limit > 0)
+    watchdog.emplace(started, o.time_limit, o.input, o.output + ".part", failed);
   Stopwatch clock;
   std::optional<Traits> brep;
   try {
-    r.model = AFSM::read_cad_model(o.input, o.read);
+    r.model = read_cad_model_isolated(
+        o.input, o.read, o.time_limit > 0 ? o.time_limit : default_read_seconds(o.input));
     r.seconds.emplace_back("read", clock.lap());
     brep.emplace(r.model.shape);
     r.cad_repairs = brep->repairs();
+  } catch (const Read_timeout& e) {
+    // The run's own limit: its faces failed, as when meshing runs past it.
+    if (o.time_limit > 0) {
+      std::cerr << "afsm: " << o.input << ": time limit of " << o.time_limit
+                << " s reached while reading: nothing meshed\n";
+      return failed;
+    }
+    std::cerr << "afsm: " << e.what() << "\n";
+    return bad_input;
   } catch (const std::exception& e) {
     std::cerr << "afsm: " << e.what() << "\n";
     return bad_input;
@@ -443,7 +460,8 @@ int run_rasterize(const Rasterize_options& o) {
     silence_opencascade();
   Stopwatch clock;
   try {
-    const AFSM::Cad_model m = AFSM::read_cad_model(o.input, o.read);
+    const AFSM::Cad_model m =
+        read_cad_model_isolated(o.input, o.read, default_read_seconds(o.input));
     const double read = clock.lap();
     const Traits brep(m.shape);
     Auto_report a;
@@ -522,15 +540,18 @@ void print_face(const Traits& brep, std::size_t id) {
 
 int run_info(const std::vector<std::string>& args) {
   if (args.empty() || args[0] == "--help" || args[0] == "-h") {
-    std::cout << "Usage: afsm info INPUT [--heal] [--keep-stray-cavities] [--face ID ...]\n"
+    std::cout << "Usage: afsm info INPUT [--heal] [--keep-stray-cavities] [--face ID ...] "
+                 "[--time-limit S]\n"
                  "Prints the model (format, unit, solids, shells, faces, edges, free edges, "
                  "size, surface types)\nand what validation finds; --face describes faces "
-                 "loop by loop.\n";
+                 "loop by loop.\nExit status: 0 valid, 2 unreadable (or past --time-limit), "
+                 "3 validation found issues.\n";
     return args.empty() ? usage : ok;
   }
   silence_opencascade();
   AFSM::Cad_read_options ro;
   std::vector<std::size_t> faces;
+  double time_limit = 0;
   for (std::size_t i = 1; i < args.size(); ++i) {
     if (args[i] == "--heal")
       ro.heal = true;
@@ -539,11 +560,21 @@ int run_info(const std::vector<std::string>& args) {
     else if (args[i] == "--face" && i + 1 < args.size())
       for (std::size_t f : parse_id_list(args[++i], "face"))
         faces.push_back(f);
-    else
+    else if (args[i] == "--time-limit" && i + 1 < args.size()) {
+      const std::optional<double> t = positive_number(args[++i]);
+      if (!t)
+        throw Usage_error("afsm info: --time-limit must be a positive number of seconds");
+      time_limit = *t;
+    } else
       throw Usage_error("afsm info: unknown option '" + args[i] + "'");
   }
   try {
-    const AFSM::Cad_model m = AFSM::read_cad_model(args[0], ro);
+    const auto started = std::chrono::steady_clock::now();
+    std::optional<Watchdog> watchdog;
+    if (time_limit > 0)
+      watchdog.emplace(started, time_limit, args[0], "", bad_input);
+    const AFSM::Cad_model m = read_cad_model_isolated(
+        args[0], ro, time_limit > 0 ? time_limit : default_read_seconds(args[0]));
     const Traits brep(m.shape);
     std::map<std::string, int> types;
     for (auto f : brep.faces())

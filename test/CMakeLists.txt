@@ -65,6 +65,19 @@ if(AFSM_WITH_OCCT)
   afsm_case(missing_file ${data}/no_such_file.step EXIT 2 MESSAGE "no_such_file.step: cannot open")
   afsm_case(garbage_bytes ${data}/garbage.step EXIT 2 MESSAGE "garbage.step: not a readable STEP")
   afsm_case(empty_step ${data}/empty.step EXIT 2 MESSAGE "empty.step: the STEP file holds no shape")
+  # Found by mutation fuzzing (test/fuzz/mutate_cad.py): each crashed, looped or misled before.
+  # A LINE whose vector is missing: OpenCASCADE's STEP reader dereferences it (read in a child).
+  afsm_case(fuzz_line_without_vector ${data}/fuzz_line_without_vector.step EXIT 2
+            MESSAGE "STEP reader crashed on this file")
+  # A box cut off inside its shapes: the BREP reader reads the end of the file forever; the run's
+  # time limit stops it (by default two minutes and 20 s per megabyte, then exit 2).
+  afsm_case(fuzz_truncated_shapes ${data}/fuzz_truncated_shapes.brep EXIT 3 ARGS --time-limit 2
+            MESSAGE "time limit of 2 s reached while reading")
+  # A plane through NaN and a line through z = 1e308: named, not a bad_alloc or a bad option.
+  afsm_case(fuzz_nan_surface ${data}/fuzz_nan_surface.brep EXIT 2
+            MESSAGE "face 5: its geometry holds a number that is not finite")
+  afsm_case(fuzz_huge_curve ${data}/fuzz_huge_curve.brep EXIT 2
+            MESSAGE "edge 1: its geometry holds a number that is not finite or beyond 1e.12")
   set(wing ${PROJECT_SOURCE_DIR}/examples/data/wing.step)
   afsm_case(wrong_priority ${wing} EXIT 1 MESSAGE "--priority must be" ARGS --priority fastest)
   afsm_case(wrong_size ${wing} EXIT 1 MESSAGE "--size must be a positive" ARGS --size -3)
@@ -140,7 +153,8 @@ if(AFSM_WITH_OCCT)
   afsm_case(time_limit_bad ${wing} EXIT 1 MESSAGE "--time-limit must be a positive" ARGS
             --time-limit 0)
   # Reading alone takes longer than 10 ms: the faces stop and fail, nothing is written.
-  afsm_case(time_limit_reached ${wing} EXIT 3 ARGS --size 5 --time-limit 0.01)
+  afsm_case(time_limit_reached ${wing} EXIT 3 ARGS --size 5 --time-limit 0.01
+            MESSAGE "time limit of 0.01 s reached")
   afsm_case(auto_group_no_face ${wing} EXIT 1 MESSAGE "no face 99" ARGS --auto --group faces=99)
   afsm_case(auto_group_no_name ${data}/two_parts.step EXIT 1
             MESSAGE "no solid or face is named 'Wheel[*]'" ARGS --auto --group names=Wheel*)
@@ -187,6 +201,14 @@ if(AFSM_WITH_OCCT)
     add_test(NAME compare_driver_smoke
              COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_compare.py
                      ${PROJECT_BINARY_DIR} ${wing} ${case_dir}/compare)
+    # A two-minute slice of the mutation fuzzing, on the project's own models: every mutant
+    # ends with exit 0 and a complete mesh, or 2, 3, 5 with a message; no signal, no hang.
+    add_test(NAME fuzz_cad_slice
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/mutate_cad.py
+                     --afsm $<TARGET_FILE:afsm> --inputs ${wing} ${data}/two_parts.step
+                     ${data}/box.brep --count 100000 --budget 110 --seed 15
+                     --timeout 40 --mesh-time-limit 10 --jobs 1)
+    set_tests_properties(fuzz_cad_slice PROPERTIES LABELS fuzz TIMEOUT 300)
   endif()
 
   # A CI-sized subset of the shared corpus (about 5 k triangles each), skipped without it.

@@ -9,6 +9,7 @@
 // says nothing), then optionally heals, sews, scales and selects solids. Every error names the
 // file and the reason; OpenCASCADE exceptions never escape as such.
 
+#include <CGAL/Advancing_front_surface_mesher/OCCT/Finite_geometry.h>
 #include <CGAL/Advancing_front_surface_mesher/OCCT/Stray_cavities.h>
 #include <CGAL/Advancing_front_surface_mesher/internal/File_extension.h>
 
@@ -317,7 +318,8 @@ inline void prepare(Cad_model& m, const Cad_read_options& o) {
 } // namespace internal
 
 /// Reads, heals, sews, selects and scales the shape in `path` as `options` say. Throws
-/// `std::runtime_error` (file missing, unreadable, of an unknown kind, holding no face) or
+/// `std::runtime_error` (file missing, unreadable, of an unknown kind, holding no face or a
+/// number that is not finite or beyond `max_cad_coordinate`, the entity named) or
 /// `std::invalid_argument` (bad option), the message starting with the file name.
 inline Cad_model read_cad_model(const std::string& path, const Cad_read_options& options = {}) {
   if (!std::ifstream(path).good())
@@ -340,6 +342,7 @@ inline Cad_model read_cad_model(const std::string& path, const Cad_read_options&
     }
     if (m.shape.IsNull() || !TopExp_Explorer(m.shape, TopAbs_FACE).More())
       throw std::runtime_error(path + ": the file holds no face");
+    internal::check_finite_geometry(m.shape, path);
     internal::prepare(m, options);
   } catch (const Standard_Failure& e) {
     throw std::runtime_error(path + ": OpenCASCADE failed: " + e.GetMessageString());
