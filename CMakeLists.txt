@@ -54,6 +54,18 @@ if(AFSM_WERROR)
   list(APPEND AFSM_WARNING_FLAGS -Werror)
 endif()
 
+# Sanitizer builds: AFSM_SANITIZE=address,undefined instruments every target built here (the
+# headers through the tests and the tool). OpenCASCADE, CGAL's libraries and the system's are not
+# instrumented; test/sanitizer.supp holds the suppressions proven to be inside them.
+set(AFSM_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undefined (empty: none)")
+if(AFSM_SANITIZE)
+  # -O1: the instrumented headers compile several times slower at -O2; GCC's flow analysis under
+  # the sanitizers reports uninitialized members inside libstdc++'s <regex> that are not.
+  add_compile_options(-fsanitize=${AFSM_SANITIZE} -fno-omit-frame-pointer -O1
+                      -fno-sanitize-recover=all -Wno-maybe-uninitialized)
+  add_link_options(-fsanitize=${AFSM_SANITIZE})
+endif()
+
 if(AFSM_WITH_OCCT)
   find_package(OpenCASCADE QUIET)
   if(NOT OpenCASCADE_FOUND)

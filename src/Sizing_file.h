@@ -17,6 +17,8 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
+#include <cstdint>
+#include <filesystem>
 #include <fstream>
 #include <optional>
 #include <regex>
@@ -163,9 +165,18 @@ private:
                         CGAL::to_double(p[1].y()), CGAL::to_double(p[1].z()));
   }
 
+  /// The largest sizing or grid file read: a grid of about two million nodes.
+  static constexpr std::uintmax_t max_file_bytes = std::uintmax_t(256) << 20;
+
   YAML::Node load() const {
     if (!std::ifstream(m_path).good())
       throw std::runtime_error(m_path + ": cannot open the file");
+    // A device or a pipe would be read without end.
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(m_path, ec))
+      throw std::runtime_error(m_path + ": not a regular file");
+    if (std::filesystem::file_size(m_path, ec) > max_file_bytes)
+      throw std::runtime_error(m_path + ": larger than 256 MiB, the most a sizing file may be");
     YAML::Node root;
     try {
       root = YAML::LoadFile(m_path);
@@ -196,7 +207,9 @@ private:
   }
   void known_keys(const YAML::Node& map, const std::set<std::string>& keys) const {
     for (const auto& kv : map) {
-      const std::string k = kv.first.as<std::string>();
+      if (!kv.first.IsScalar()) // a YAML complex key ("? [a, b]: x")
+        throw std::runtime_error(where(kv.first.Mark()) + "a key must be a name");
+      const std::string k = kv.first.Scalar();
       if (!keys.count(k)) {
         std::string list;
         for (const std::string& x : keys)
@@ -215,6 +228,10 @@ private:
     }
     if (!std::isfinite(x))
       throw std::runtime_error(where(n.Mark()) + what + " must be finite, got " + n.Scalar());
+    // As for CAD coordinates: beyond it, extents and squared distances overflow.
+    if (std::abs(x) > 1e12)
+      throw std::runtime_error(where(n.Mark()) + what + " must be within 1e12 in magnitude, got " +
+                               n.Scalar());
     return x;
   }
   double positive(const YAML::Node& n, const std::string& what) const {

@@ -27,7 +27,8 @@ if(AFSM_WITH_OCCT)
   target_compile_definitions(afsm_occt_tests PRIVATE
                              AFSM_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data"
                              AFSM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  catch_discover_tests(afsm_occt_tests)
+  # Also run by the sanitizer build of .ci/run (label sanitize).
+  catch_discover_tests(afsm_occt_tests PROPERTIES LABELS sanitize)
 endif()
 
 if(AFSM_WITH_OCCT)
@@ -59,12 +60,38 @@ if(AFSM_WITH_OCCT)
                      -DMAX_SLOPE=${C_MAX_SLOPE} -DSUBCOMMAND=${C_COMMAND}
                      "-DEXPECT_FILES=${expect_files}" -DARGS=${args} -P ${case_script})
     set_tests_properties(afsm_${name} PROPERTIES SKIP_REGULAR_EXPRESSION "SKIPPED:")
+    if(NOT C_NEEDS_FILE)
+      # The cases on the project's own files run in the sanitizer build too.
+      set_tests_properties(afsm_${name} PROPERTIES LABELS sanitize)
+    endif()
   endfunction()
 
   set(data ${CMAKE_CURRENT_SOURCE_DIR}/data)
   afsm_case(missing_file ${data}/no_such_file.step EXIT 2 MESSAGE "no_such_file.step: cannot open")
   afsm_case(garbage_bytes ${data}/garbage.step EXIT 2 MESSAGE "garbage.step: not a readable STEP")
   afsm_case(empty_step ${data}/empty.step EXIT 2 MESSAGE "empty.step: the STEP file holds no shape")
+  # The sizing-file reader fuzzed by its own mutation driver (test/fuzz/fuzz_sizing_file.cpp;
+  # with AFSM_LIBFUZZER=ON and clang, also a libFuzzer target): every mutant read with positive,
+  # finite sizes or refused naming the file.
+  find_package(yaml-cpp REQUIRED)
+  add_executable(afsm_fuzz_sizing fuzz/fuzz_sizing_file.cpp)
+  target_link_libraries(afsm_fuzz_sizing PRIVATE CGAL::Advancing_front_surface_mesher yaml-cpp)
+  target_compile_options(afsm_fuzz_sizing PRIVATE ${AFSM_WARNING_FLAGS})
+  set(sizing_seeds ${data}/wing_sizes.yaml ${data}/wing_cartesian_sizes.yaml
+                   ${data}/wing_grid_sizes.yaml ${data}/wing_grid.yaml ${data}/onera_m6_sizes.yaml
+                   ${data}/sizing_radii.yaml)
+  add_test(NAME fuzz_sizing_file COMMAND afsm_fuzz_sizing 4000 1 ${sizing_seeds})
+  set_tests_properties(fuzz_sizing_file PROPERTIES LABELS "fuzz;sanitize" TIMEOUT 300)
+  option(AFSM_LIBFUZZER "Build the libFuzzer target of the sizing-file reader (clang)" OFF)
+  if(AFSM_LIBFUZZER AND CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    add_executable(afsm_libfuzzer_sizing fuzz/fuzz_sizing_file.cpp)
+    target_compile_definitions(afsm_libfuzzer_sizing PRIVATE AFSM_LIBFUZZER)
+    target_compile_options(afsm_libfuzzer_sizing PRIVATE -fsanitize=fuzzer,address,undefined)
+    target_link_options(afsm_libfuzzer_sizing PRIVATE -fsanitize=fuzzer,address,undefined)
+    target_link_libraries(afsm_libfuzzer_sizing PRIVATE CGAL::Advancing_front_surface_mesher
+                                                        yaml-cpp)
+  endif()
+
   # Found by mutation fuzzing (test/fuzz/mutate_cad.py): each crashed, looped or misled before.
   # A LINE whose vector is missing: OpenCASCADE's STEP reader dereferences it (read in a child).
   afsm_case(fuzz_line_without_vector ${data}/fuzz_line_without_vector.step EXIT 2
@@ -208,7 +235,7 @@ if(AFSM_WITH_OCCT)
                      --afsm $<TARGET_FILE:afsm> --inputs ${wing} ${data}/two_parts.step
                      ${data}/box.brep --count 100000 --budget 110 --seed 15
                      --timeout 40 --mesh-time-limit 10 --jobs 1)
-    set_tests_properties(fuzz_cad_slice PROPERTIES LABELS fuzz TIMEOUT 300)
+    set_tests_properties(fuzz_cad_slice PROPERTIES LABELS "fuzz;sanitize" TIMEOUT 300)
   endif()
 
   # A CI-sized subset of the shared corpus (about 5 k triangles each), skipped without it.

@@ -44,6 +44,12 @@ public:
       m_domain += b;
       extent.push_back(std::max({b.xmax() - b.xmin(), b.ymax() - b.ymin(), b.zmax() - b.zmin()}));
     }
+    // Boxes of unbounded or overflowing extent fit no grid: the hierarchy takes them all.
+    if (!std::isfinite(m_domain.x_span() + m_domain.y_span() + m_domain.z_span())) {
+      m_large.build(std::move(m_boxes));
+      m_boxes.clear();
+      return;
+    }
     std::nth_element(extent.begin(), extent.begin() + extent.size() / 2, extent.end());
     double cell = std::max(extent[extent.size() / 2], 1e-300);
     // At most about 4 million cells.
