@@ -278,21 +278,24 @@ read_cad_model_isolated(const std::string& path,
   }
   std::istringstream is(data, std::ios::binary);
   const int kind = is.get();
-  try {
-    if (kind == 'M' && WIFEXITED(status) && WEXITSTATUS(status) == 0)
-      return isolated::read_model(is);
-    if (kind == 'I' || kind == 'E') {
-      const std::string what = isolated::Input{is}.s();
-      if (kind == 'I')
-        throw std::invalid_argument(what);
-      throw std::runtime_error(what);
+  // The reader's own error, passed on as thrown; a message cut short says nothing.
+  if (kind == 'I' || kind == 'E') {
+    std::string what;
+    try {
+      what = isolated::Input{is}.s();
+    } catch (const std::runtime_error&) {
     }
-  } catch (const std::invalid_argument&) {
-    throw;
-  } catch (const std::runtime_error& e) {
-    if (kind == 'E')
-      throw;
-  } catch (const Standard_Failure&) {
+    if (!what.empty() && kind == 'I')
+      throw std::invalid_argument(what);
+    if (!what.empty())
+      throw std::runtime_error(what);
+  }
+  if (kind == 'M' && WIFEXITED(status) && WEXITSTATUS(status) == 0) {
+    try {
+      return isolated::read_model(is);
+    } catch (const std::runtime_error&) { // truncated or corrupt
+    } catch (const Standard_Failure&) {   // BinTools on a truncated shape
+    }
   }
   throw std::runtime_error(path + ": " + reader + " stopped without a result on this file");
 }
