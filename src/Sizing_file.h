@@ -165,8 +165,12 @@ private:
                         CGAL::to_double(p[1].y()), CGAL::to_double(p[1].z()));
   }
 
-  /// The largest sizing or grid file read: a grid of about two million nodes.
-  static constexpr std::uintmax_t max_file_bytes = std::uintmax_t(256) << 20;
+  /// The largest sizing or grid file read: a grid of about 1.5 million tetrahedra. The YAML
+  /// tree takes about 75 bytes per byte of the file while it is read (5 GB at the limit).
+  static constexpr std::uintmax_t max_file_bytes = std::uintmax_t(64) << 20;
+  /// The most sources a sizing file may hold: each size query visits every source whose
+  /// reach holds the point, so beyond it meshing would take time in their number.
+  static constexpr std::size_t max_sources = 100000;
 
   YAML::Node load() const {
     if (!std::ifstream(m_path).good())
@@ -176,7 +180,7 @@ private:
     if (!std::filesystem::is_regular_file(m_path, ec))
       throw std::runtime_error(m_path + ": not a regular file");
     if (std::filesystem::file_size(m_path, ec) > max_file_bytes)
-      throw std::runtime_error(m_path + ": larger than 256 MiB, the most a sizing file may be");
+      throw std::runtime_error(m_path + ": larger than 64 MiB, the most a sizing file may be");
     YAML::Node root;
     try {
       root = YAML::LoadFile(m_path);
@@ -196,6 +200,10 @@ private:
     if (const YAML::Node list = root["sources"]) {
       if (!list.IsSequence())
         throw std::runtime_error(where(list.Mark()) + "'sources' must be a list");
+      if (list.size() > max_sources)
+        throw std::runtime_error(where(list.Mark()) + std::to_string(list.size()) +
+                                 " sources, more than the " + std::to_string(max_sources) +
+                                 " a sizing file may hold");
       for (const YAML::Node& item : list)
         add_source(s, item);
     }

@@ -70,27 +70,35 @@ if(AFSM_WITH_OCCT)
   afsm_case(missing_file ${data}/no_such_file.step EXIT 2 MESSAGE "no_such_file.step: cannot open")
   afsm_case(garbage_bytes ${data}/garbage.step EXIT 2 MESSAGE "garbage.step: not a readable STEP")
   afsm_case(empty_step ${data}/empty.step EXIT 2 MESSAGE "empty.step: the STEP file holds no shape")
-  # The sizing-file reader fuzzed by its own mutation driver (test/fuzz/fuzz_sizing_file.cpp;
-  # with AFSM_LIBFUZZER=ON and clang, also a libFuzzer target): every mutant read with positive,
-  # finite sizes or refused naming the file.
+  # The readers of sizing files (test/fuzz/fuzz_sizing_file.cpp) and of meshes
+  # (fuzz_mesh_file.cpp) fuzzed by their own mutation drivers: every mutant read (positive,
+  # finite sizes; finite points, corners among them, graded) or refused naming the file. With
+  # AFSM_LIBFUZZER=ON and clang, each is also a libFuzzer target.
   find_package(yaml-cpp REQUIRED)
-  add_executable(afsm_fuzz_sizing fuzz/fuzz_sizing_file.cpp)
-  target_link_libraries(afsm_fuzz_sizing PRIVATE CGAL::Advancing_front_surface_mesher yaml-cpp)
-  target_compile_options(afsm_fuzz_sizing PRIVATE ${AFSM_WARNING_FLAGS})
+  option(AFSM_LIBFUZZER "Build the libFuzzer targets of the sizing and mesh readers (clang)" OFF)
+  function(afsm_fuzz_target name source)
+    add_executable(afsm_fuzz_${name} fuzz/${source})
+    target_link_libraries(afsm_fuzz_${name} PRIVATE CGAL::Advancing_front_surface_mesher yaml-cpp)
+    target_compile_options(afsm_fuzz_${name} PRIVATE ${AFSM_WARNING_FLAGS})
+    if(AFSM_LIBFUZZER AND CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+      add_executable(afsm_libfuzzer_${name} fuzz/${source})
+      target_compile_definitions(afsm_libfuzzer_${name} PRIVATE AFSM_LIBFUZZER)
+      target_compile_options(afsm_libfuzzer_${name} PRIVATE -fsanitize=fuzzer,address,undefined)
+      target_link_options(afsm_libfuzzer_${name} PRIVATE -fsanitize=fuzzer,address,undefined)
+      target_link_libraries(afsm_libfuzzer_${name} PRIVATE CGAL::Advancing_front_surface_mesher
+                                                           yaml-cpp)
+    endif()
+  endfunction()
+  afsm_fuzz_target(sizing fuzz_sizing_file.cpp)
+  afsm_fuzz_target(mesh fuzz_mesh_file.cpp)
   set(sizing_seeds ${data}/wing_sizes.yaml ${data}/wing_cartesian_sizes.yaml
                    ${data}/wing_grid_sizes.yaml ${data}/wing_grid.yaml ${data}/onera_m6_sizes.yaml
                    ${data}/sizing_radii.yaml)
   add_test(NAME fuzz_sizing_file COMMAND afsm_fuzz_sizing 4000 1 ${sizing_seeds})
-  set_tests_properties(fuzz_sizing_file PROPERTIES LABELS "fuzz;sanitize" TIMEOUT 300)
-  option(AFSM_LIBFUZZER "Build the libFuzzer target of the sizing-file reader (clang)" OFF)
-  if(AFSM_LIBFUZZER AND CMAKE_CXX_COMPILER_ID MATCHES "Clang")
-    add_executable(afsm_libfuzzer_sizing fuzz/fuzz_sizing_file.cpp)
-    target_compile_definitions(afsm_libfuzzer_sizing PRIVATE AFSM_LIBFUZZER)
-    target_compile_options(afsm_libfuzzer_sizing PRIVATE -fsanitize=fuzzer,address,undefined)
-    target_link_options(afsm_libfuzzer_sizing PRIVATE -fsanitize=fuzzer,address,undefined)
-    target_link_libraries(afsm_libfuzzer_sizing PRIVATE CGAL::Advancing_front_surface_mesher
-                                                        yaml-cpp)
-  endif()
+  file(GLOB mesh_seeds ${data}/mesh_seeds/*)
+  add_test(NAME fuzz_mesh_file COMMAND afsm_fuzz_mesh 20000 1 ${mesh_seeds})
+  set_tests_properties(fuzz_sizing_file fuzz_mesh_file PROPERTIES LABELS "fuzz;sanitize"
+                                                                  TIMEOUT 300)
 
   # Found by mutation fuzzing (test/fuzz/mutate_cad.py): each crashed, looped or misled before.
   # A LINE whose vector is missing: OpenCASCADE's STEP reader dereferences it (read in a child).
@@ -105,6 +113,24 @@ if(AFSM_WITH_OCCT)
             MESSAGE "face 5: its geometry holds a number that is not finite")
   afsm_case(fuzz_huge_curve ${data}/fuzz_huge_curve.brep EXIT 2
             MESSAGE "edge 1: its geometry holds a number that is not finite or beyond 1e.12")
+  # A box whose stored triangulation (from the file, unused by the mesher) holds a node at
+  # z = 1e308, from which the bounding box was taken (sizes infinite, exit 1 before); and one
+  # whose triangle refers to a node the triangulation lacks.
+  afsm_case(fuzz_triangulation_node ${data}/fuzz_triangulation_node.brep EXIT 2
+            MESSAGE "face 5: .*stored triangulation node 1 .0, 0, 1e.308.")
+  afsm_case(fuzz_triangulation_index ${data}/fuzz_triangulation_index.brep EXIT 2
+            MESSAGE "face 2: its stored triangulation's triangle 2 refers to node 9 of 4")
+  # Mesh files graded (test/fuzz/fuzz_mesh_file.cpp found them): a PLY property before any
+  # element, which CGAL's reader stores into an element that is not there (a crash before);
+  # an OFF face claiming 2^31 corners, which CGAL's reader reads one by one (a minute before).
+  afsm_case(fuzz_ply_property_first ${data}/fuzz_ply_property_first.ply COMMAND grade EXIT 2
+            OUTPUT fuzz_ply.json MESSAGE "fuzz_ply_property_first.ply:3: a property before any element")
+  afsm_case(fuzz_off_huge_face ${data}/fuzz_off_huge_face.off COMMAND grade EXIT 2
+            OUTPUT fuzz_off.json MESSAGE "fuzz_off_huge_face.off:6: a face of 2147483648 corners")
+  # A .msh 2.2 element claiming 2^31 - 1 tags: each read from the exhausted line (40 s before).
+  afsm_case(fuzz_msh_many_tags ${data}/fuzz_msh_many_tags.msh COMMAND grade EXIT 2
+            OUTPUT fuzz_msh.json MESSAGE "fuzz_msh_many_tags.msh:12: element with fewer tags")
+  set_tests_properties(afsm_fuzz_msh_many_tags PROPERTIES TIMEOUT 20)
   set(wing ${PROJECT_SOURCE_DIR}/examples/data/wing.step)
   afsm_case(wrong_priority ${wing} EXIT 1 MESSAGE "--priority must be" ARGS --priority fastest)
   afsm_case(wrong_size ${wing} EXIT 1 MESSAGE "--size must be a positive" ARGS --size -3)

@@ -12,6 +12,7 @@
 //   afsm_fuzz_sizing COUNT SEED FILE...   mutate the FILEs COUNT times from SEED
 
 #include "../../src/Sizing_file.h"
+#include "Text_mutator.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
@@ -75,102 +76,49 @@ int read_one(const std::uint8_t* data, std::size_t size) {
   }
 }
 
-// One mutant of `s`: bytes flipped, tokens of YAML inserted, lines dropped or repeated, numbers
-// made NaN, infinite, huge, zero or negative, counts made huge, the text cut.
-std::string mutate(std::string s, std::mt19937_64& rng) {
-  static const std::vector<std::string> tokens = {
-      "[",
-      "]",
-      "{",
-      "}",
-      ":",
-      "- ",
-      ",",
-      "\n",
-      " ",
-      "nan",
-      ".nan",
-      "-.inf",
-      ".inf",
-      "1e308",
-      "-1e308",
-      "0",
-      "-1",
-      "1e-320",
-      "18446744073709551617",
-      "*a",
-      "&a ",
-      "!!binary ",
-      "? ",
-      "'",
-      "\"",
-      "#",
-      "|",
-      ">",
-      "~",
-      "null",
-      "[[[[[[[[",
-      "background_grid: /dev/zero\n",
-      "background_grid: .\n",
-      "sources: 7\n",
-      "tetrahedra: [[0, 0, 0, 0]]\n",
-      "nodes: [[0, 0, 0, 1], [1e308, 0, 0, 1], [0, 1, 0, 1], [0, 0, 1, 1]]\n"};
-  const auto pick = [&](std::size_t n) { return std::size_t(rng() % std::max<std::size_t>(n, 1)); };
-  const int edits = 1 + int(rng() % 4);
-  for (int k = 0; k < edits; ++k) {
-    switch (rng() % 6) {
-    case 0: // flip bytes
-      for (int i = 0; i < 1 + int(rng() % 8) && !s.empty(); ++i)
-        s[pick(s.size())] = char(rng() % 256);
-      break;
-    case 1: // insert a token
-      s.insert(pick(s.size() + 1), tokens[pick(tokens.size())]);
-      break;
-    case 2: { // drop or repeat a line
-      std::vector<std::string> lines;
-      std::istringstream in(s);
-      for (std::string l; std::getline(in, l);)
-        lines.push_back(l);
-      if (lines.empty())
-        break;
-      const std::size_t i = pick(lines.size());
-      if (rng() % 2)
-        lines.erase(lines.begin() + std::ptrdiff_t(i));
-      else
-        lines.insert(lines.begin() + std::ptrdiff_t(i), lines[i]);
-      s.clear();
-      for (const std::string& l : lines)
-        s += l + "\n";
-      break;
-    }
-    case 3: { // replace a number
-      std::vector<std::size_t> starts;
-      for (std::size_t i = 0; i < s.size(); ++i)
-        if (std::isdigit(static_cast<unsigned char>(s[i])) &&
-            (i == 0 || !std::isalnum(static_cast<unsigned char>(s[i - 1]))))
-          starts.push_back(i);
-      if (starts.empty())
-        break;
-      const std::size_t a = starts[pick(starts.size())];
-      std::size_t b = a;
-      while (b < s.size() && (std::isalnum(static_cast<unsigned char>(s[b])) || s[b] == '.' ||
-                              s[b] == '-' || s[b] == '+'))
-        ++b;
-      static const char* numbers[] = {".nan",      "1e308",  "-1e308", "0",
-                                      "-3",        "1e-320", ".inf",   "99999999999999999999",
-                                      "4294967297"};
-      s.replace(a, b - a, numbers[pick(std::size(numbers))]);
-      break;
-    }
-    case 4: // cut
-      s.resize(pick(s.size() + 1));
-      break;
-    default: // nest deeply
-      s.insert(pick(s.size() + 1), std::string(1 + pick(300), rng() % 2 ? '[' : '{'));
-      break;
-    }
-  }
-  return s;
+// YAML's own tokens, and keys and lists of the sizing formats with bad values.
+const afsm_fuzz::Text_vocabulary& vocabulary() {
+  static const afsm_fuzz::Text_vocabulary v{
+      {"[",
+       "]",
+       "{",
+       "}",
+       ":",
+       "- ",
+       ",",
+       "\n",
+       " ",
+       "nan",
+       ".nan",
+       "-.inf",
+       ".inf",
+       "1e308",
+       "-1e308",
+       "0",
+       "-1",
+       "1e-320",
+       "18446744073709551617",
+       "*a",
+       "&a ",
+       "!!binary ",
+       "? ",
+       "'",
+       "\"",
+       "#",
+       "|",
+       ">",
+       "~",
+       "null",
+       "[[[[[[[[",
+       "background_grid: /dev/zero\n",
+       "background_grid: .\n",
+       "sources: 7\n",
+       "tetrahedra: [[0, 0, 0, 0]]\n",
+       "nodes: [[0, 0, 0, 1], [1e308, 0, 0, 1], [0, 1, 0, 1], [0, 0, 1, 1]]\n"},
+      {".nan", "1e308", "-1e308", "0", "-3", "1e-320", ".inf", "99999999999999999999",
+       "4294967297"},
+      "[{"};
+  return v;
 }
 
 } // namespace
@@ -196,7 +144,8 @@ int main(int argc, char** argv) {
   const auto start = std::chrono::steady_clock::now();
   long read = 0, refused = 0;
   for (long n = 0; n < count; ++n) {
-    const std::string input = mutate(seeds[std::size_t(n) % seeds.size()], rng);
+    const std::string input =
+        afsm_fuzz::mutate(seeds[std::size_t(n) % seeds.size()], vocabulary(), rng);
     (read_one(reinterpret_cast<const std::uint8_t*>(input.data()), input.size()) == 0 ? read
                                                                                       : refused)++;
   }

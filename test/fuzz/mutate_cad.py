@@ -181,6 +181,8 @@ def main():
     ap.add_argument("--afsm", required=True)
     ap.add_argument("--inputs", nargs="+", required=True, help="CAD files to mutate")
     ap.add_argument("--count", type=int, default=200)
+    ap.add_argument("--first", type=int, default=0,
+                    help="index of the first mutant: runs of one seed split into pieces add up")
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--timeout", type=float, default=60, help="seconds per command")
     ap.add_argument("--mesh-time-limit", type=float, default=30,
@@ -197,11 +199,14 @@ def main():
     data = {s: open(s, "rb").read() for s in sources}
     start = time.monotonic()
     results = []
+    # Each run is written when it ends, so that a run cut short still says what it saw.
+    log = open(args.out, "w") if args.out else None
+    end = args.first + args.count
     with concurrent.futures.ThreadPoolExecutor(args.jobs) as pool:
         pending = set()
-        index = 0
-        while index < args.count or pending:
-            while index < args.count and len(pending) < 2 * args.jobs and \
+        index = args.first
+        while index < end or pending:
+            while index < end and len(pending) < 2 * args.jobs and \
                     not (args.budget and time.monotonic() - start > args.budget):
                 s = sources[index % len(sources)]
                 pending.add(pool.submit(one, args, index, s, data[s]))
@@ -212,13 +217,14 @@ def main():
                 pending, return_when=concurrent.futures.FIRST_COMPLETED)
             for f in done:
                 results.append(f.result())
+                if log:
+                    log.write(json.dumps(results[-1]) + "\n")
+                    log.flush()
             if args.budget and time.monotonic() - start > args.budget:
-                index = args.count
+                index = end
+    if log:
+        log.close()
     results.sort(key=lambda r: r["index"])
-    if args.out:
-        with open(args.out, "w") as f:
-            for r in results:
-                f.write(json.dumps(r) + "\n")
     tally, bad = {}, []
     for r in results:
         for x in r["runs"]:

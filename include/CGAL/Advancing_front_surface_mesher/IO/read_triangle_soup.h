@@ -15,6 +15,9 @@
 #include <CGAL/IO/polygon_soup_io.h>
 
 #include <array>
+#include <cmath>
+#include <cstdint>
+#include <filesystem>
 #include <cstddef>
 #include <fstream>
 #include <map>
@@ -53,7 +56,9 @@ inline int msh_surface_corners(int type) {
 
 class Msh_reader {
 public:
-  Msh_reader(std::istream& in, std::string path) : m_in(in), m_path(std::move(path)) {}
+  // `bytes`: the file's size, which no count of nodes may exceed.
+  Msh_reader(std::istream& in, std::string path, std::uintmax_t bytes)
+      : m_in(in), m_path(std::move(path)), m_bytes(bytes) {}
 
   Triangle_soup read() {
     std::string line;
@@ -147,7 +152,8 @@ private:
       if (!(f >> tag >> type >> ntags))
         fail("unreadable element");
       for (int k = 0, t; k < ntags; ++k)
-        f >> t;
+        if (!(f >> t))
+          fail("element with fewer tags than it says");
       const int corners = msh_surface_corners(type);
       if (corners == 0)
         continue;
@@ -167,6 +173,9 @@ private:
       std::size_t count;
       if (!(fields() >> dim >> entity >> parametric >> count))
         fail("unreadable node block header");
+      if (count > m_bytes)
+        fail("a block of " + std::to_string(count) + " nodes in a file of " +
+             std::to_string(m_bytes) + " bytes");
       std::vector<std::size_t> tags(count);
       for (auto& t : tags)
         if (!(fields() >> t))
@@ -206,11 +215,94 @@ private:
 
   std::istream& m_in;
   std::string m_path;
+  std::uintmax_t m_bytes;
   std::size_t m_line = 0;
   bool m_v4 = false, m_format_seen = false;
   std::unordered_map<std::size_t, std::size_t> m_node; // Gmsh tag -> point
   Triangle_soup m_soup;
 };
+
+// CGAL's PLY reader takes a property before any element as one of an element that is not
+// there, and element counts as they are: the header is checked first.
+inline void check_ply_header(const std::string& path, std::uintmax_t bytes) {
+  std::ifstream in(path, std::ios::binary);
+  std::string line;
+  bool element = false;
+  for (std::size_t n = 1; std::getline(in, line); ++n) {
+    std::istringstream f(line);
+    std::string keyword;
+    f >> keyword;
+    const auto fail = [&](const std::string& why) {
+      throw std::runtime_error(path + ":" + std::to_string(n) + ": " + why);
+    };
+    if (n == 1 && keyword != "ply")
+      fail("a PLY file starts with 'ply'");
+    if (keyword == "end_header")
+      return;
+    if (keyword == "element") {
+      std::string name;
+      std::uintmax_t count = 0;
+      if (!(f >> name >> count) || count > bytes)
+        fail("an element line names the element and a count within the file's size");
+      element = true;
+    } else if (keyword == "property" && !element) {
+      fail("a property before any element");
+    }
+  }
+  throw std::runtime_error(path + ": the PLY header has no end_header");
+}
+
+// CGAL's OFF reader reads as many corners as a face line claims, however many the file holds:
+// the claims of a plain OFF file are checked first (its variants are left to CGAL).
+inline void check_off_counts(const std::string& path, std::uintmax_t bytes) {
+  std::ifstream in(path, std::ios::binary);
+  std::string line;
+  std::size_t n = 0;
+  const auto next = [&]() {
+    while (std::getline(in, line)) {
+      ++n;
+      const auto first = line.find_first_not_of(" \t\r");
+      if (first != std::string::npos && line[first] != '#')
+        return true;
+    }
+    return false;
+  };
+  if (!next() || line.compare(0, 3, "OFF") != 0)
+    return;
+  std::istringstream header(line.substr(3));
+  std::uintmax_t vertices = 0, faces = 0;
+  if (!(header >> vertices >> faces)) {
+    if (!next())
+      return;
+    std::istringstream(line) >> vertices >> faces;
+  }
+  for (std::uintmax_t i = 0; i < vertices && next(); ++i) {
+  }
+  for (std::uintmax_t i = 0; i < faces && next(); ++i) {
+    std::uintmax_t corners = 0;
+    if ((std::istringstream(line) >> corners) && corners > bytes)
+      throw std::runtime_error(path + ":" + std::to_string(n) + ": a face of " +
+                               std::to_string(corners) + " corners in a file of " +
+                               std::to_string(bytes) + " bytes");
+  }
+}
+
+/// The largest coordinate a mesh read may hold, as for CAD: beyond it squared lengths overflow.
+constexpr double max_mesh_coordinate = 1e12;
+
+// Points finite and in range, corners among the points.
+inline void check_soup(const Triangle_soup& s, const std::string& path) {
+  for (std::size_t i = 0; i < s.points.size(); ++i)
+    for (double x : s.points[i])
+      if (!(std::abs(x) <= max_mesh_coordinate))
+        throw std::runtime_error(path + ": vertex " + std::to_string(i) +
+                                 " has a coordinate that is not finite or beyond 1e12");
+  for (std::size_t t = 0; t < s.triangles.size(); ++t)
+    for (std::size_t v : s.triangles[t])
+      if (v >= s.points.size())
+        throw std::runtime_error(path + ": triangle " + std::to_string(t) + " refers to vertex " +
+                                 std::to_string(v) + " of " + std::to_string(s.points.size()));
+}
 
 // One index per distinct point (exact comparison), triangles renumbered.
 inline void merge_coincident_points(Triangle_soup& s) {
@@ -232,7 +324,8 @@ inline void merge_coincident_points(Triangle_soup& s) {
 } // namespace internal
 
 /// The triangles of the mesh file `path` (format by extension). Throws `std::runtime_error`
-/// naming the file (and the line, for .msh) and the reason.
+/// naming the file (and the line, for .msh) and the reason, also for a coordinate that is not
+/// finite or beyond 1e12 and a corner that is not among the points.
 inline Triangle_soup read_triangle_soup(const std::string& path, bool merge_coincident = true) {
   std::ifstream in(path);
   if (!in)
@@ -240,12 +333,25 @@ inline Triangle_soup read_triangle_soup(const std::string& path, bool merge_coin
   Triangle_soup s;
   const auto dot = path.find_last_of('.');
   const std::string ext = dot == std::string::npos ? "" : path.substr(dot + 1);
+  std::error_code ec;
+  const std::uintmax_t size = std::filesystem::file_size(path, ec);
+  const std::uintmax_t bytes = ec ? std::uintmax_t(-1) : size;
   if (ext == "msh") {
-    s = internal::Msh_reader(in, path).read();
+    s = internal::Msh_reader(in, path, bytes).read();
   } else {
     std::vector<CGAL::Epick::Point_3> points;
     std::vector<std::vector<std::size_t>> polygons;
-    if (!CGAL::IO::read_polygon_soup(path, points, polygons))
+    if (ext == "ply")
+      internal::check_ply_header(path, bytes);
+    if (ext == "off")
+      internal::check_off_counts(path, bytes);
+    bool read = false;
+    try {
+      read = CGAL::IO::read_polygon_soup(path, points, polygons);
+    } catch (const std::exception& e) { // a count taken as it is: bad_alloc, length_error
+      throw std::runtime_error(path + ": not a mesh CGAL can read: " + e.what());
+    }
+    if (!read)
       throw std::runtime_error(path + ": not a mesh CGAL can read (.off, .obj, .ply, .stl, ...)");
     for (const auto& p : points)
       s.points.push_back({p.x(), p.y(), p.z()});
@@ -257,6 +363,7 @@ inline Triangle_soup read_triangle_soup(const std::string& path, bool merge_coin
       s.split_polygons += p.size() > 3;
     }
   }
+  internal::check_soup(s, path);
   if (merge_coincident)
     internal::merge_coincident_points(s);
   return s;

@@ -20,6 +20,8 @@
 #include <Geom_BezierSurface.hxx>
 #include <Geom_Curve.hxx>
 #include <Geom_Surface.hxx>
+#include <Poly_Polygon3D.hxx>
+#include <Poly_Triangulation.hxx>
 #include <Precision.hxx>
 #include <TColStd_Array1OfReal.hxx>
 #include <TColStd_Array2OfReal.hxx>
@@ -173,6 +175,28 @@ inline std::string bad_numbers(const Handle(Geom_Surface) & s, const TopoDS_Face
   return "";
 }
 
+// A mesh stored in the file with its face (BREP's Triangulations): the bounding box is taken
+// from its nodes where it exists, so a damaged node would make the part's size infinite.
+inline std::string bad_numbers(const Handle(Poly_Triangulation) & t) {
+  for (int i = 1; !t.IsNull() && i <= t->NbNodes(); ++i)
+    if (!in_range(t->Node(i).XYZ()))
+      return "stored triangulation node " + std::to_string(i) + " " + show(t->Node(i).XYZ());
+  return "";
+}
+
+// A triangle of that mesh referring to a node it lacks: whatever reads the mesh would crash.
+inline std::string bad_triangle(const Handle(Poly_Triangulation) & t) {
+  for (int i = 1; !t.IsNull() && i <= t->NbTriangles(); ++i) {
+    int a, b, c;
+    t->Triangle(i).Get(a, b, c);
+    for (int n : {a, b, c})
+      if (n < 1 || n > t->NbNodes())
+        return "its stored triangulation's triangle " + std::to_string(i) + " refers to node " +
+               std::to_string(n) + " of " + std::to_string(t->NbNodes());
+  }
+  return "";
+}
+
 /// Throws `std::runtime_error` naming the first vertex, edge or face (ids of `s` as given)
 /// whose geometry holds a number that is not finite or beyond `max_cad_coordinate`.
 inline void check_finite_geometry(const TopoDS_Shape& s, const std::string& path) {
@@ -202,9 +226,20 @@ inline void check_finite_geometry(const TopoDS_Shape& s, const std::string& path
         fail("edge", std::size_t(i - 1), "curve " + w);
     if (!in_range(BRep_Tool::Tolerance(e)))
       fail("edge", std::size_t(i - 1), "tolerance " + show(BRep_Tool::Tolerance(e)));
+    TopLoc_Location where;
+    if (const Handle(Poly_Polygon3D) p = BRep_Tool::Polygon3D(e, where); !p.IsNull())
+      for (int k = 1; k <= p->NbNodes(); ++k)
+        if (!in_range(p->Nodes()(k).XYZ()))
+          fail("edge", std::size_t(i - 1), "stored polygon node " + show(p->Nodes()(k).XYZ()));
   }
   for (int i = 1; i <= faces.Extent(); ++i) {
     const TopoDS_Face& f = TopoDS::Face(faces(i));
+    TopLoc_Location where;
+    const Handle(Poly_Triangulation) stored = BRep_Tool::Triangulation(f, where);
+    if (const std::string w = bad_numbers(stored); !w.empty())
+      fail("face", std::size_t(i - 1), w);
+    if (const std::string w = bad_triangle(stored); !w.empty())
+      throw std::runtime_error(path + ": face " + std::to_string(i - 1) + ": " + w);
     const Handle(Geom_Surface) surface = BRep_Tool::Surface(f);
     if (surface.IsNull())
       continue; // validation names a face without a surface

@@ -358,6 +358,10 @@ inline Cad_model read_cad_model(const std::string& path, const Cad_read_options&
     m.face_names.clear();
   m.free_edges = internal::free_edges(m.shape);
   m.diagonal = internal::diagonal(m.shape);
+  // Every size is relative to it: a part of no extent has nothing to mesh at any size.
+  if (!(m.diagonal > 0) || !std::isfinite(m.diagonal))
+    throw std::runtime_error(path + ": the shape's bounding box has diagonal " +
+                             internal::show(m.diagonal) + ": no size can be taken from it");
   GProp_GProps props;
   BRepGProp::SurfaceProperties(m.shape, props);
   m.area = props.Mass();

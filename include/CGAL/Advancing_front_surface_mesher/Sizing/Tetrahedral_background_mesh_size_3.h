@@ -96,8 +96,10 @@ public:
       throw std::invalid_argument("background grid: the outside size must be a positive number");
     for (std::size_t i = 0; i < nodes.size(); ++i)
       m_nodes.push_back(prepared(nodes[i], i));
+    double filled = 0;
     for (std::size_t t = 0; t < m_tets.size(); ++t)
-      prepare_tetrahedron(t);
+      filled += prepare_tetrahedron(t);
+    check_no_overlap(filled);
     connect();
     index();
   }
@@ -201,7 +203,8 @@ private:
     return {p, n.size, m / (n.size * n.size)};
   }
 
-  void prepare_tetrahedron(std::size_t t) {
+  // Its volume.
+  double prepare_tetrahedron(std::size_t t) {
     const std::string at = "background grid tetrahedron " + std::to_string(t) + ": ";
     for (std::size_t v : m_tets[t])
       if (v >= m_nodes.size())
@@ -221,6 +224,23 @@ private:
       b += CGAL::Bbox_3(q.x(), q.y(), q.z(), q.x(), q.y(), q.z());
     }
     m_box.push_back(b);
+    return std::abs(vol);
+  }
+
+  // Tetrahedra of a grid fill their bounding box at most once. Overlapping ones (a damaged
+  // file) make every point lie in many of them: locating would take time in their number.
+  void check_no_overlap(double filled) const {
+    if (m_box.empty())
+      return;
+    CGAL::Bbox_3 all = m_box[0];
+    for (const CGAL::Bbox_3& b : m_box)
+      all += b;
+    const double box =
+        (all.xmax() - all.xmin()) * (all.ymax() - all.ymin()) * (all.zmax() - all.zmin());
+    if (filled > box * (1 + 1e-6))
+      throw std::invalid_argument("background grid: the tetrahedra overlap (their volumes add "
+                                  "up to " +
+                                  std::to_string(filled / box) + " times their bounding box's)");
   }
 
   // The neighbour across each face (opposite each corner), `none` on the boundary.
@@ -239,6 +259,13 @@ private:
     m_neighbour.assign(4 * m_tets.size(), none);
     for (std::size_t i = 0; i + 1 < faces.size(); ++i)
       if (faces[i].first == faces[i + 1].first) {
+        if (i + 2 < faces.size() && faces[i + 2].first == faces[i].first)
+          throw std::invalid_argument(
+              "background grid tetrahedron " + std::to_string(faces[i + 2].second / 4) +
+              ": its face on nodes " + std::to_string(faces[i].first[0]) + ", " +
+              std::to_string(faces[i].first[1]) + ", " + std::to_string(faces[i].first[2]) +
+              " is already shared by tetrahedra " + std::to_string(faces[i].second / 4) + " and " +
+              std::to_string(faces[i + 1].second / 4) + " (they overlap)");
         m_neighbour[faces[i].second] = faces[i + 1].second / 4;
         m_neighbour[faces[i + 1].second] = faces[i].second / 4;
         ++i;
