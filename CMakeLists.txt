@@ -56,7 +56,7 @@ endif()
 
 # Sanitizer builds: AFSM_SANITIZE=address,undefined instruments every target built here (the
 # headers through the tests and the tool). OpenCASCADE, CGAL's libraries and the system's are not
-# instrumented; test/sanitizer.supp holds the suppressions proven to be inside them.
+# instrumented; test/lsan.supp holds the suppressions proven to be inside them.
 set(AFSM_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undefined (empty: none)")
 if(AFSM_SANITIZE)
   # -O1: the instrumented headers compile several times slower at -O2; GCC's flow analysis under

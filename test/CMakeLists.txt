@@ -27,8 +27,15 @@ if(AFSM_WITH_OCCT)
   target_compile_definitions(afsm_occt_tests PRIVATE
                              AFSM_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data"
                              AFSM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  # Also run by the sanitizer build of .ci/run (label sanitize).
-  catch_discover_tests(afsm_occt_tests PROPERTIES LABELS sanitize)
+  # Also run by the sanitizer build of .ci/run (label sanitize). OpenCASCADE has no frame
+  # pointers: only the slow unwinder sees past it to the frames test/lsan.supp names (slow on
+  # every allocation, so only here).
+  if(AFSM_SANITIZE)
+    catch_discover_tests(afsm_occt_tests PROPERTIES LABELS sanitize ENVIRONMENT
+                         "ASAN_OPTIONS=handle_segv=0:fast_unwind_on_malloc=0:detect_leaks=1")
+  else()
+    catch_discover_tests(afsm_occt_tests PROPERTIES LABELS sanitize)
+  endif()
 endif()
 
 if(AFSM_WITH_OCCT)

@@ -350,6 +350,16 @@ TEST_CASE("background grid: changes give their region; bad grids are refused", "
   nodes.back().stretching = {{K::Vector_3(1, 0, 0), 0.5}};
   CHECK_THROWS_WITH(Grid(nodes, {{0, 1, 2, 4}}, 1.0), Catch::Contains("at least 1"));
   CHECK_THROWS_WITH(Grid({}, {}, -1.0), Catch::Contains("outside size"));
+  // Overlapping tetrahedra (a damaged grid file) would make locating a point take time in their
+  // number: three on one face, or seven copies of one filling more than their box.
+  nodes.back().stretching = {};
+  nodes.push_back({P(0, 0, -1), 1, {}});
+  nodes.push_back({P(0.2, 0.2, 0.5), 1, {}});
+  CHECK_THROWS_WITH(Grid(nodes, {{0, 1, 2, 4}, {0, 1, 2, 5}, {0, 1, 2, 6}}, 1.0),
+                    Catch::Contains("face on nodes 0, 1, 2 is already shared by tetrahedra"));
+  CHECK_THROWS_WITH(Grid(nodes, std::vector<std::array<std::size_t, 4>>(7, {0, 1, 2, 4}), 1.0),
+                    Catch::Contains("the tetrahedra overlap (their volumes add up to 1.16"));
+  CHECK_NOTHROW(Grid(nodes, {{0, 1, 2, 4}, {0, 1, 2, 5}}, 1.0));
 }
 
 TEST_CASE("a Cartesian background is balanced 2:1, gradation-limited and fine in its boxes",

@@ -148,8 +148,10 @@ self_intersecting_pairs(const std::vector<std::array<double, 3>>& points,
     const bool own_corners = f == Mesh::null_face();
     if (own_corners) {
       std::array<Mesh::Vertex_index, 3> own;
-      for (int k = 0; k < 3; ++k)
-        own[k] = m.add_vertex(m.point(vi[t[k]]));
+      for (int k = 0; k < 3; ++k) {
+        const K::Point_3 p = m.point(vi[t[k]]); // a copy: adding a vertex may move the points
+        own[k] = m.add_vertex(p);
+      }
       f = m.add_face(own[0], own[1], own[2]);
     }
     if (std::size_t(f) >= of_face.size()) {
