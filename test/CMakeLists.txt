@@ -98,14 +98,21 @@ if(AFSM_WITH_OCCT)
   endfunction()
   afsm_fuzz_target(sizing fuzz_sizing_file.cpp)
   afsm_fuzz_target(mesh fuzz_mesh_file.cpp)
+  # What .ci/run builds for the sanitizer label, as one target: the top-level Makefile builds
+  # the targets named on its command line one after another, the dependencies of one in
+  # parallel.
+  add_custom_target(afsm_sanitize_label_targets)
+  add_dependencies(afsm_sanitize_label_targets afsm afsm_occt_tests afsm_fuzz_sizing
+                   afsm_fuzz_mesh)
   set(sizing_seeds ${data}/wing_sizes.yaml ${data}/wing_cartesian_sizes.yaml
                    ${data}/wing_grid_sizes.yaml ${data}/wing_grid.yaml ${data}/onera_m6_sizes.yaml
                    ${data}/sizing_radii.yaml)
   add_test(NAME fuzz_sizing_file COMMAND afsm_fuzz_sizing 4000 1 ${sizing_seeds})
   file(GLOB mesh_seeds ${data}/mesh_seeds/*)
   add_test(NAME fuzz_mesh_file COMMAND afsm_fuzz_mesh 20000 1 ${mesh_seeds})
+  # The slowest tests start first (COST), so that the others run beside them.
   set_tests_properties(fuzz_sizing_file fuzz_mesh_file PROPERTIES LABELS "fuzz;sanitize"
-                                                                  TIMEOUT 300)
+                                                                  TIMEOUT 300 COST 100)
 
   # Found by mutation fuzzing (test/fuzz/mutate_cad.py): each crashed, looped or misled before.
   # A LINE whose vector is missing: OpenCASCADE's STEP reader dereferences it (read in a child).
@@ -268,7 +275,7 @@ if(AFSM_WITH_OCCT)
                      --afsm $<TARGET_FILE:afsm> --inputs ${wing} ${data}/two_parts.step
                      ${data}/box.brep --count 100000 --budget 110 --seed 15
                      --timeout 40 --mesh-time-limit 10 --jobs 1)
-    set_tests_properties(fuzz_cad_slice PROPERTIES LABELS "fuzz;sanitize" TIMEOUT 300)
+    set_tests_properties(fuzz_cad_slice PROPERTIES LABELS "fuzz;sanitize" TIMEOUT 300 COST 200)
   endif()
 
   # A CI-sized subset of the shared corpus (about 5 k triangles each), skipped without it.
