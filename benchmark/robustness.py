@@ -139,6 +139,7 @@ def one(args, name, work):
         rc, wall, out = run([args.afsm, "mesh", model, "-o", out_path, "-q"], args.timeout)
         rows.append(dict(base, run="faceless", exit=rc, seconds=round(wall, 2),
                          valid=rc == 2, triangles=0, gamma_p1=None, gamma_median=None,
+                         gamma_below_0_3=None,
                          conformity=None, failure="" if rc == 2 else f"exit {rc}",
                          message=(out.strip().splitlines() or [""])[-1][:160]))
         return rows
@@ -169,6 +170,7 @@ def one(args, name, work):
         rows.append(dict(base, run=kind, exit=rc, seconds=round(wall, 2),
                          valid=not fail and not v, triangles=ms.get("triangles"),
                          gamma_p1=g.get("p1"), gamma_median=g.get("median"),
+                         gamma_below_0_3=g.get("frac_lt_0.3"),
                          conformity=(ms.get("size") or {}).get("conformity"),
                          failure=fail or (f"meshstat: {v}" if v else ""), message=""))
         if not args.keep:
@@ -196,6 +198,16 @@ def summary(rows, args):
         total = sum(r["seconds"] for r in sel)
         lines.append(f"- {kind}: {valid} of {len(sel)} valid, {slow} over 60 s, "
                      f"total {total:.0f} s")
+        good = [r for r in sel if r["valid"] and r["gamma_p1"] is not None]
+        if good:
+            slivery = [r for r in good if (r["gamma_below_0_3"] or 0) > 0.005]
+            p1 = sorted(r["gamma_p1"] for r in good)
+            lines.append(f"  - shape: median over valid meshes of γ 1 % {p1[len(p1) // 2]:.3f}; "
+                         f"{len(slivery)} valid meshes with more than 0.5 % below γ 0.3"
+                         + (": " + ", ".join(f"{r['model']} {100 * r['gamma_below_0_3']:.2f} %"
+                                             for r in sorted(slivery, key=lambda r:
+                                                             -r["gamma_below_0_3"])[:12])
+                            if slivery else ""))
         classes = {}
         for r in sel:
             if not r["valid"]:
@@ -204,14 +216,15 @@ def summary(rows, args):
         for c, n in sorted(classes.items(), key=lambda x: -x[1]):
             lines.append(f"  - {n}: {c}")
     lines.append("")
-    lines.append("| model | run | exit | s | valid | triangles | γ 1 % | γ median | failure |")
-    lines.append("|---|---|---|---|---|---|---|---|---|")
+    lines.append("| model | run | exit | s | valid | triangles | γ 1 % | γ median | < 0.3 | failure |")
+    lines.append("|---|---|---|---|---|---|---|---|---|---|")
     for r in rows:
         if not r["valid"] or args.all_rows:
             f = lambda x, s: "–" if x is None else format(x, s)
             lines.append(f"| {r['model']} | {r['run']} | {r['exit']} | {r['seconds']} "
                          f"| {'yes' if r['valid'] else 'no'} | {f(r['triangles'], 'd')} "
                          f"| {f(r['gamma_p1'], '.3f')} | {f(r['gamma_median'], '.4f')} "
+                         f"| {f(r['gamma_below_0_3'] and 100 * r['gamma_below_0_3'], '.2f')} "
                          f"| {(r['failure'] or r['message']).replace('|', '/')} |")
     return "\n".join(lines) + "\n"
 

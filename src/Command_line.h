@@ -50,14 +50,16 @@ struct Mesh_options {
   std::string priority = "old-sides-first";
   std::string ideal_point = "improved";
   bool enhance = true;
-  bool check_3d = false; ///< the 3D check on every candidate triangle
+  bool thin_faces = false; ///< the thin-strip rule (--thin-refinement)
+  bool check_3d = false;   ///< the 3D check on every candidate triangle
   bool allow_partial = false;
   bool self_intersections = true;
   std::size_t repair_rounds = 3; ///< meshing again finer around intersecting triangles
   bool drop_duplicates = false;  ///< drop one face of each pair that lies on one another
   bool quiet = false, verbose = false;
   double max_triangles = 5e7;
-  double time_limit = 0; ///< seconds; 0: none
+  double min_quality = 0; ///< --min-quality: the run fails if a triangle's gamma is below it
+  double time_limit = 0;  ///< seconds; 0: none
   AFSM::Cad_read_options read;
   Auto_options automatic;
 };
@@ -118,8 +120,8 @@ The mesh is written to OUTPUT.part and renamed: an interrupted run leaves no par
 Exit status: 0 every requested face meshed and the mesh passed its checks (each closed solid
 watertight, manifold, outward, free of self-intersections; a failed check names the faces);
 1 bad command line, or a size asking for more than --max-triangles; 2 the input
-cannot be read or holds no usable face; 3 faces failed or checks failed (nothing written
-unless --allow-partial); 4 the output cannot be written; 5 the CAD is at fault: faces that
+cannot be read or holds no usable face; 3 faces failed, checks failed or triangles
+below --min-quality remain (nothing written unless --allow-partial); 4 the output cannot be written; 5 the CAD is at fault: faces that
 cross each other or lie on one another, a face crossing itself, faces meeting along two
 coincident edges, faces refused by validation or for a boundary whose curves cross, named with
 their ids (nothing written unless --allow-partial; --drop-duplicates leaves out the second of
@@ -196,6 +198,10 @@ inline po::options_description mesh_option_descriptions(Mesh_options& o, std::st
       "front priority: old-sides-first or shortest-side-first")(
       "ideal-point", po::value(&o.ideal_point)->default_value(o.ideal_point),
       "ideal-point method: improved or standard")("no-enhance", "skip edge swaps and smoothing")(
+      "thin-refinement", "bring the size down across faces narrower than it (at most twice "
+                         "their width), along boundaries to the faces' curvature, and keep "
+                         "curvature-refined triangles at most twice as long as wide (experimental: "
+                         "fewer slivers, more triangles)")(
       "check-3d", "check every new triangle against its face's mesh in 3D (by default only "
                   "where the parametrization is distorted)")(
       "report", po::value(&o.report), "write a JSON report (per face, stages, quality, checks)")(
@@ -206,7 +212,10 @@ inline po::options_description mesh_option_descriptions(Mesh_options& o, std::st
       "drop-duplicates", "leave out the later face of each pair that lies on one another in "
                          "the CAD (a face given twice) instead of refusing the model")(
       "max-triangles", po::value(&o.max_triangles)->default_value(5e7, "5e7"),
-      "refuse sizes that would give more triangles")("quiet,q", "print nothing but errors")(
+      "refuse sizes that would give more triangles")(
+      "min-quality", po::value(&o.min_quality)->value_name("G"),
+      "fail (exit 3, nothing written unless --allow-partial) if triangles with gamma = "
+      "2 r_in / R_circ below G remain, naming their faces")("quiet,q", "print nothing but errors")(
       "verbose,v", "print OpenCASCADE's messages too");
   return d;
 }
@@ -330,9 +339,12 @@ inline std::optional<Mesh_options> parse_mesh_options(const std::vector<std::str
   }
   if (!(o.max_triangles > 0))
     throw Usage_error("--max-triangles must be positive");
+  if (!(o.min_quality >= 0 && o.min_quality <= 1))
+    throw Usage_error("--min-quality must be a gamma between 0 and 1");
   if (!faces.empty())
     o.faces = parse_id_list(faces, "faces");
   o.enhance = vm.count("no-enhance") == 0;
+  o.thin_faces = vm.count("thin-refinement") > 0;
   o.check_3d = vm.count("check-3d") > 0;
   o.allow_partial = vm.count("allow-partial") > 0;
   o.self_intersections = vm.count("no-self-intersection-check") == 0;

@@ -14,6 +14,7 @@
 #include <CGAL/Advancing_front_surface_mesher/Mesh_quality.h>
 #include <CGAL/Advancing_front_surface_mesher/Mesher_result.h>
 #include <CGAL/Advancing_front_surface_mesher/OCCT/read_cad.h>
+#include <CGAL/Advancing_front_surface_mesher/Quality_by_face.h>
 
 #include <nlohmann/json.hpp>
 
@@ -58,6 +59,9 @@ struct Run_report {
   std::size_t requested_faces = 0;
   AFSM::Mesher_result result;
   AFSM::Mesh_quality quality;
+  AFSM::Quality_by_group by_face; ///< gamma per CAD face, counted below 0.3, the worst triangles
+  double min_quality = 0;         ///< --min-quality (0: none)
+  AFSM::Quality_by_group below_min_quality; ///< per face, counted below --min-quality
   std::vector<Solid_check> solids;
   std::vector<std::pair<std::string, double>> seconds; ///< per stage, in order
   bool written = false, success = false, interrupted = false, self_intersections_checked = true;
@@ -101,7 +105,76 @@ struct Run_report {
         return false;
     return true;
   }
+  std::size_t triangles_below_min_quality() const {
+    std::size_t n = 0;
+    for (const AFSM::Shape_tally& t : below_min_quality.groups)
+      n += t.below;
+    return n;
+  }
 };
+
+inline nlohmann::ordered_json tally_json(const AFSM::Shape_tally& t) {
+  return {{"triangles", t.triangles},
+          {"min", t.triangles ? t.gamma_min : 0.0},
+          {"below_0_3", t.share_below()},
+          {"histogram", t.histogram}};
+}
+
+/// The gamma histogram of the whole mesh, of each surface type, and the worst triangles with
+/// their face and place.
+inline void shape_json(const Run_report& r, nlohmann::ordered_json& quality) {
+  AFSM::Shape_tally all;
+  std::map<std::string, AFSM::Shape_tally> by_type;
+  for (std::size_t f = 0; f < r.by_face.groups.size(); ++f) {
+    const AFSM::Shape_tally& t = r.by_face.groups[f];
+    if (t.triangles == 0)
+      continue;
+    for (AFSM::Shape_tally* s : {&all, &by_type[r.result.faces[f].surface_type]}) {
+      s->triangles += t.triangles;
+      s->below += t.below;
+      s->gamma_min = std::min(s->gamma_min, t.gamma_min);
+      for (int b = 0; b < AFSM::Shape_tally::bins; ++b)
+        s->histogram[b] += t.histogram[b];
+    }
+  }
+  quality["gamma_histogram"] = all.histogram;
+  nlohmann::ordered_json types = nlohmann::ordered_json::object();
+  for (const auto& [type, t] : by_type)
+    types[type] = tally_json(t);
+  quality["by_surface_type"] = types;
+  nlohmann::ordered_json worst = nlohmann::ordered_json::array();
+  for (const AFSM::Poor_triangle& p : r.by_face.worst)
+    worst.push_back({{"face", p.group},
+                     {"surface", r.result.faces[p.group].surface_type},
+                     {"gamma", p.gamma},
+                     {"centroid", p.centroid}});
+  quality["worst_triangles"] = worst;
+}
+
+/// "face 3 (plane): 12 below 0.3, min 0.041; ...": the faces holding the most triangles below
+/// the tally's threshold, at most `shown`.
+inline std::string poorest_faces(const Run_report& r, const AFSM::Quality_by_group& q,
+                                 double threshold, std::size_t shown) {
+  std::vector<std::size_t> faces;
+  for (std::size_t f = 0; f < q.groups.size(); ++f)
+    if (q.groups[f].below > 0)
+      faces.push_back(f);
+  std::stable_sort(faces.begin(), faces.end(), [&](std::size_t a, std::size_t b) {
+    return q.groups[a].below > q.groups[b].below;
+  });
+  std::ostringstream os;
+  for (std::size_t i = 0; i < faces.size() && i < shown; ++i) {
+    const AFSM::Shape_tally& t = q.groups[faces[i]];
+    char line[160];
+    std::snprintf(line, sizeof line, "%sface %zu (%s): %zu below %.3g, min %.3f", i ? "; " : "",
+                  faces[i], r.result.faces[faces[i]].surface_type.c_str(), t.below, threshold,
+                  t.gamma_min);
+    os << line;
+  }
+  if (faces.size() > shown)
+    os << "; " << faces.size() - shown << " more faces";
+  return os.str();
+}
 
 inline nlohmann::ordered_json quantiles_json(const AFSM::Quantiles& q) {
   return {{"min", q.min},       {"p1", q.p1},     {"p5", q.p5},
@@ -159,6 +232,7 @@ inline nlohmann::ordered_json to_json(const Run_report& r) {
                               {"pairs_left", r.result.intersecting_pairs_left},
                               {"rounds", r.result.repair_rounds},
                               {"refinement_zones", r.result.refinement_zones}};
+  j["thin_strips"] = {{"faces", r.result.thin_faces}, {"zones", r.result.thin_strip_zones}};
   nlohmann::ordered_json defects = nlohmann::ordered_json::array();
   for (const AFSM::Cad_defect& d : r.result.cad_defects)
     defects.push_back({{"kind", d.kind_name()},
@@ -194,6 +268,10 @@ inline nlohmann::ordered_json to_json(const Run_report& r) {
                   {"edge_length", quantiles_json(q.edge_length)},
                   {"size_conformity", q.size_conformity},
                   {"degenerate_triangles", q.degenerate_triangles}};
+  shape_json(r, j["quality"]);
+  if (r.min_quality > 0)
+    j["quality"]["below_min_quality"] = {{"min_quality", r.min_quality},
+                                         {"triangles", r.triangles_below_min_quality()}};
   for (const auto& [stage, t] : r.seconds)
     j["seconds"][stage] = t;
   nlohmann::ordered_json solids = nlohmann::ordered_json::array();
@@ -228,6 +306,8 @@ inline nlohmann::ordered_json to_json(const Run_report& r) {
       jf["fallback"] = {{"sides", f.fallback_sides}, {"nodes", f.fallback_nodes}};
     if (f.checks_3d > 0)
       jf["check_3d"] = {{"candidates", f.checks_3d}, {"rejected", f.rejected_3d}};
+    if (f.face < r.by_face.groups.size() && r.by_face.groups[f.face].triangles > 0)
+      jf["gamma"] = tally_json(r.by_face.groups[f.face]);
     faces.push_back(jf);
   }
   j["faces"] = faces;
@@ -295,6 +375,9 @@ inline void print_failures(std::ostream& os, const Run_report& r) {
     os << "afsm: " << r.input << ": " << failed - shown << " more faces failed\n";
   if (r.timed_out)
     os << "afsm: " << r.input << ": time limit of " << r.time_limit << " s reached\n";
+  if (const std::size_t n = r.triangles_below_min_quality(); n > 0)
+    os << "afsm: " << r.input << ": " << n << " triangles with gamma below " << r.min_quality
+       << " (--min-quality): " << poorest_faces(r, r.below_min_quality, r.min_quality, 10) << "\n";
   for (const Solid_check& s : r.solids)
     if (!s.passed())
       os << "afsm: " << r.input << ": check failed on "
@@ -327,6 +410,11 @@ inline void print_summary(std::ostream& os, const Run_report& r) {
                 q.min_angle, q.gamma.min, q.gamma.p1, q.gamma.median, 100 * q.gamma_below_0_3,
                 100 * q.size_conformity);
   os << line;
+  if (q.gamma_below_0_3 > 0)
+    os << "  poorest faces: " << poorest_faces(r, r.by_face, 0.3, 3) << "\n";
+  if (const std::size_t n = r.triangles_below_min_quality(); n > 0)
+    os << "  QUALITY FAILED: " << n << " triangles with gamma below " << r.min_quality
+       << " (--min-quality): " << poorest_faces(r, r.below_min_quality, r.min_quality, 10) << "\n";
   for (const auto& f : r.result.faces)
     if (f.status != AFSM::Face_status::meshed && f.status != AFSM::Face_status::not_meshed)
       os << "  FAILED face " << f.face << " (" << f.surface_type
@@ -336,6 +424,9 @@ inline void print_summary(std::ostream& os, const Run_report& r) {
   std::size_t fallback_sides = 0;
   for (const auto& f : r.result.faces)
     fallback_sides += f.fallback_sides;
+  if (r.result.thin_faces > 0)
+    os << "  thin faces: " << r.result.thin_faces << " faces narrower than the size, refined "
+       << "across in " << r.result.thin_strip_zones << " places\n";
   if (r.result.boundary_splits > 0)
     os << "  boundary: " << r.result.boundary_splits << " edge segments halved where a face's "
        << "boundary polygon crossed itself\n";
@@ -386,7 +477,8 @@ inline void print_summary(std::ostream& os, const Run_report& r) {
   else if (r.written)
     os << "  written: " << r.output << (r.success ? "" : " (partial: --allow-partial)") << "\n";
   else
-    os << "  not written: faces or checks failed (use --allow-partial to write it anyway)\n";
+    os << "  not written: faces, checks or --min-quality failed (use --allow-partial to write it "
+          "anyway)\n";
 }
 
 } // namespace afsm_tool

@@ -235,9 +235,10 @@ AFSM::Mesher_result mesh_with(const Traits& brep, const Sizing& size, Mesh& mesh
   const auto np6 = AFSM_np::ideal_point_method(method, np5);
   const auto np7 = AFSM_np::front_priority(Priority(), np6);
   const auto np8 = AFSM_np::faces_to_mesh(faces, np7);
+  const auto np9 = AFSM_np::refine_thin_faces(o.thin_faces, np8);
   return AFSM::advancing_front_surface_mesh(
       brep, size, mesh,
-      AFSM_np::skip_invalid_faces(true, np8).visitor(std::ref(progress)).face_patch_map(fp));
+      AFSM_np::skip_invalid_faces(true, np9).visitor(std::ref(progress)).face_patch_map(fp));
 }
 
 // The later face of each pair that lies on one another in the CAD, left out of the mesh (the
@@ -424,12 +425,20 @@ int run_mesh(const Mesh_options& o) {
         return sizes ? target(K::Point_3(x[0], x[1], x[2])) : h;
       },
       false);
+  constexpr std::size_t worst_triangles = 20;
+  r.by_face = AFSM::quality_by_group(m.points, m.triangles, m.face, brep->number_of_faces(), 0.3,
+                                     worst_triangles);
+  r.min_quality = o.min_quality;
+  if (o.min_quality > 0)
+    r.below_min_quality = AFSM::quality_by_group(m.points, m.triangles, m.face,
+                                                 brep->number_of_faces(), o.min_quality, 0);
   if (r.automatic.used)
     r.automatic.size_slope = observed_slope(m, target);
   r.solids = check_solids(*brep, r.model.shape, m, r.result, o.self_intersections);
   orient_closed_shells(r.solids, mesh, fp);
   r.seconds.emplace_back("check", clock.lap());
-  r.success = r.result.failed_faces() == 0 && r.checks_passed();
+  r.success =
+      r.result.failed_faces() == 0 && r.checks_passed() && r.triangles_below_min_quality() == 0;
   if (r.success || o.allow_partial) {
     try {
       AFSM::write_mesh(o.output, mesh, fp);

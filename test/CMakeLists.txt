@@ -151,6 +151,12 @@ if(AFSM_WITH_OCCT)
   afsm_case(wrong_format ${wing} EXIT 1 MESSAGE "unknown mesh format" OUTPUT wing.xyz)
   afsm_case(wrong_face ${wing} EXIT 1 MESSAGE "no face 9" ARGS --faces 2,9)
   afsm_case(too_many_triangles ${wing} EXIT 1 MESSAGE "more than the limit" ARGS --size 0.01)
+  afsm_case(wrong_min_quality ${wing} EXIT 1 MESSAGE "--min-quality must be" ARGS --min-quality 2)
+  # No mesh has every triangle equilateral: the run fails, names faces, writes nothing.
+  afsm_case(min_quality_unmet ${wing} EXIT 3 ARGS --size 40 --min-quality 0.999
+            MESSAGE "triangles with gamma below 0.999 \\(--min-quality\\): face [0-9]+ \\(")
+  afsm_case(min_quality_met ${wing} CHECK_REPORT ARGS --size 40 --min-quality 0.05)
+  afsm_case(wing_thin_refinement ${wing} CHECK_REPORT ARGS --size 40 --thin-refinement)
   # The bundled wing in every output format.
   foreach(ext msh vtk vtu mesh off stl obj ply)
     afsm_case(wing_${ext} ${wing} CHECK_REPORT OUTPUT wing.${ext} ARGS --size 40)

@@ -5,12 +5,14 @@
 // methods, determinism, output maps and writers, and refusals of bad input.
 
 #include "test_support.h"
+#include "thin_shapes.h"
 
 #include <CGAL/Advancing_front_surface_mesher.h>
 #include <CGAL/Advancing_front_surface_mesher/IO/read_triangle_soup.h>
 #include <CGAL/Advancing_front_surface_mesher/Mesh_quality.h>
 #include <CGAL/Advancing_front_surface_mesher/IO/write_mesh.h>
 
+#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 #include <CGAL/Polygon_mesh_processing/orientation.h>
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
 #include <CGAL/Polygon_mesh_processing/shape_predicates.h>
@@ -23,6 +25,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <limits>
 #include <map>
@@ -975,4 +978,67 @@ TEST_CASE("faces that cross or coincide in the CAD are named, not refined",
     CHECK(d.description().find("face 0 crosses itself") != std::string::npos);
     CHECK(r.refinement_zones == 0);
   }
+}
+
+namespace {
+
+// The triangles of a mesh with gamma below `g`, and the smallest gamma.
+std::pair<std::size_t, double> poor_triangles(const Mesh& m, double g) {
+  std::size_t n = 0;
+  double worst = 1;
+  for (auto f : m.faces()) {
+    std::array<Vec3, 3> p;
+    int k = 0;
+    for (auto v : CGAL::vertices_around_face(m.halfedge(f), m))
+      p[k++] = Vec3(m.point(v).x(), m.point(v).y(), m.point(v).z());
+    const double q = AFSM::internal::gamma_quality(p[0], p[1], p[2]);
+    n += q < g;
+    worst = std::min(worst, q);
+  }
+  return {n, worst};
+}
+
+void require_no_sliver(const AFSM::Brep_3& shape, double h) {
+  const Traits t(shape);
+  REQUIRE(AFSM::validate_brep(t).is_valid());
+  Output o;
+  mesh_into(t, h, o, NP::refine_thin_faces(true));
+  REQUIRE(o.result.is_success());
+  CHECK(CGAL::is_valid_polygon_mesh(o.mesh));
+  CHECK(o.result.nonmanifold_edges == 0);
+  CHECK_FALSE(PMP::does_self_intersect(o.mesh));
+  CHECK(worst_node_distance(t, o) <= 1e-9);
+  const auto [poor, worst] = poor_triangles(o.mesh, 0.3);
+  INFO(o.mesh.number_of_faces() << " triangles, worst gamma " << worst);
+  if (const char* dump = std::getenv("AFSM_TEST_DUMP")) // to look at a failing mesh
+    CGAL::IO::write_polygon_mesh(
+        std::string(dump) + std::to_string(o.mesh.number_of_faces()) + ".off", o.mesh);
+  CHECK(poor == 0);
+}
+
+} // namespace
+
+TEST_CASE("a plane strip 2, 1 and 0.5 target lengths wide has no sliver", "[mesher][quality]") {
+  for (double w : {2.0, 1.5, 1.0, 0.75, 0.5, 0.3}) {
+    INFO("strip of width " << w);
+    require_no_sliver(make_rectangle(10, w), 1.0);
+  }
+}
+
+TEST_CASE("a thin annulus has no sliver", "[mesher][quality]") {
+  for (double w : {0.5, 0.2}) {
+    INFO("ring of width " << w);
+    require_no_sliver(make_annulus(3, 3 + w), 1.0);
+  }
+  // Without the rule, one row of triangles 1 long over 0.2 across: slivers.
+  const AFSM::Brep_3 ring = make_annulus(3, 3.2);
+  const Traits t(ring);
+  Output o;
+  mesh_into(t, 1.0, o);
+  REQUIRE(o.result.is_success());
+  CHECK(poor_triangles(o.mesh, 0.3).first > 0);
+}
+
+TEST_CASE("a fillet of radius h / 10 between two planes has no sliver", "[mesher][quality]") {
+  require_no_sliver(make_fillet(0.1, 4, 4), 1.0);
 }

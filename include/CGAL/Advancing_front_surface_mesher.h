@@ -13,6 +13,7 @@
 #include <CGAL/Advancing_front_surface_mesher/Advancing_front_mesher.h>
 #include <CGAL/Advancing_front_surface_mesher/Brep_validation.h>
 #include <CGAL/Advancing_front_surface_mesher/internal/Intersection_repair.h>
+#include <CGAL/Advancing_front_surface_mesher/internal/Thin_strips.h>
 #include <CGAL/Advancing_front_surface_mesher/internal/Union_find.h>
 #include <CGAL/Advancing_front_surface_mesher/Front_priority.h>
 #include <CGAL/Advancing_front_surface_mesher/Geometry/Brep_3.h>
@@ -200,6 +201,28 @@ void repair_intersections(const BRepTraits& brep, Mesher& mesher, Refined& refin
   }
 }
 
+// The thin-strip rule, in two rounds: the second measures the widths again on the finer
+// boundary the first gave, and refines where the first one's samples were too sparse.
+template <class BRepTraits, class Mesher, class Refined, class FaceIndex>
+void refine_thin_faces(const BRepTraits& brep, Mesher& mesher, Refined& refined,
+                       const std::vector<FaceIndex>& faces, Mesher_result& result) {
+  std::vector<bool> thin(brep.number_of_faces(), false);
+  for (int round = 0; round < 2; ++round) {
+    std::vector<FaceIndex> reached;
+    const std::vector<Refinement_zone> zones =
+        Thin_strip_finder<BRepTraits, Refined>(brep, refined, mesher.boundary_numbering())
+            .zones(faces, &reached);
+    if (zones.empty())
+      return;
+    for (FaceIndex f : reached)
+      thin[f.id()] = true;
+    refined.refine(zones);
+    result.thin_strip_zones += zones.size();
+    result.thin_faces = std::size_t(std::count(thin.begin(), thin.end(), true));
+    mesher.discretize_curves();
+  }
+}
+
 template <class Sizing>
 void check_sizing(const Sizing& sizing) {
   const double h = CGAL::to_double(sizing.min_spacing());
@@ -245,6 +268,11 @@ void check_sizing(const Sizing& sizing) {
 ///     (default: the faces joined through shared edges). \cgalParamNEnd
 ///   \cgalParamNBegin{repair_intersections} `false`: no intersection check nor repair after
 ///     the merge (default `true`). \cgalParamNEnd
+///   \cgalParamNBegin{refine_thin_faces} `true`: across faces narrower than the size, the size
+///     follows their width (at most twice the width across, in the size's metric), the size along
+///     a face's boundary follows the face's own metric there, and the curvature refines faces
+///     with triangles at most twice as long as wide (default `false`: it does not yet keep
+///     every mesh free of self-intersections, see the package's notes). \cgalParamNEnd
 ///   \cgalParamNBegin{visitor} a model of `AdvancingFrontMesherVisitor`. \cgalParamNEnd
 ///   \cgalParamNBegin{verbose} print a summary to `std::cerr` (default `false`). \cgalParamNEnd
 /// \cgalNamedParamsEnd
@@ -339,6 +367,10 @@ Mesher_result advancing_front_surface_mesh(const BRepTraits& brep, const Sizing&
   internal::exclude_invalid_faces(validation, faces, result);
   const auto t0 = clock::now();
   mesher.discretize_curves();
+  if (choose_parameter(get_parameter(np, internal_np::refine_thin_faces), false)) {
+    refined.set_curvature_aspect(internal::isotropic_curvature_aspect);
+    internal::refine_thin_faces(brep, mesher, refined, faces, result);
+  }
   result.boundary_splits = mesher.boundary_splits();
   const auto t1 = clock::now();
   result.seconds_discretize = std::chrono::duration<double>(t1 - t0).count();

@@ -395,9 +395,11 @@ private:
       lo = lo.cwiseMin(n.point);
       hi = hi.cwiseMax(n.point);
     }
+    const CGAL::Bbox_3 box(lo.x(), lo.y(), lo.z(), hi.x(), hi.y(), hi.z());
     for (const auto& z : zones) {
       const Vec3 c(z.centre[0], z.centre[1], z.centre[2]);
-      if ((c - c.cwiseMax(lo).cwiseMin(hi)).norm() <= 2 * z.radius)
+      if (z.end ? CGAL::do_overlap(z.bbox(), box)
+                : (c - c.cwiseMax(lo).cwiseMin(hi)).norm() <= z.outer())
         return true;
     }
     return false;

@@ -106,6 +106,15 @@ inline double distance(const std::array<double, 3>& a, const std::array<double, 
                    (a[2] - b[2]) * (a[2] - b[2]));
 }
 
+/// Gamma = 2 r_in / R_circ = 16 A^2 / (a b c (a + b + c)) of a triangle; 0 when degenerate.
+inline double triangle_gamma(const std::array<double, 3>& p, const std::array<double, 3>& q,
+                             const std::array<double, 3>& r) {
+  const double a = distance(q, r), b = distance(r, p), c = distance(p, q);
+  const double s = 0.5 * (a + b + c);
+  const double area2 = std::max(0.0, s * (s - a) * (s - b) * (s - c)); // Heron: A^2
+  return area2 > 0 ? 16 * area2 / (a * b * c * (a + b + c)) : 0;
+}
+
 /// The edge-connected component of each triangle (triangles sharing an edge are joined).
 inline std::vector<std::size_t>
 edge_components(const std::vector<std::array<std::size_t, 3>>& triangles) {

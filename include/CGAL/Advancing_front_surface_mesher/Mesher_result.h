@@ -207,6 +207,9 @@ struct Mesher_result {
   long intersecting_pairs_found = -1, intersecting_pairs_left = -1;
   std::size_t repair_rounds = 0;
   std::size_t refinement_zones = 0; ///< balls in which the size was halved
+  /// Capsules along the boundaries of faces narrower than the size, where it was brought down
+  /// to follow their width (the thin-strip rule), and the faces they lie on.
+  std::size_t thin_strip_zones = 0, thin_faces = 0;
   std::vector<Cad_defect> cad_defects;
   std::vector<Close_sheets> close_sheets; ///< pairs left where the surfaces lie too close
   double seconds_discretize = 0, seconds_triangulate = 0, seconds_enhance = 0, seconds_merge = 0;

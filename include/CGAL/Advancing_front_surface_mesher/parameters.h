@@ -29,6 +29,7 @@ enum repair_intersections_t { repair_intersections };
 enum maximum_repair_rounds_t { maximum_repair_rounds };
 enum face_groups_t { face_groups };
 enum check_3d_everywhere_t { check_3d_everywhere };
+enum refine_thin_faces_t { refine_thin_faces };
 } // namespace internal_np
 
 namespace parameters {
@@ -67,6 +68,10 @@ CGAL_AFSM_NAMED_PARAMETER(face_groups)
 /// `true`: every candidate triangle is checked in 3D against the face's triangles and front
 /// (exact predicates); by default only where the parametrization is measured to be distorted.
 CGAL_AFSM_NAMED_PARAMETER(check_3d_everywhere)
+/// `true`: the size is brought down across faces narrower than it (the thin-strip rule: at most
+/// twice the width across a strip, in the size's metric) and along boundaries to the faces'
+/// curvature; off by default.
+CGAL_AFSM_NAMED_PARAMETER(refine_thin_faces)
 
 #undef CGAL_AFSM_NAMED_PARAMETER
 

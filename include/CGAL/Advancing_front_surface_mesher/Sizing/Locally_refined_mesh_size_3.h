@@ -5,6 +5,7 @@
 #ifndef CGAL_ADVANCING_FRONT_SURFACE_MESHER_SIZING_LOCALLY_REFINED_MESH_SIZE_3_H
 #define CGAL_ADVANCING_FRONT_SURFACE_MESHER_SIZING_LOCALLY_REFINED_MESH_SIZE_3_H
 
+#include <CGAL/Advancing_front_surface_mesher/internal/Box_hierarchy.h>
 #include <CGAL/Advancing_front_surface_mesher/internal/Sizing_traits.h>
 
 #include <CGAL/Bbox_3.h>
@@ -15,38 +16,86 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstdint>
+#include <optional>
 #include <type_traits>
-#include <unordered_map>
 #include <vector>
 
 namespace CGAL {
 namespace Advancing_front_surface_mesher {
 
-/// A ball in which a size specification is scaled down: by `factor` within `radius` of
-/// `centre`, growing linearly back to the base size at twice the radius (a graded transition,
-/// not a jump of the size).
+/// A ball, or a capsule around a segment, in which a size specification is scaled down: by
+/// `factor` within `radius` of `centre` (of the segment from `centre` to `end`), growing
+/// linearly back to the base size at `reach` (twice the radius when 0): a graded transition,
+/// not a jump of the size.
 struct Refinement_zone {
   std::array<double, 3> centre{};
   double radius = 0;
   double factor = 1; ///< in (0, 1]
+  double reach = 0;  ///< > radius; 0: 2 radius
+  std::optional<std::array<double, 3>> end;
+
+  Refinement_zone() = default;
+  Refinement_zone(const std::array<double, 3>& c, double r, double f, double out = 0)
+      : centre(c), radius(r), factor(f), reach(out) {}
+
+  double outer() const { return reach > radius ? reach : 2 * radius; }
+  /// The distance from p to the zone's ball centre or segment.
+  double distance(const std::array<double, 3>& p) const {
+    std::array<double, 3> q = centre;
+    if (end) {
+      double d[3], t = 0, dd = 0;
+      for (int i = 0; i < 3; ++i) {
+        d[i] = (*end)[i] - centre[i];
+        t += (p[i] - centre[i]) * d[i];
+        dd += d[i] * d[i];
+      }
+      t = dd > 0 ? std::clamp(t / dd, 0.0, 1.0) : 0.0;
+      for (int i = 0; i < 3; ++i)
+        q[i] += t * d[i];
+    }
+    return std::sqrt((p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) +
+                     (p[2] - q[2]) * (p[2] - q[2]));
+  }
+  /// The factor the zone gives at p (1 beyond its reach).
+  double factor_at(const std::array<double, 3>& p) const {
+    const double d = distance(p), r = outer();
+    if (d <= radius)
+      return factor;
+    if (d >= r)
+      return 1;
+    return factor + (1 - factor) * (d - radius) / (r - radius);
+  }
+  /// The box of the points it reaches.
+  CGAL::Bbox_3 bbox() const {
+    const double r = outer();
+    const std::array<double, 3>& e = end ? *end : centre;
+    return CGAL::Bbox_3(std::min(centre[0], e[0]) - r, std::min(centre[1], e[1]) - r,
+                        std::min(centre[2], e[2]) - r, std::max(centre[0], e[0]) + r,
+                        std::max(centre[1], e[1]) + r, std::max(centre[2], e[2]) + r);
+  }
 };
 
 /// \ingroup PkgAdvancingFrontSurfaceMesherSizing
-/// A size specification (`Base`, referenced, not copied) scaled down in balls
-/// (`Refinement_zone`): where two faces' meshes cut each other, the mesher meshes the region
-/// again finer. Without zones it is the base specification. Its anisotropic metric, when the
-/// base has one, is the base's scaled by 1 / factor^2 (the same stretching, shorter lengths).
-/// \cgalModels{MeshSizeSpecification_3}
+/// A size specification (`Base`, referenced, not copied) scaled down in balls and capsules
+/// (`Refinement_zone`): across faces narrower than their size, and where two faces' meshes cut
+/// each other (the mesher meshes the region again finer). Without zones it is the base
+/// specification. Its anisotropic metric, when the base has one, is the base's scaled by 1 /
+/// factor^2 (the same stretching, shorter lengths). \cgalModels{MeshSizeSpecification_3}
 template <class Base>
 class Locally_refined_mesh_size_3 {
 public:
   using FT = typename Base::FT;
   using Point_3 = typename Base::Point_3;
+  using Base_type = Base;
 
   explicit Locally_refined_mesh_size_3(const Base& base) : m_base(&base) {}
 
   const Base& base() const { return *m_base; }
+
+  /// How much longer than wide a triangle may be where only the surface's curvature asks for
+  /// a smaller size (10 by default; the thin-face rule sets 2, for gamma above 0.7 there).
+  double curvature_aspect() const { return m_curvature_aspect; }
+  void set_curvature_aspect(double a) { m_curvature_aspect = a; }
   const std::vector<Refinement_zone>& zones() const { return m_zones; }
 
   /// Adds zones; every later query sees them.
@@ -59,19 +108,10 @@ public:
 
   /// The factor at `p`: the smallest of the zones reaching it, 1 elsewhere.
   double factor(const std::array<double, 3>& p) const {
-    if (m_zones.empty())
-      return 1;
     double f = 1;
-    const Key k = key_of(p);
-    for (int i = -1; i <= 1; ++i)
-      for (int j = -1; j <= 1; ++j)
-        for (int l = -1; l <= 1; ++l) {
-          const auto it = m_cells.find(pack({k[0] + i, k[1] + j, k[2] + l}));
-          if (it == m_cells.end())
-            continue;
-          for (std::uint32_t z : it->second)
-            f = std::min(f, zone_factor(m_zones[z], p));
-        }
+    if (!m_zones.empty())
+      m_index.for_each_containing(p,
+                                  [&](std::size_t z) { f = std::min(f, m_zones[z].factor_at(p)); });
     return f;
   }
 
@@ -82,13 +122,7 @@ public:
   FT min_spacing() const { return FT(CGAL::to_double(m_base->min_spacing()) * m_min_factor); }
   FT min_spacing(const CGAL::Bbox_3& b) const {
     double f = 1;
-    for (const Refinement_zone& z : m_zones) {
-      const double r = 2 * z.radius;
-      if (z.centre[0] + r >= b.xmin() && z.centre[0] - r <= b.xmax() &&
-          z.centre[1] + r >= b.ymin() && z.centre[1] - r <= b.ymax() &&
-          z.centre[2] + r >= b.zmin() && z.centre[2] - r <= b.zmax())
-        f = std::min(f, z.factor);
-    }
+    m_index.for_each_overlapping(b, [&](std::size_t z) { f = std::min(f, m_zones[z].factor); });
     return FT(CGAL::to_double(internal::min_spacing_in(*m_base, b)) * f);
   }
 
@@ -103,46 +137,25 @@ public:
   }
 
 private:
-  using Key = std::array<std::int64_t, 3>;
-
   static std::array<double, 3> as_array(const Point_3& p) {
     return {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
   }
-  static double zone_factor(const Refinement_zone& z, const std::array<double, 3>& p) {
-    const double dx = p[0] - z.centre[0], dy = p[1] - z.centre[1], dz = p[2] - z.centre[2];
-    const double d = std::sqrt(dx * dx + dy * dy + dz * dz);
-    if (d <= z.radius)
-      return z.factor;
-    if (d >= 2 * z.radius)
-      return 1;
-    return z.factor + (1 - z.factor) * (d - z.radius) / z.radius;
-  }
-  Key key_of(const std::array<double, 3>& p) const {
-    return {std::int64_t(std::floor(p[0] / m_cell)), std::int64_t(std::floor(p[1] / m_cell)),
-            std::int64_t(std::floor(p[2] / m_cell))};
-  }
-  static std::uint64_t pack(const Key& k) {
-    // 21 bits per axis: cells are at least a zone's reach wide, so the keys stay small.
-    const auto b = [](std::int64_t x) { return std::uint64_t(x) & ((std::uint64_t(1) << 21) - 1); };
-    return b(k[0]) << 42 | b(k[1]) << 21 | b(k[2]);
-  }
-  // Cells as wide as the largest zone's reach: a query looks at its cell and the 26 around it.
   void index() {
-    m_cells.clear();
     m_min_factor = 1;
-    m_cell = 0;
-    for (const Refinement_zone& z : m_zones) {
-      m_cell = std::max(m_cell, 2 * z.radius);
-      m_min_factor = std::min(m_min_factor, z.factor);
+    std::vector<std::pair<CGAL::Bbox_3, std::size_t>> boxes;
+    boxes.reserve(m_zones.size());
+    for (std::size_t i = 0; i < m_zones.size(); ++i) {
+      m_min_factor = std::min(m_min_factor, m_zones[i].factor);
+      boxes.push_back({m_zones[i].bbox(), i});
     }
-    for (std::uint32_t i = 0; i < m_zones.size(); ++i)
-      m_cells[pack(key_of(m_zones[i].centre))].push_back(i);
+    m_index.build(std::move(boxes));
   }
 
   const Base* m_base;
   std::vector<Refinement_zone> m_zones;
-  std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> m_cells;
-  double m_cell = 0, m_min_factor = 1;
+  internal::Box_hierarchy m_index; // the zones' reach boxes
+  double m_min_factor = 1;
+  double m_curvature_aspect = 10;
 };
 
 } // namespace Advancing_front_surface_mesher

@@ -200,11 +200,18 @@ private:
                                                  max_surface_angle * max_curvature_stretch / h, k);
       if (k * h > curvature_trigger) {
         const Eigen::Matrix2d both =
-            limit_stretch(metric_intersection(m, c), g, max_curvature_stretch);
+            limit_stretch(metric_intersection(m, c), g, curvature_aspect());
         return {both, lift_metric(both, g, e.du, e.dv), true};
       }
     }
     return {m, Eigen::Matrix3d::Identity() / (h * h), false};
+  }
+
+  double curvature_aspect() const {
+    if constexpr (Has_curvature_aspect<Sizing>::value)
+      return m_s.curvature_aspect();
+    else
+      return max_curvature_stretch;
   }
 
   const Traits& m_t;

@@ -26,6 +26,15 @@ struct Has_metric<S, P,
 
 template <class S, class = void>
 struct Has_box_min_spacing : std::false_type {};
+
+/// How much longer along the curvature than across it a triangle may be on a face the
+/// curvature refines: the size's own bound where it has one (`curvature_aspect()`),
+/// max_curvature_stretch otherwise.
+template <class S, class = void>
+struct Has_curvature_aspect : std::false_type {};
+template <class S>
+struct Has_curvature_aspect<S, std::void_t<decltype(std::declval<const S&>().curvature_aspect())>>
+    : std::true_type {};
 template <class S>
 struct Has_box_min_spacing<S, std::void_t<decltype(std::declval<const S&>().min_spacing(
                                   std::declval<const CGAL::Bbox_3&>()))>> : std::true_type {};

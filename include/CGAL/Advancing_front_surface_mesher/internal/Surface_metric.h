@@ -34,6 +34,9 @@ constexpr double curvature_trigger = 1.0;
 /// specification is isotropic and only the curvature asks for a smaller size; also how much
 /// smaller than the specified size the curvature may make it.
 constexpr double max_curvature_stretch = 10;
+/// The same bound with the thin-face rule: at 2 a stretched equilateral triangle keeps gamma
+/// 0.74; at 10 it is a sliver of gamma 0.12 on every small fillet.
+constexpr double isotropic_curvature_aspect = 2;
 
 /// A metric at one point of a face: in parameter space (2 x 2) and in 3D space (3 x 3, exact on
 /// the tangent plane, the finest tangent size along the normal).

@@ -1,0 +1,302 @@
+// Copyright (c) 2026 The Advancing_front_surface_mesher authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Author(s): The Advancing_front_surface_mesher authors
+
+#ifndef CGAL_ADVANCING_FRONT_SURFACE_MESHER_INTERNAL_THIN_STRIPS_H
+#define CGAL_ADVANCING_FRONT_SURFACE_MESHER_INTERNAL_THIN_STRIPS_H
+
+// The thin-strip rule: across a face narrower than its size (a fillet of small radius, a sliver
+// between two curves, a thin ring) the size follows the face's width, in the metric, so that
+// the front closing in it makes triangles instead of slivers. The width at a point of a face's
+// boundary is its distance to the nearest boundary point facing it across the face: not on a
+// seam or a pole, not on its own loop within a few widths along the loop (that is a corner).
+// The same pass brings the size along a face's boundary down to what the face's own metric asks
+// there (a fillet's curvature): a boundary twice as long as the face's triangles across it
+// makes slivers on the first row.
+
+#include <CGAL/Advancing_front_surface_mesher/Sizing/Locally_refined_mesh_size_3.h>
+#include <CGAL/Advancing_front_surface_mesher/internal/Box_hierarchy.h>
+#include <CGAL/Advancing_front_surface_mesher/internal/Initial_front.h>
+
+#include <CGAL/number_utils.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+namespace CGAL {
+namespace Advancing_front_surface_mesher {
+namespace internal {
+
+/// The constants of the thin-strip rule.
+struct Thin_strip_rule {
+  /// Across a strip of width w the size is at most `across` w: a triangle of that base over the
+  /// width has gamma about 0.7 at worst.
+  double across = 2;
+  /// Never below this fraction of the size given: narrower strips are the CAD's slivers.
+  double min_factor = 1.0 / 64;
+  /// How fast the size grows back out of a strip (length per length).
+  double gradation = 0.5;
+  /// Two points of one loop closer along it than this times their distance are a corner's.
+  double corner_ratio = 3;
+  /// Widths below this many CAD tolerances are contacts, not strips.
+  double tolerances = 10;
+};
+
+template <class Traits, class Refined>
+class Thin_strip_finder {
+public:
+  using Face_index = typename Traits::Face_index;
+  using Point_3 = typename Refined::Point_3;
+
+  Thin_strip_finder(const Traits& t, const Refined& sizing, const Boundary_numbering& num,
+                    const Thin_strip_rule& rule = Thin_strip_rule())
+      : m_t(t), m_sizing(sizing), m_num(num), m_rule(rule) {}
+
+  /// The zones that bring the size across the faces' thin parts down to the rule's, where the
+  /// size (with its zones so far) is above it.
+  /// The faces that got zones go to `thin`.
+  std::vector<Refinement_zone> zones(const std::vector<Face_index>& faces,
+                                     std::vector<Face_index>* thin = nullptr) const {
+    std::vector<Refinement_zone> out;
+    for (Face_index f : faces) {
+      const std::size_t before = out.size();
+      face_zones(f, out);
+      if (thin && out.size() > before)
+        thin->push_back(f);
+    }
+    return out;
+  }
+
+private:
+  using Geometry = Face_geometry<Traits, Refined>;
+
+  struct Side {
+    Vec3 a, b, inward; // inward: the face's side of the segment, in the tangent plane
+    Vec2 ua, ub;       // parameters of a and b
+    double arc = 0;    // arc length along the loop at a
+    std::size_t loop = 0;
+    bool obstacle = false; // a real boundary: not a seam, not a pole
+  };
+  struct Want {
+    double factor = 1, width = 0, size = 0;
+  };
+
+  static std::array<double, 3> arr(const Vec3& p) { return {p.x(), p.y(), p.z()}; }
+
+  std::vector<Side> sides_of(const Geometry& g, std::vector<double>& loop_length) const {
+    const Face_index f = g.face();
+    Face_mesh m;
+    std::vector<Segment_source> src;
+    const auto front = Initial_front_builder<Traits, Refined>(g, m_num).build(m, &src);
+    std::vector<Side> sides;
+    sides.reserve(front.size());
+    std::size_t loop = 0, first = front.empty() ? 0 : front[0][0];
+    double arc = 0;
+    for (std::size_t k = 0; k < front.size(); ++k) {
+      const Face_node &na = m.nodes[front[k][0]], &nb = m.nodes[front[k][1]];
+      Side s;
+      s.a = na.point;
+      s.b = nb.point;
+      s.ua = na.uv;
+      s.ub = nb.uv;
+      Vec3 n = na.normal + nb.normal;
+      if (!(n.norm() > 0))
+        n = na.normal;
+      s.inward = n.cross(s.b - s.a);
+      const double len = s.inward.norm();
+      s.inward = len > 0 ? Vec3(s.inward / len) : Vec3::Zero();
+      s.arc = arc;
+      s.loop = loop;
+      s.obstacle = src[k].edge != Segment_source::none && len > 0 &&
+                   !m_t.is_seam(typename Traits::Edge_index(src[k].edge), f);
+      sides.push_back(s);
+      arc += (s.b - s.a).norm();
+      if (front[k][1] == first) { // the loop closes
+        loop_length.push_back(arc);
+        arc = 0;
+        ++loop;
+        if (k + 1 < front.size())
+          first = front[k + 1][0];
+      }
+    }
+    return sides;
+  }
+
+  // The base size's length of v at p: in its metric when it has one.
+  double base_length(const Vec3& p, const Vec3& v) const {
+    const Point_3 q(p.x(), p.y(), p.z());
+    if constexpr (Has_metric<typename Refined::Base_type, Point_3>::value) {
+      const Eigen::Matrix3d M = m_sizing.base().metric(q).template cast<double>();
+      return std::sqrt(std::max(0.0, v.dot(M * v)));
+    } else {
+      return v.norm() / CGAL::to_double(m_sizing.base().spacing(q));
+    }
+  }
+
+  // The width at p (arc length `arc` on `loop`) of side k's face, facing `inward`.
+  std::optional<Vec3> across(const std::vector<Side>& sides, const std::vector<double>& loops,
+                             const Box_hierarchy& index, std::size_t k, const Vec3& p, double arc,
+                             double reach, double tol) const {
+    std::optional<Vec3> best;
+    double best_d = reach;
+    const CGAL::Bbox_3 box(p.x() - reach, p.y() - reach, p.z() - reach, p.x() + reach,
+                           p.y() + reach, p.z() + reach);
+    index.for_each_overlapping(box, [&](std::size_t j) {
+      if (j == k)
+        return;
+      const Side& s = sides[j];
+      const Vec3 d = s.b - s.a;
+      const double t = std::clamp((p - s.a).dot(d) / d.squaredNorm(), 0.0, 1.0);
+      const Vec3 v = s.a + t * d - p;
+      const double dist = v.norm();
+      if (!(dist < best_d) || dist <= m_rule.tolerances * tol)
+        return;
+      // Facing each other across the face, not back to back across a gap outside it.
+      if (v.dot(sides[k].inward) < -0.2 * dist || -v.dot(s.inward) < -0.2 * dist)
+        return;
+      if (s.loop == sides[k].loop) {
+        const double L = loops[s.loop];
+        double along = std::abs(s.arc + t * d.norm() - arc);
+        along = std::min(along, L - along);
+        if (along < m_rule.corner_ratio * dist)
+          return;
+      }
+      best_d = dist;
+      best = v;
+    });
+    return best;
+  }
+
+  // What side k wants at p (parameters uv): the factor of the base size across the face there,
+  // and along the side as the face's metric asks.
+  Want want_at(const Geometry& g, const std::vector<Side>& sides, const std::vector<double>& loops,
+               const Box_hierarchy& index, std::size_t k, const Vec3& p, const Vec2& uv, double arc,
+               double tol) const {
+    Want w;
+    const Point_3 q(p.x(), p.y(), p.z());
+    const double now = CGAL::to_double(m_sizing.spacing(q));
+    const double current = m_sizing.factor(arr(p));
+    if (const std::optional<Vec3> v =
+            across(sides, loops, index, k, p, arc, now / m_rule.across, tol)) {
+      const double f = std::max(m_rule.min_factor, m_rule.across * base_length(p, *v));
+      // Only where the size so far is coarser than the rule by a margin.
+      if (f < 0.9 * current) {
+        w.factor = f;
+        w.width = v->norm();
+        w.size = v->norm() / base_length(p, *v);
+      }
+    }
+    const Vec3 t = (sides[k].b - sides[k].a).normalized();
+    const Local_metric lm =
+        g.local_metric(uv, Vec2(-(sides[k].ub - sides[k].ua).y(), (sides[k].ub - sides[k].ua).x()));
+    const double along = 1 / std::sqrt(std::max(t.dot(lm.xyz * t), 1e-300));
+    const double base = 1 / base_length(p, t);
+    const double f = std::max(m_rule.min_factor, along / base);
+    if (f < 0.9 * current && f < w.factor) {
+      w.factor = f;
+      w.width = std::max(w.width, along);
+      w.size = base;
+    }
+    return w;
+  }
+
+  void face_zones(Face_index f, std::vector<Refinement_zone>& out) const {
+    std::vector<double> loops;
+    const Geometry g(m_t, f, m_sizing);
+    const std::vector<Side> sides = sides_of(g, loops);
+    std::vector<std::pair<CGAL::Bbox_3, std::size_t>> boxes;
+    for (std::size_t k = 0; k < sides.size(); ++k)
+      if (sides[k].obstacle) {
+        const Vec3 &a = sides[k].a, &b = sides[k].b;
+        boxes.push_back(
+            {CGAL::Bbox_3(std::min(a.x(), b.x()), std::min(a.y(), b.y()), std::min(a.z(), b.z()),
+                          std::max(a.x(), b.x()), std::max(a.y(), b.y()), std::max(a.z(), b.z())),
+             k});
+      }
+    if (boxes.empty())
+      return;
+    Box_hierarchy index;
+    index.build(std::move(boxes));
+    const double tol = CGAL::to_double(m_t.tolerance(f));
+    Chain chain;
+    for (std::size_t k = 0; k < sides.size(); ++k) {
+      const Side& s = sides[k];
+      Want w;
+      if (s.obstacle) {
+        const double len = (s.b - s.a).norm();
+        for (double t : {0.0, 0.5, 1.0}) {
+          const Want x = want_at(g, sides, loops, index, k, s.a + t * (s.b - s.a),
+                                 s.ua + t * (s.ub - s.ua), s.arc + t * len, tol);
+          if (x.factor < w.factor)
+            w.factor = x.factor;
+          w.width = std::max(w.width, x.width);
+          w.size = std::max(w.size, x.size);
+        }
+      }
+      if (w.factor < 1 && chain.extends(s, w))
+        continue;
+      chain.flush(m_rule, out);
+      if (w.factor < 1)
+        chain.start(s, w);
+    }
+    chain.flush(m_rule, out);
+  }
+
+  // Consecutive sides wanting about the same factor along a nearly straight run: one capsule.
+  struct Chain {
+    std::vector<Vec3> points;
+    Want want;
+    std::size_t loop = 0;
+
+    void start(const Side& s, const Want& w) {
+      points = {s.a, s.b};
+      want = w;
+      loop = s.loop;
+    }
+    bool extends(const Side& s, const Want& w) {
+      if (points.empty() || s.loop != loop || (s.a - points.back()).norm() > 0 ||
+          points.size() >= 64 ||
+          std::max(w.factor, want.factor) > 1.5 * std::min(w.factor, want.factor))
+        return false;
+      const double r = 0.25 * std::min(want.width, w.width);
+      const Vec3 a = points.front(), d = s.b - a;
+      for (const Vec3& p : points) {
+        const double t = std::clamp((p - a).dot(d) / d.squaredNorm(), 0.0, 1.0);
+        if ((a + t * d - p).norm() > r)
+          return false;
+      }
+      points.push_back(s.b);
+      want.factor = std::min(want.factor, w.factor);
+      want.width = std::max(want.width, w.width);
+      want.size = std::max(want.size, w.size);
+      return true;
+    }
+    void flush(const Thin_strip_rule& rule, std::vector<Refinement_zone>& out) {
+      if (points.empty())
+        return;
+      Refinement_zone z;
+      z.centre = arr(points.front());
+      z.end = arr(points.back());
+      z.radius = want.width;
+      z.factor = want.factor;
+      z.reach = z.radius + (1 - want.factor) * want.size / rule.gradation;
+      out.push_back(z);
+      points.clear();
+    }
+  };
+
+  const Traits& m_t;
+  const Refined& m_sizing;
+  const Boundary_numbering& m_num;
+  Thin_strip_rule m_rule;
+};
+
+} // namespace internal
+} // namespace Advancing_front_surface_mesher
+} // namespace CGAL
+
+#endif
