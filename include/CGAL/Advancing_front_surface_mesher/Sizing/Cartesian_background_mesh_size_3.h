@@ -547,7 +547,9 @@ private:
     for (std::size_t v : seeds)
       q.push({m_size[v], v});
     while (!q.empty()) {
-      const auto [h, v] = q.top();
+      // Plain copies, not structured bindings: C++17 does not let a lambda capture those.
+      const double h = q.top().first;
+      const std::size_t v = q.top().second;
       q.pop();
       if (h > m_size[v])
         continue;
