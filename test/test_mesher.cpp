@@ -1042,3 +1042,9 @@ TEST_CASE("a thin annulus has no sliver", "[mesher][quality]") {
 TEST_CASE("a fillet of radius h / 10 between two planes has no sliver", "[mesher][quality]") {
   require_no_sliver(make_fillet(0.1, 4, 4), 1.0);
 }
+
+TEST_CASE("a tube thinner than the size has no sliver along its seam", "[mesher][quality]") {
+  // Ten target lengths long, a fifth of one across: the seam is a straight line that the size
+  // alone would cut in ten, against triangles a twentieth of a length wide around the tube.
+  require_no_sliver(AFSM::make_cylinder(0.1, 10), 1.0);
+}

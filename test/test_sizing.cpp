@@ -528,3 +528,40 @@ TEST_CASE("a locally refined size is scaled in its balls and graded back outside
   CHECK(s.spacing(P(0.1, 0, 0)) == Approx(0.5));
   CHECK(s.spacing(P(0.9, 0, 0)) == Approx(1.0));
 }
+
+TEST_CASE("a locally refined size's pruned search gives the smallest factor of all its zones",
+          "[sizing][repair]") {
+  // Many overlapping balls and capsules of every scale, as the thin-face rule makes them: the
+  // hierarchy's branch and bound must skip only zones that cannot lower the factor.
+  CGAL::Random rng(7);
+  std::vector<AFSM::Refinement_zone> zones;
+  for (int i = 0; i < 3000; ++i) {
+    AFSM::Refinement_zone z({rng.get_double(0, 10), rng.get_double(0, 10), rng.get_double(0, 1)},
+                            std::pow(10.0, rng.get_double(-3, 0)), rng.get_double(0.01, 0.99));
+    if (i % 2)
+      z.end = std::array<double, 3>{z.centre[0] + rng.get_double(-2, 2),
+                                    z.centre[1] + rng.get_double(-2, 2), z.centre[2]};
+    if (i % 3)
+      z.reach = z.radius * rng.get_double(1.01, 50);
+    zones.push_back(z);
+  }
+  const AFSM::Uniform_mesh_size_3<K> base(1.0);
+  AFSM::Locally_refined_mesh_size_3<AFSM::Uniform_mesh_size_3<K>> s(base);
+  s.refine(zones);
+  REQUIRE(s.zones().size() == zones.size());
+  for (int i = 0; i < 2000; ++i) {
+    const std::array<double, 3> p{rng.get_double(-1, 11), rng.get_double(-1, 11),
+                                  rng.get_double(-0.5, 1.5)};
+    double f = 1;
+    for (const AFSM::Refinement_zone& z : zones)
+      f = std::min(f, z.factor_at(p));
+    REQUIRE(s.factor(p) == f);
+    const double e = rng.get_double(0, 2);
+    const CGAL::Bbox_3 b(p[0], p[1], p[2], p[0] + e, p[1] + e, p[2] + e);
+    double g = 1;
+    for (const AFSM::Refinement_zone& z : zones)
+      if (CGAL::do_overlap(z.bbox(), b))
+        g = std::min(g, z.factor);
+    REQUIRE(s.min_spacing(b) == g);
+  }
+}

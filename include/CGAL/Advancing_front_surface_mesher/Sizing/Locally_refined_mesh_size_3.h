@@ -16,6 +16,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <optional>
 #include <type_traits>
 #include <vector>
@@ -110,8 +111,8 @@ public:
   double factor(const std::array<double, 3>& p) const {
     double f = 1;
     if (!m_zones.empty())
-      m_index.for_each_containing(p,
-                                  [&](std::size_t z) { f = std::min(f, m_zones[z].factor_at(p)); });
+      m_index.for_each_below([&](std::uint32_t n) { return lower_bound(n, p); }, [&] { return f; },
+                             [&](std::size_t z) { f = std::min(f, m_zones[z].factor_at(p)); });
     return f;
   }
 
@@ -122,7 +123,16 @@ public:
   FT min_spacing() const { return FT(CGAL::to_double(m_base->min_spacing()) * m_min_factor); }
   FT min_spacing(const CGAL::Bbox_3& b) const {
     double f = 1;
-    m_index.for_each_overlapping(b, [&](std::size_t z) { f = std::min(f, m_zones[z].factor); });
+    if (!m_zones.empty())
+      m_index.for_each_below(
+          [&](std::uint32_t n) {
+            return CGAL::do_overlap(m_index.node_box(n), b) ? m_summary[n].factor : 1.0;
+          },
+          [&] { return f; },
+          [&](std::size_t z) {
+            if (CGAL::do_overlap(m_zones[z].bbox(), b))
+              f = std::min(f, m_zones[z].factor);
+          });
     return FT(CGAL::to_double(internal::min_spacing_in(*m_base, b)) * f);
   }
 
@@ -137,6 +147,39 @@ public:
   }
 
 private:
+  // What bounds the factors of a node's zones from below: the smallest factor, the slowest
+  // growth beyond the cores, the largest core radius and the box of the cores' segments.
+  struct Summary {
+    double factor = 1, slope = 0, radius = 0;
+    CGAL::Bbox_3 axes;
+  };
+  static Summary summary(const Refinement_zone& z) {
+    const std::array<double, 3>& e = z.end ? *z.end : z.centre;
+    return {z.factor, (1 - z.factor) / (z.outer() - z.radius), z.radius,
+            CGAL::Bbox_3(std::min(z.centre[0], e[0]), std::min(z.centre[1], e[1]),
+                         std::min(z.centre[2], e[2]), std::max(z.centre[0], e[0]),
+                         std::max(z.centre[1], e[1]), std::max(z.centre[2], e[2]))};
+  }
+  static Summary join(const Summary& a, const Summary& b) {
+    return {std::min(a.factor, b.factor), std::min(a.slope, b.slope), std::max(a.radius, b.radius),
+            a.axes + b.axes};
+  }
+  // No zone of node n gives less than this at p (1 outside the node's reach box); the margin
+  // keeps rounding from pruning a zone that would lower the factor.
+  double lower_bound(std::uint32_t n, const std::array<double, 3>& p) const {
+    const CGAL::Bbox_3& reach = m_index.node_box(n);
+    for (int i = 0; i < 3; ++i)
+      if (p[i] < reach.min(i) || p[i] > reach.max(i))
+        return 1;
+    const Summary& s = m_summary[n];
+    double d2 = 0;
+    for (int i = 0; i < 3; ++i) {
+      const double g = std::max({s.axes.min(i) - p[i], 0.0, p[i] - s.axes.max(i)});
+      d2 += g * g;
+    }
+    const double beyond = std::sqrt(d2) - s.radius;
+    return beyond > 0 ? s.factor + s.slope * beyond - 1e-9 : s.factor;
+  }
   static std::array<double, 3> as_array(const Point_3& p) {
     return {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
   }
@@ -149,11 +192,14 @@ private:
       boxes.push_back({m_zones[i].bbox(), i});
     }
     m_index.build(std::move(boxes));
+    m_summary = m_index.summarize<Summary>([&](std::size_t z) { return summary(m_zones[z]); },
+                                           &Locally_refined_mesh_size_3::join);
   }
 
   const Base* m_base;
   std::vector<Refinement_zone> m_zones;
   internal::Box_hierarchy m_index; // the zones' reach boxes
+  std::vector<Summary> m_summary;  // per node of m_index
   double m_min_factor = 1;
   double m_curvature_aspect = 10;
 };

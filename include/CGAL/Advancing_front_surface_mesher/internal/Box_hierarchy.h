@@ -6,7 +6,9 @@
 #define CGAL_ADVANCING_FRONT_SURFACE_MESHER_INTERNAL_BOX_HIERARCHY_H
 
 // A static bounding-box hierarchy over boxes with ids, in contiguous arrays: which boxes hold a
-// point, which meet a box. Built by median splits along the longest axis of the box centres.
+// point, which meet a box, and a branch-and-bound search for the smallest value the items give
+// (with per-node summaries from `summarize`). Built by median splits along the longest axis of
+// the box centres.
 
 #include <CGAL/Bbox_3.h>
 
@@ -39,6 +41,58 @@ public:
   template <class F>
   void for_each_overlapping(const CGAL::Bbox_3& q, F f) const {
     visit([&](const CGAL::Bbox_3& b) { return CGAL::do_overlap(b, q); }, f);
+  }
+
+  std::size_t number_of_nodes() const { return m_nodes.size(); }
+  const CGAL::Bbox_3& node_box(std::uint32_t n) const { return m_nodes[n].box; }
+
+  /// A summary per node: `leaf(id)` of its items folded by `join(a, b)`, indexed as the nodes.
+  template <class S, class Leaf, class Join>
+  std::vector<S> summarize(Leaf leaf, Join join) const {
+    std::vector<S> s(m_nodes.size());
+    // A node's children come after it: fold from the last node to the first.
+    for (std::size_t k = m_nodes.size(); k-- > 0;) {
+      const Node& n = m_nodes[k];
+      if (n.right == 0) {
+        s[k] = leaf(m_items[n.first].second);
+        for (std::uint32_t i = n.first + 1; i < n.first + n.count; ++i)
+          s[k] = join(s[k], leaf(m_items[i].second));
+      } else
+        s[k] = join(s[k + 1], s[n.right]);
+    }
+    return s;
+  }
+
+  /// A minimum search: visits the nodes whose `bound(node)`, a lower bound of what their items
+  /// give, is below `limit()` (the smallest value found so far), the lower bound first, and calls
+  /// f(id) on their items. Which items are skipped depends on the order, the minimum does not.
+  template <class Bound, class Limit, class F>
+  void for_each_below(Bound bound, Limit limit, F f) const {
+    if (m_nodes.empty())
+      return;
+    std::pair<std::uint32_t, double> stack[64];
+    int top = 0;
+    stack[top++] = {0, bound(std::uint32_t(0))};
+    while (top > 0) {
+      const auto [k, b] = stack[--top];
+      if (!(b < limit()))
+        continue;
+      const Node& n = m_nodes[k];
+      if (n.right == 0) {
+        for (std::uint32_t i = n.first; i < n.first + n.count; ++i)
+          f(m_items[i].second);
+        continue;
+      }
+      const std::uint32_t l = k + 1, r = n.right;
+      const double bl = bound(l), br = bound(r);
+      if (bl <= br) {
+        stack[top++] = {r, br};
+        stack[top++] = {l, bl};
+      } else {
+        stack[top++] = {l, bl};
+        stack[top++] = {r, br};
+      }
+    }
   }
 
 private:

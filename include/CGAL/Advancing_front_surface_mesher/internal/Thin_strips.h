@@ -25,6 +25,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <vector>
 
 namespace CGAL {
@@ -79,7 +80,8 @@ private:
     Vec2 ua, ub;       // parameters of a and b
     double arc = 0;    // arc length along the loop at a
     std::size_t loop = 0;
-    bool obstacle = false; // a real boundary: not a seam, not a pole
+    bool on_edge = false;  // on a curve of the face's boundary: not a pole
+    bool obstacle = false; // a real boundary: on an edge that is not a seam
   };
   struct Want {
     double factor = 1, width = 0, size = 0;
@@ -111,8 +113,8 @@ private:
       s.inward = len > 0 ? Vec3(s.inward / len) : Vec3::Zero();
       s.arc = arc;
       s.loop = loop;
-      s.obstacle = src[k].edge != Segment_source::none && len > 0 &&
-                   !m_t.is_seam(typename Traits::Edge_index(src[k].edge), f);
+      s.on_edge = src[k].edge != Segment_source::none && len > 0;
+      s.obstacle = s.on_edge && !m_t.is_seam(typename Traits::Edge_index(src[k].edge), f);
       sides.push_back(s);
       arc += (s.b - s.a).norm();
       if (front[k][1] == first) { // the loop closes
@@ -171,8 +173,9 @@ private:
     return best;
   }
 
-  // What side k wants at p (parameters uv): the factor of the base size across the face there,
-  // and along the side as the face's metric asks.
+  // What side k wants at p (parameters uv): the factor of the base size across the face there
+  // (where the side is an obstacle), and along the side as the face's metric asks (on a seam as
+  // well: a seam as long as the size fans slivers out of its ends on a thin tube).
   Want want_at(const Geometry& g, const std::vector<Side>& sides, const std::vector<double>& loops,
                const Box_hierarchy& index, std::size_t k, const Vec3& p, const Vec2& uv, double arc,
                double tol) const {
@@ -180,14 +183,17 @@ private:
     const Point_3 q(p.x(), p.y(), p.z());
     const double now = CGAL::to_double(m_sizing.spacing(q));
     const double current = m_sizing.factor(arr(p));
-    if (const std::optional<Vec3> v =
-            across(sides, loops, index, k, p, arc, now / m_rule.across, tol)) {
-      const double f = std::max(m_rule.min_factor, m_rule.across * base_length(p, *v));
+    std::optional<Vec3> v;
+    if (sides[k].obstacle)
+      v = across(sides, loops, index, k, p, arc, now / m_rule.across, tol);
+    if (v) {
+      const double unit = base_length(p, *v);
+      const double f = std::max(m_rule.min_factor, m_rule.across * unit);
       // Only where the size so far is coarser than the rule by a margin.
       if (f < 0.9 * current) {
         w.factor = f;
         w.width = v->norm();
-        w.size = v->norm() / base_length(p, *v);
+        w.size = v->norm() / unit;
       }
     }
     const Vec3 t = (sides[k].b - sides[k].a).normalized();
@@ -217,8 +223,6 @@ private:
                           std::max(a.x(), b.x()), std::max(a.y(), b.y()), std::max(a.z(), b.z())),
              k});
       }
-    if (boxes.empty())
-      return;
     Box_hierarchy index;
     index.build(std::move(boxes));
     const double tol = CGAL::to_double(m_t.tolerance(f));
@@ -226,7 +230,7 @@ private:
     for (std::size_t k = 0; k < sides.size(); ++k) {
       const Side& s = sides[k];
       Want w;
-      if (s.obstacle) {
+      if (s.on_edge) {
         const double len = (s.b - s.a).norm();
         for (double t : {0.0, 0.5, 1.0}) {
           const Want x = want_at(g, sides, loops, index, k, s.a + t * (s.b - s.a),
