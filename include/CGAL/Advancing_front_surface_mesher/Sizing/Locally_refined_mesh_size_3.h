@@ -120,6 +120,10 @@ public:
     const double h = CGAL::to_double(m_base->spacing(p));
     return m_zones.empty() ? FT(h) : FT(h * factor(as_array(p)));
   }
+  /// The base's spacing: what the curvature's refinement is bounded by (the zones refine across
+  /// thin faces; were the bound the refined size, each round of zones would let the curvature
+  /// ask for ten times less again).
+  FT unrefined_spacing(const Point_3& p) const { return m_base->spacing(p); }
   FT min_spacing() const { return FT(CGAL::to_double(m_base->min_spacing()) * m_min_factor); }
   FT min_spacing(const CGAL::Bbox_3& b) const {
     double f = 1;

@@ -19,6 +19,7 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
+#include <unordered_set>
 #include <vector>
 
 namespace CGAL {
@@ -90,8 +91,38 @@ private:
     };
     return same_vertex(a, b) || same_vertex(b, c) || same_vertex(c, a) || (ok(a) && ok(b) && ok(c));
   }
+  // The smallest cosine between the triangle's normal and its corners' surface normals (1 for
+  // a degenerate triangle or corners without a normal).
+  double normal_agreement(std::uint32_t a, std::uint32_t b, std::uint32_t c) const {
+    const Vec3 &pa = m_m.nodes[a].point, &pb = m_m.nodes[b].point, &pc = m_m.nodes[c].point;
+    const Vec3 nt = (pb - pa).cross(pc - pa);
+    const double len = nt.norm();
+    double worst = 1;
+    if (!(len > 0))
+      return worst;
+    for (std::uint32_t i : {a, b, c}) {
+      const Vec3& n = m_m.nodes[i].normal;
+      if (n.squaredNorm() > 0.25)
+        worst = std::min(worst, nt.dot(n) / (len * n.norm()));
+    }
+    return worst;
+  }
   static std::uint64_t edge_key(std::uint32_t a, std::uint32_t b) {
     return a < b ? (std::uint64_t(a) << 32 | b) : (std::uint64_t(b) << 32 | a);
+  }
+
+  // A node's identity in 3D: the two copies of a seam node are one vertex.
+  std::uint32_t identity(std::uint32_t i) const {
+    const std::size_t v = m_m.nodes[i].vertex;
+    return v != no_vertex ? std::uint32_t(0x80000000u | v) : i;
+  }
+  std::uint64_t vertex_key(std::uint32_t a, std::uint32_t b) const {
+    return edge_key(identity(a), identity(b));
+  }
+  // Whether the mesh joins a and b in 3D: at the start of the pass, or by a swap since.
+  bool joined(std::uint32_t a, std::uint32_t b) const {
+    const std::uint64_t k = vertex_key(a, b);
+    return std::binary_search(m_joined.begin(), m_joined.end(), k) || m_added.count(k) > 0;
   }
 
   std::size_t swap_pass() {
@@ -103,7 +134,12 @@ private:
       for (int k = 0; k < 3; ++k)
         m_edges.push_back({edge_key(tris[t][k], tris[t][(k + 1) % 3]), t});
     std::sort(m_edges.begin(), m_edges.end());
+    m_joined.clear();
+    for (const auto& e : m_edges)
+      m_joined.push_back(vertex_key(std::uint32_t(e.first >> 32), std::uint32_t(e.first)));
+    std::sort(m_joined.begin(), m_joined.end());
     std::vector<char> touched(tris.size(), 0);
+    m_added.clear();
     std::size_t swaps = 0;
     for (std::size_t x = 0; x + 1 < m_edges.size(); ++x) {
       if (m_edges[x].first != m_edges[x + 1].first)
@@ -128,9 +164,17 @@ private:
       for (int j = 0; j < 3; ++j)
         if (t2[j] != a && t2[j] != b)
           d = t2[j];
-      if (d == no_id || c == d)
+      // On a tube a few triangles around, c and d may be joined already (around the back), or
+      // be the two copies of one seam node: the swap would make an edge twice, or none.
+      if (d == no_id || c == d || same_vertex(c, d) || joined(c, d))
         continue;
       if (!left_turn(c, a, d) || !left_turn(d, b, c) || !facing(c, a, d) || !facing(d, b, c))
+        continue;
+      // Nor tilted further from the surface than 60 degrees or than the pair was: on a tube a
+      // few triangles around, the swap's new diagonal may be a chord through the tube, its
+      // triangles fatter in 3D than the pair they replace.
+      if (std::min(normal_agreement(c, a, d), normal_agreement(d, b, c)) <
+          std::min({0.5, normal_agreement(a, b, c), normal_agreement(b, a, d)}))
         continue;
       const double before = std::min(quality(a, b, c), quality(b, a, d));
       const double after = std::min(quality(c, a, d), quality(d, b, c));
@@ -138,6 +182,7 @@ private:
         t1 = {c, a, d};
         t2 = {d, b, c};
         touched[e[0]] = touched[e[1]] = 1;
+        m_added.insert(vertex_key(c, d));
         ++swaps;
       }
     }
@@ -164,7 +209,7 @@ private:
       if (first == last)
         continue;
       Vec3 mean = Vec3::Zero();
-      double old_q = 1, old_sum = 0;
+      double old_q = 1, old_sum = 0, old_tilt = 1;
       for (const std::uint32_t* t = first; t != last; ++t) {
         const Triangle& tr = m_m.triangles[*t];
         for (std::uint32_t w : tr)
@@ -173,6 +218,7 @@ private:
         const double q = quality(tr[0], tr[1], tr[2]);
         old_q = std::min(old_q, q);
         old_sum += q;
+        old_tilt = std::min(old_tilt, normal_agreement(tr[0], tr[1], tr[2]));
       }
       mean /= double(2 * (last - first));
       const auto uv = m_g.project(mean, m_m.nodes[v].uv);
@@ -191,7 +237,8 @@ private:
       bool ok = true;
       for (const std::uint32_t* t = first; t != last && ok; ++t) {
         const Triangle& tr = m_m.triangles[*t];
-        ok = left_turn(tr[0], tr[1], tr[2]) && facing(tr[0], tr[1], tr[2]);
+        ok = left_turn(tr[0], tr[1], tr[2]) && facing(tr[0], tr[1], tr[2]) &&
+             normal_agreement(tr[0], tr[1], tr[2]) >= std::min(0.5, old_tilt);
         const double q = quality(tr[0], tr[1], tr[2]);
         new_q = std::min(new_q, q);
         new_sum += q;
@@ -211,6 +258,8 @@ private:
   bool m_anisotropic;
   std::vector<Eigen::Matrix3d> m_metric; // per node, on anisotropic faces only
   std::vector<std::pair<std::uint64_t, std::uint32_t>> m_edges;
+  std::vector<std::uint64_t> m_joined;       // the pass's edges, by vertex_key, sorted
+  std::unordered_set<std::uint64_t> m_added; // edges made by this pass's swaps
   std::vector<std::size_t> m_start, m_fill;
   std::vector<std::uint32_t> m_around;
 };

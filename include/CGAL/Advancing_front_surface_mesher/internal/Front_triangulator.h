@@ -234,18 +234,19 @@ private:
     std::uint32_t a, b;
     bool alive;
   };
-  // Search radius, minimum quality, minimum cosine with the surface normal, and the clearance
-  // of a new node from front sides and from front nodes (fractions of the apex distance).
+  // Search radius, minimum quality, minimum cosine with the surface normal (of the corners'
+  // sum, and at each corner), and the clearance of a new node from front sides and from front
+  // nodes (fractions of the apex distance).
   struct Level {
-    double search, quality, cos_normal, clearance, node_clearance;
+    double search, quality, cos_normal, corner_cos_normal, clearance, node_clearance;
   };
-  static constexpr double corner_cos_normal = 0.05;
   static constexpr std::size_t max_candidates = 128;
   // The largest loop closed from its own nodes: always, and once the front has stalled.
   static constexpr std::size_t small_hole = 6, forced_hole = 256;
   std::size_t m_hole_limit = small_hole;
-  static constexpr Level levels[3] = {
-      {1.6, 0.30, 0.30, 0.45, 0.72}, {2.5, 0.08, 0.10, 0.30, 0.45}, {4.0, 0.005, 0.0, 0.12, 0.15}};
+  static constexpr Level levels[3] = {{1.6, 0.30, 0.30, 0.5, 0.45, 0.72},
+                                      {2.5, 0.08, 0.10, 0.4, 0.30, 0.45},
+                                      {4.0, 0.005, 0.0, 0.05, 0.12, 0.15}};
 
   const Face_node& node(std::uint32_t i) const { return m_mesh->nodes[i]; }
   static K::Point_2 kp(const Vec2& p) { return K::Point_2(p.x(), p.y()); }
@@ -488,10 +489,11 @@ private:
       if (nt.dot(ns) < lv.cos_normal * ntn * ns.norm())
         return false;
       // And at each corner: a triangle across a thin cylinder has corners whose normals cancel
-      // out while it cuts through the inside. A corner without a normal (a pole) does not count.
+      // out while it cuts through the inside (spanning 140 degrees of a tube, 70 at each
+      // corner, it is fat in 3D). A corner without a normal (a pole) does not count.
       for (std::uint32_t i : {a, b, c}) {
         const Vec3& n = node(i).normal;
-        if (n.squaredNorm() > 0.25 && nt.dot(n) < corner_cos_normal * ntn)
+        if (n.squaredNorm() > 0.25 && nt.dot(n) < lv.corner_cos_normal * ntn)
           return false;
       }
       if (metric_quality(pa, pb, pc, lm) < lv.quality)

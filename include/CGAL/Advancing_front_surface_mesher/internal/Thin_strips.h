@@ -196,10 +196,15 @@ private:
         w.size = v->norm() / unit;
       }
     }
-    const Vec3 t = (sides[k].b - sides[k].a).normalized();
-    const Local_metric lm =
-        g.local_metric(uv, Vec2(-(sides[k].ub - sides[k].ua).y(), (sides[k].ub - sides[k].ua).x()));
-    const double along = 1 / std::sqrt(std::max(t.dot(lm.xyz * t), 1e-300));
+    // Along the side's direction in the tangent plane: a chord leaves the surface where it
+    // curves, and the metric across it (the finest length) is not the length along it.
+    const Vec2 d = sides[k].ub - sides[k].ua;
+    const Local_metric lm = g.local_metric(uv, Vec2(-d.y(), d.x()));
+    const Surface_derivatives e = g.evaluate(uv, 1);
+    const Vec3 jd = e.du * d.x() + e.dv * d.y();
+    const double along = jd.norm() / std::sqrt(std::max(d.dot(lm.uv * d), 1e-300));
+    const Vec3 t =
+        jd.norm() > 0 ? Vec3(jd.normalized()) : Vec3((sides[k].b - sides[k].a).normalized());
     const double base = 1 / base_length(p, t);
     const double f = std::max(m_rule.min_factor, along / base);
     if (f < 0.9 * current && f < w.factor) {
