@@ -67,8 +67,9 @@ struct Refinement_zone {
     return factor + (1 - factor) * (d - radius) / (r - radius);
   }
   /// The box of the points it reaches.
-  CGAL::Bbox_3 bbox() const {
-    const double r = outer();
+  CGAL::Bbox_3 bbox() const { return bbox(outer()); }
+  /// The box of the points within r of its centre or segment.
+  CGAL::Bbox_3 bbox(double r) const {
     const std::array<double, 3>& e = end ? *end : centre;
     return CGAL::Bbox_3(std::min(centre[0], e[0]) - r, std::min(centre[1], e[1]) - r,
                         std::min(centre[2], e[2]) - r, std::max(centre[0], e[0]) + r,
@@ -158,11 +159,7 @@ private:
     CGAL::Bbox_3 axes;
   };
   static Summary summary(const Refinement_zone& z) {
-    const std::array<double, 3>& e = z.end ? *z.end : z.centre;
-    return {z.factor, (1 - z.factor) / (z.outer() - z.radius), z.radius,
-            CGAL::Bbox_3(std::min(z.centre[0], e[0]), std::min(z.centre[1], e[1]),
-                         std::min(z.centre[2], e[2]), std::max(z.centre[0], e[0]),
-                         std::max(z.centre[1], e[1]), std::max(z.centre[2], e[2]))};
+    return {z.factor, (1 - z.factor) / (z.outer() - z.radius), z.radius, z.bbox(0)};
   }
   static Summary join(const Summary& a, const Summary& b) {
     return {std::min(a.factor, b.factor), std::min(a.slope, b.slope), std::max(a.radius, b.radius),
@@ -171,10 +168,8 @@ private:
   // No zone of node n gives less than this at p (1 outside the node's reach box); the margin
   // keeps rounding from pruning a zone that would lower the factor.
   double lower_bound(std::uint32_t n, const std::array<double, 3>& p) const {
-    const CGAL::Bbox_3& reach = m_index.node_box(n);
-    for (int i = 0; i < 3; ++i)
-      if (p[i] < reach.min(i) || p[i] > reach.max(i))
-        return 1;
+    if (!internal::Box_hierarchy::holds(m_index.node_box(n), p))
+      return 1;
     const Summary& s = m_summary[n];
     double d2 = 0;
     for (int i = 0; i < 3; ++i) {

@@ -43,7 +43,11 @@ public:
     visit([&](const CGAL::Bbox_3& b) { return CGAL::do_overlap(b, q); }, f);
   }
 
-  std::size_t number_of_nodes() const { return m_nodes.size(); }
+  static bool holds(const CGAL::Bbox_3& b, const std::array<double, 3>& x) {
+    return x[0] >= b.xmin() && x[0] <= b.xmax() && x[1] >= b.ymin() && x[1] <= b.ymax() &&
+           x[2] >= b.zmin() && x[2] <= b.zmax();
+  }
+
   const CGAL::Bbox_3& node_box(std::uint32_t n) const { return m_nodes[n].box; }
 
   /// A summary per node: `leaf(id)` of its items folded by `join(a, b)`, indexed as the nodes.
@@ -102,11 +106,6 @@ private:
     std::uint32_t first, count; // items of a leaf
     std::uint32_t right;        // a node's second child (its first follows it); 0 for a leaf
   };
-
-  static bool holds(const CGAL::Bbox_3& b, const std::array<double, 3>& x) {
-    return x[0] >= b.xmin() && x[0] <= b.xmax() && x[1] >= b.ymin() && x[1] <= b.ymax() &&
-           x[2] >= b.zmin() && x[2] <= b.zmax();
-  }
 
   std::uint32_t build(std::size_t first, std::size_t last) {
     const std::uint32_t id = std::uint32_t(m_nodes.size());
