@@ -22,7 +22,7 @@ if(AFSM_WITH_OCCT)
   add_executable(afsm_occt_tests test_main.cpp test_occt.cpp)
   target_include_directories(afsm_occt_tests SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
   target_link_libraries(afsm_occt_tests PRIVATE CGAL::Advancing_front_surface_mesher Catch2::Catch2
-                                                ${AFSM_OCCT_LIBRARIES} TKPrim)
+                                                ${AFSM_OCCT_LIBRARIES} TKPrim TKBO)
   target_compile_options(afsm_occt_tests PRIVATE ${AFSM_WARNING_FLAGS})
   target_compile_definitions(afsm_occt_tests PRIVATE
                              AFSM_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data"

@@ -30,8 +30,11 @@
 #include <gp_Ax22d.hxx>
 #include <Geom_SphericalSurface.hxx>
 #include <gp_Circ.hxx>
+#include <gp_Ax2.hxx>
 #include <gp_Ax3.hxx>
+#include <BRepAlgoAPI_Cut.hxx>
 #include <BRepPrimAPI_MakeBox.hxx>
+#include <BRepPrimAPI_MakeCylinder.hxx>
 #include <BRepPrimAPI_MakeSphere.hxx>
 #include <BRep_Builder.hxx>
 #include <TopExp.hxx>
@@ -154,6 +157,32 @@ TEST_CASE("small corpus models mesh closed, valid and free of self-intersections
     CHECK(CGAL::is_closed(m));
     CHECK(PMP::is_outward_oriented(m));
     CHECK_FALSE(PMP::does_self_intersect(m));
+  }
+}
+
+TEST_CASE("a tube whose wall is thinner than its chords sag is refined along the whole wall",
+          "[occt][repair]") {
+  // At a size twenty times the radius the curvature sets the triangles across; the outer
+  // wall's chords sink into the bore wherever they span too wide an arc, not only where the
+  // first mesh happened to cross (refining only around the crossings left 57 pairs, 22 with
+  // the thin-face rule).
+  const double length = 300;
+  const TopoDS_Shape outer = BRepPrimAPI_MakeCylinder(1.5875, length).Shape();
+  const TopoDS_Shape bore =
+      BRepPrimAPI_MakeCylinder(gp_Ax2(gp_Pnt(0, 0, -1), gp_Dir(0, 0, 1)), 1.08, length + 2).Shape();
+  const TopoDS_Shape tube = BRepAlgoAPI_Cut(outer, bore).Shape();
+  const Traits t(tube);
+  REQUIRE(t.number_of_faces() == 4);
+  for (bool thin : {false, true}) {
+    Mesh m;
+    const auto r =
+        CGAL::advancing_front_surface_mesh(t, 35.0, m, AFSM::parameters::refine_thin_faces(thin));
+    INFO("thin-face rule " << thin << ": pairs found " << r.intersecting_pairs_found << ", rounds "
+                           << r.repair_rounds);
+    CHECK(r.is_success());
+    CHECK(CGAL::is_closed(m));
+    CHECK_FALSE(PMP::does_self_intersect(m));
+    CHECK(r.intersecting_pairs_left == 0);
   }
 }
 
@@ -428,8 +457,8 @@ TEST_CASE("a parameter curve that strays from an edge its other face follows is 
   BRep_Builder().UpdateEdge(side, new Geom2d_BSplineCurve(poles, knots, mults, 2), face, 0.03);
   const Traits t(box);
   REQUIRE(t.repairs().size() == 1);
-  CHECK_THAT(t.repairs()[0], Catch::Contains("edge 0: parameter curve rebuilt") &&
-                                 Catch::Contains("strayed"));
+  CHECK_THAT(t.repairs()[0],
+             Catch::Contains("edge 0: parameter curve rebuilt") && Catch::Contains("strayed"));
   // Both faces' parameter curves now map onto the side.
   for (auto c : t.coedges(Traits::Edge_index(0))) {
     const double tm = 0.5 * (t0 + t1);

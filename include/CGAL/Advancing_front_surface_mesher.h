@@ -160,7 +160,7 @@ void repair_intersections(const BRepTraits& brep, Mesher& mesher, Refined& refin
         Intersection_classifier<BRepTraits, std::vector<Vec3>,
                                 std::vector<std::array<std::uint32_t, 3>>, Refined>(
             brep, merged.points, merged.triangles, merged.triangle_face, groups, interior, refined)
-            .run();
+            .run(round < max_rounds);
     if (round == 0)
       result.intersecting_pairs_found = long(a.pairs);
     result.intersecting_pairs_left = long(a.pairs);

@@ -34,6 +34,10 @@ struct Refinement_zone {
   double factor = 1; ///< in (0, 1]
   double reach = 0;  ///< > radius; 0: 2 radius
   std::optional<std::array<double, 3>> end;
+  /// The factor on the size the curvature's refinement is bounded by, in (0, 1]: where two
+  /// meshes cut each other their chords must come closer to the surfaces (the mesher sets it);
+  /// across a thin face only the triangles' length across matters (1, the default).
+  double curvature_factor = 1;
 
   Refinement_zone() = default;
   Refinement_zone(const std::array<double, 3>& c, double r, double f, double out = 0)
@@ -77,6 +81,96 @@ struct Refinement_zone {
   }
 };
 
+namespace internal {
+
+// Zones indexed by their reach boxes, with what bounds their factors per node of the index: the
+// smallest factor of the zones reaching a point is found by branch and bound.
+class Zone_set {
+public:
+  const std::vector<Refinement_zone>& zones() const { return m_zones; }
+  bool empty() const { return m_zones.empty(); }
+  double min_factor() const { return m_min_factor; }
+
+  void add(const std::vector<Refinement_zone>& zones) {
+    if (zones.empty())
+      return;
+    m_zones.insert(m_zones.end(), zones.begin(), zones.end());
+    index();
+  }
+
+  /// The factor at `p`: the smallest of the zones reaching it, 1 elsewhere.
+  double factor(const std::array<double, 3>& p) const {
+    double f = 1;
+    if (!m_zones.empty())
+      m_index.for_each_below([&](std::uint32_t n) { return lower_bound(n, p); }, [&] { return f; },
+                             [&](std::size_t z) { f = std::min(f, m_zones[z].factor_at(p)); });
+    return f;
+  }
+  /// The smallest factor of the zones reaching into `b`.
+  double min_factor(const CGAL::Bbox_3& b) const {
+    double f = 1;
+    if (!m_zones.empty())
+      m_index.for_each_below(
+          [&](std::uint32_t n) {
+            return CGAL::do_overlap(m_index.node_box(n), b) ? m_summary[n].factor : 1.0;
+          },
+          [&] { return f; },
+          [&](std::size_t z) {
+            if (CGAL::do_overlap(m_zones[z].bbox(), b))
+              f = std::min(f, m_zones[z].factor);
+          });
+    return f;
+  }
+
+private:
+  // What bounds the factors of a node's zones from below: the smallest factor, the slowest
+  // growth beyond the cores, the largest core radius and the box of the cores' segments.
+  struct Summary {
+    double factor = 1, slope = 0, radius = 0;
+    CGAL::Bbox_3 axes;
+  };
+  static Summary summary(const Refinement_zone& z) {
+    return {z.factor, (1 - z.factor) / (z.outer() - z.radius), z.radius, z.bbox(0)};
+  }
+  static Summary join(const Summary& a, const Summary& b) {
+    return {std::min(a.factor, b.factor), std::min(a.slope, b.slope), std::max(a.radius, b.radius),
+            a.axes + b.axes};
+  }
+  // No zone of node n gives less than this at p (1 outside the node's reach box); the margin
+  // keeps rounding from pruning a zone that would lower the factor.
+  double lower_bound(std::uint32_t n, const std::array<double, 3>& p) const {
+    if (!Box_hierarchy::holds(m_index.node_box(n), p))
+      return 1;
+    const Summary& s = m_summary[n];
+    double d2 = 0;
+    for (int i = 0; i < 3; ++i) {
+      const double g = std::max({s.axes.min(i) - p[i], 0.0, p[i] - s.axes.max(i)});
+      d2 += g * g;
+    }
+    const double beyond = std::sqrt(d2) - s.radius;
+    return beyond > 0 ? s.factor + s.slope * beyond - 1e-9 : s.factor;
+  }
+  void index() {
+    m_min_factor = 1;
+    std::vector<std::pair<CGAL::Bbox_3, std::size_t>> boxes;
+    boxes.reserve(m_zones.size());
+    for (std::size_t i = 0; i < m_zones.size(); ++i) {
+      m_min_factor = std::min(m_min_factor, m_zones[i].factor);
+      boxes.push_back({m_zones[i].bbox(), i});
+    }
+    m_index.build(std::move(boxes));
+    m_summary = m_index.summarize<Summary>([&](std::size_t z) { return summary(m_zones[z]); },
+                                           &Zone_set::join);
+  }
+
+  std::vector<Refinement_zone> m_zones;
+  Box_hierarchy m_index;          // the zones' reach boxes
+  std::vector<Summary> m_summary; // per node of m_index
+  double m_min_factor = 1;
+};
+
+} // namespace internal
+
 /// \ingroup PkgAdvancingFrontSurfaceMesherSizing
 /// A size specification (`Base`, referenced, not copied) scaled down in balls and capsules
 /// (`Refinement_zone`): across faces narrower than their size, and where two faces' meshes cut
@@ -98,108 +192,64 @@ public:
   /// a smaller size (10 by default; the thin-face rule sets 2, for gamma above 0.7 there).
   double curvature_aspect() const { return m_curvature_aspect; }
   void set_curvature_aspect(double a) { m_curvature_aspect = a; }
-  const std::vector<Refinement_zone>& zones() const { return m_zones; }
+  const std::vector<Refinement_zone>& zones() const { return m_all.zones(); }
 
   /// Adds zones; every later query sees them.
   void refine(const std::vector<Refinement_zone>& zones) {
-    for (const Refinement_zone& z : zones)
-      if (z.radius > 0 && z.factor > 0 && z.factor < 1)
-        m_zones.push_back(z);
-    index();
+    std::vector<Refinement_zone> all, curvature;
+    for (const Refinement_zone& z : zones) {
+      if (!(z.radius > 0))
+        continue;
+      if (z.factor > 0 && z.factor < 1)
+        all.push_back(z);
+      if (z.curvature_factor > 0 && z.curvature_factor < 1) {
+        curvature.push_back(z);
+        curvature.back().factor = z.curvature_factor;
+      }
+    }
+    m_all.add(all);
+    m_curvature.add(curvature);
   }
 
   /// The factor at `p`: the smallest of the zones reaching it, 1 elsewhere.
-  double factor(const std::array<double, 3>& p) const {
-    double f = 1;
-    if (!m_zones.empty())
-      m_index.for_each_below([&](std::uint32_t n) { return lower_bound(n, p); }, [&] { return f; },
-                             [&](std::size_t z) { f = std::min(f, m_zones[z].factor_at(p)); });
-    return f;
-  }
+  double factor(const std::array<double, 3>& p) const { return m_all.factor(p); }
+  /// The same for the size the curvature's refinement is bounded by.
+  double curvature_factor(const std::array<double, 3>& p) const { return m_curvature.factor(p); }
 
   FT spacing(const Point_3& p) const {
     const double h = CGAL::to_double(m_base->spacing(p));
-    return m_zones.empty() ? FT(h) : FT(h * factor(as_array(p)));
+    return m_all.empty() ? FT(h) : FT(h * factor(as_array(p)));
   }
-  /// The base's spacing: what the curvature's refinement is bounded by (the zones refine across
-  /// thin faces; were the bound the refined size, each round of zones would let the curvature
-  /// ask for ten times less again).
-  FT unrefined_spacing(const Point_3& p) const { return m_base->spacing(p); }
-  FT min_spacing() const { return FT(CGAL::to_double(m_base->min_spacing()) * m_min_factor); }
+  /// The size the curvature's refinement is bounded by: the base's, refined only by the zones
+  /// that bound the curvature (were it the refined size, each round of thin-face zones would let
+  /// the curvature ask for ten times less again).
+  FT curvature_spacing(const Point_3& p) const {
+    const double h = CGAL::to_double(m_base->spacing(p));
+    return m_curvature.empty() ? FT(h) : FT(h * curvature_factor(as_array(p)));
+  }
+  FT min_spacing() const { return FT(CGAL::to_double(m_base->min_spacing()) * m_all.min_factor()); }
   FT min_spacing(const CGAL::Bbox_3& b) const {
-    double f = 1;
-    if (!m_zones.empty())
-      m_index.for_each_below(
-          [&](std::uint32_t n) {
-            return CGAL::do_overlap(m_index.node_box(n), b) ? m_summary[n].factor : 1.0;
-          },
-          [&] { return f; },
-          [&](std::size_t z) {
-            if (CGAL::do_overlap(m_zones[z].bbox(), b))
-              f = std::min(f, m_zones[z].factor);
-          });
-    return FT(CGAL::to_double(internal::min_spacing_in(*m_base, b)) * f);
+    return FT(CGAL::to_double(internal::min_spacing_in(*m_base, b)) * m_all.min_factor(b));
   }
 
   /// Present when the base has a metric.
   template <class Q = Point_3, std::enable_if_t<internal::Has_metric<Base, Q>::value, int> = 0>
   Eigen::Matrix3d metric(const Q& p) const {
     const Eigen::Matrix3d m = m_base->metric(p).template cast<double>();
-    if (m_zones.empty())
+    if (m_all.empty())
       return m;
     const double f = factor(as_array(p));
     return m / (f * f);
   }
 
 private:
-  // What bounds the factors of a node's zones from below: the smallest factor, the slowest
-  // growth beyond the cores, the largest core radius and the box of the cores' segments.
-  struct Summary {
-    double factor = 1, slope = 0, radius = 0;
-    CGAL::Bbox_3 axes;
-  };
-  static Summary summary(const Refinement_zone& z) {
-    return {z.factor, (1 - z.factor) / (z.outer() - z.radius), z.radius, z.bbox(0)};
-  }
-  static Summary join(const Summary& a, const Summary& b) {
-    return {std::min(a.factor, b.factor), std::min(a.slope, b.slope), std::max(a.radius, b.radius),
-            a.axes + b.axes};
-  }
-  // No zone of node n gives less than this at p (1 outside the node's reach box); the margin
-  // keeps rounding from pruning a zone that would lower the factor.
-  double lower_bound(std::uint32_t n, const std::array<double, 3>& p) const {
-    if (!internal::Box_hierarchy::holds(m_index.node_box(n), p))
-      return 1;
-    const Summary& s = m_summary[n];
-    double d2 = 0;
-    for (int i = 0; i < 3; ++i) {
-      const double g = std::max({s.axes.min(i) - p[i], 0.0, p[i] - s.axes.max(i)});
-      d2 += g * g;
-    }
-    const double beyond = std::sqrt(d2) - s.radius;
-    return beyond > 0 ? s.factor + s.slope * beyond - 1e-9 : s.factor;
-  }
   static std::array<double, 3> as_array(const Point_3& p) {
     return {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
   }
-  void index() {
-    m_min_factor = 1;
-    std::vector<std::pair<CGAL::Bbox_3, std::size_t>> boxes;
-    boxes.reserve(m_zones.size());
-    for (std::size_t i = 0; i < m_zones.size(); ++i) {
-      m_min_factor = std::min(m_min_factor, m_zones[i].factor);
-      boxes.push_back({m_zones[i].bbox(), i});
-    }
-    m_index.build(std::move(boxes));
-    m_summary = m_index.summarize<Summary>([&](std::size_t z) { return summary(m_zones[z]); },
-                                           &Locally_refined_mesh_size_3::join);
-  }
 
   const Base* m_base;
-  std::vector<Refinement_zone> m_zones;
-  internal::Box_hierarchy m_index; // the zones' reach boxes
-  std::vector<Summary> m_summary;  // per node of m_index
-  double m_min_factor = 1;
+  internal::Zone_set m_all;       // every zone
+  internal::Zone_set m_curvature; // the zones that bound the curvature's refinement
   double m_curvature_aspect = 10;
 };
 

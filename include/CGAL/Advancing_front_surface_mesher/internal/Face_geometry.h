@@ -196,9 +196,9 @@ private:
     const Eigen::Matrix2d m = g / (h * h);
     if (m_follow_curvature && curvature_bound(e, g) * h > curvature_trigger) {
       double k = 0;
-      const Eigen::Matrix2d c =
-          curvature_metric(e, g, max_surface_angle,
-                           max_surface_angle * max_curvature_stretch / unrefined(e.point, h), k);
+      const Eigen::Matrix2d c = curvature_metric(
+          e, g, max_surface_angle,
+          max_surface_angle * max_curvature_stretch / curvature_reference(e.point, h), k);
       if (k * h > curvature_trigger) {
         const Eigen::Matrix2d both =
             limit_stretch(metric_intersection(m, c), g, curvature_aspect());
@@ -208,9 +208,9 @@ private:
     return {m, Eigen::Matrix3d::Identity() / (h * h), false};
   }
 
-  double unrefined(const Vec3& p, double h) const {
-    if constexpr (Has_unrefined_spacing<Sizing, Point_3>::value)
-      return std::max(h, CGAL::to_double(m_s.unrefined_spacing(Point_3(p.x(), p.y(), p.z()))));
+  double curvature_reference(const Vec3& p, double h) const {
+    if constexpr (Has_curvature_spacing<Sizing, Point_3>::value)
+      return std::max(h, CGAL::to_double(m_s.curvature_spacing(Point_3(p.x(), p.y(), p.z()))));
     else
       return h;
   }

@@ -19,6 +19,11 @@
 #include <CGAL/Advancing_front_surface_mesher/Sizing/Locally_refined_mesh_size_3.h>
 #include <CGAL/Advancing_front_surface_mesher/internal/Coincident_edges.h>
 
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
+#include <CGAL/AABB_triangle_primitive.h>
+#include <CGAL/Simple_cartesian.h>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -59,7 +64,8 @@ public:
       : m_brep(brep), m_p(points), m_t(triangles), m_face(triangle_face), m_group(group),
         m_interior(interior), m_sizing(sizing) {}
 
-  Intersection_analysis run() {
+  /// `with_zones`: whether the refinement zones are wanted (not after the last round).
+  Intersection_analysis run(bool with_zones = true) {
     Intersection_analysis out;
     std::vector<std::array<double, 3>> pts(m_p.size());
     for (std::size_t i = 0; i < m_p.size(); ++i)
@@ -97,6 +103,10 @@ public:
       for (std::size_t k : ks)
         add_zone(pairs[k], zone_cells, out.zones);
     }
+    if (!with_zones)
+      out.zones.clear();
+    else if (!out.close_sheets.empty())
+      near_sheet_zones(out.zones);
     return out;
   }
 
@@ -273,17 +283,50 @@ private:
   // How far the centroid of triangle t lies off its own face's surface, on the sheet its first
   // corner lies on.
   std::optional<double> sagitta(std::size_t t) const {
+    const std::optional<Vec3> v = sag_vector(t);
+    return v ? std::optional<double>(v->norm()) : std::nullopt;
+  }
+  // From the centroid's foot on the surface to the centroid.
+  std::optional<Vec3> sag_vector(std::size_t t) const {
     const typename BRepTraits::Face_index f(m_face[t]);
-    const auto& p = m_p[m_t[t][0]];
-    const auto corner = m_brep.project(f, Point_3(p.x(), p.y(), p.z()));
-    if (!corner.success)
+    const std::optional<typename BRepTraits::Point_2> corner = parameters(m_t[t][0], m_face[t]);
+    if (!corner)
       return std::nullopt;
     const Vec3 c = centroid(t);
-    const auto r = m_brep.project(f, Point_3(c.x(), c.y(), c.z()),
-                                  std::optional<typename BRepTraits::Point_2>(corner.uv));
+    const auto r = m_brep.project(f, Point_3(c.x(), c.y(), c.z()), corner);
     if (!r.success)
       return std::nullopt;
-    return (to_vec3(r.point) - c).norm();
+    return Vec3(c - to_vec3(r.point));
+  }
+
+  // The parameters of vertex v on face f, found once (a vertex is the corner of several
+  // triangles). The search without a hint is the costly one: it starts from the parameters
+  // found last on the face, and a foot off the vertex (which lies on its face's surface)
+  // means another basin, searched for without hint.
+  std::optional<typename BRepTraits::Point_2> parameters(std::uint32_t v, std::uint32_t f) const {
+    const std::uint64_t key = std::uint64_t(v) << 32 | f;
+    const auto it = m_parameters.find(key);
+    if (it != m_parameters.end())
+      return it->second;
+    const auto& p = m_p[v];
+    const Point_3 q(p.x(), p.y(), p.z());
+    std::optional<typename BRepTraits::Point_2> uv;
+    const auto last = m_last_parameters.find(f);
+    if (last != m_last_parameters.end()) {
+      const auto r = m_brep.project(face(f), q, last->second);
+      const double eps = 100 * CGAL::to_double(m_brep.tolerance(face(f))) + 1e-9 * p.norm();
+      if (r.success && CGAL::to_double(r.distance) <= eps)
+        uv = r.uv;
+    }
+    if (!uv) {
+      const auto r = m_brep.project(face(f), q);
+      if (r.success)
+        uv = r.uv;
+    }
+    m_parameters.emplace(key, uv);
+    if (uv)
+      m_last_parameters[f] = *uv;
+    return uv;
   }
 
   static double median(std::vector<double> x) {
@@ -340,6 +383,95 @@ private:
     return std::min(area[0], area[1]);
   }
 
+  // Two sheets closer than their chords sag cross wherever they come that close, not only where
+  // they happened to cross: a round that found such sheets looks along the normal of every
+  // triangle for another face of its body, on the side its chord sags towards, and refines the
+  // triangles whose sag exceeds a quarter of the clearance so that they sag less (the sag goes
+  // as the square of the size). One ball per cell of twice the triangles' size, the smallest
+  // factor of the cell's triangles.
+  void near_sheet_zones(std::vector<Refinement_zone>& zones) {
+    using K = CGAL::Simple_cartesian<double>;
+    using Triangle_list = std::vector<K::Triangle_3>;
+    using Tree = CGAL::AABB_tree<
+        CGAL::AABB_traits<K, CGAL::AABB_triangle_primitive<K, Triangle_list::const_iterator>>>;
+    const auto point = [&](std::uint32_t v) {
+      return K::Point_3(m_p[v].x(), m_p[v].y(), m_p[v].z());
+    };
+    Triangle_list list;
+    list.reserve(m_t.size());
+    for (const auto& q : m_t)
+      list.emplace_back(point(q[0]), point(q[1]), point(q[2]));
+    const Tree tree(list.begin(), list.end());
+    std::map<std::array<std::int64_t, 4>, double> cells; // (exponent, cell) -> factor
+    std::vector<Triangle_list::const_iterator> hits;
+    for (std::size_t t = 0; t < m_t.size(); ++t) {
+      const auto& q = m_t[t];
+      const Vec3 c = centroid(t);
+      const Vec3 n = (m_p[q[1]] - m_p[q[0]]).cross(m_p[q[2]] - m_p[q[0]]).normalized();
+      const double h = longest_side(t);
+      if (!n.allFinite() || !(h > 0))
+        continue;
+      const Vec3 a = c - 0.9 * h * n, b = c + 0.9 * h * n;
+      hits.clear();
+      tree.all_intersected_primitives(
+          K::Segment_3(K::Point_3(a.x(), a.y(), a.z()), K::Point_3(b.x(), b.y(), b.z())),
+          std::back_inserter(hits));
+      double below = HUGE_VAL, above = HUGE_VAL; // the nearest other sheet along -n and +n
+      for (const auto& it : hits) {
+        const std::size_t u = std::size_t(it - list.cbegin());
+        if (m_face[u] == m_face[t] || m_group[m_face[u]] != m_group[m_face[t]] ||
+            std::any_of(q.begin(), q.end(), [&](std::uint32_t v) {
+              return std::count(m_t[u].begin(), m_t[u].end(), v) > 0;
+            }))
+          continue;
+        if (const std::optional<double> d = along_normal(c, n, u))
+          (*d < 0 ? below : above) = std::min(*d < 0 ? below : above, std::abs(*d));
+      }
+      if (below == HUGE_VAL && above == HUGE_VAL)
+        continue;
+      const std::optional<Vec3> sag = sag_vector(t);
+      if (!sag)
+        continue;
+      const double s = sag->norm(), d = sag->dot(n) < 0 ? below : above;
+      const double clearance = s + d;
+      if (!(s > 0.25 * clearance))
+        continue;
+      const double factor = std::max(0.3, 0.9 * std::sqrt(0.25 * clearance / s));
+      int e = 0;
+      std::frexp(h, &e);
+      const double cell = std::ldexp(2.0, e); // twice the size rounded up to a power of two
+      std::array<std::int64_t, 4> key{e, std::int64_t(std::floor(c.x() / cell)),
+                                      std::int64_t(std::floor(c.y() / cell)),
+                                      std::int64_t(std::floor(c.z() / cell))};
+      auto [it, fresh] = cells.emplace(key, factor);
+      if (!fresh)
+        it->second = std::min(it->second, factor);
+    }
+    for (const auto& [key, factor] : cells) {
+      const double cell = std::ldexp(2.0, int(key[0]));
+      const std::array<double, 3> centre{(double(key[1]) + 0.5) * cell,
+                                         (double(key[2]) + 0.5) * cell,
+                                         (double(key[3]) + 0.5) * cell};
+      zones.push_back(scaled_zone(centre, 0.87 * cell, factor));
+    }
+  }
+
+  // Where the line through c along n meets triangle u, as a multiple of n (Moller-Trumbore).
+  std::optional<double> along_normal(const Vec3& c, const Vec3& n, std::size_t u) const {
+    const Vec3 &p0 = m_p[m_t[u][0]], e1 = m_p[m_t[u][1]] - p0, e2 = m_p[m_t[u][2]] - p0;
+    const Vec3 pv = n.cross(e2);
+    const double det = e1.dot(pv);
+    if (!(std::abs(det) > 1e-300))
+      return std::nullopt;
+    const Vec3 tv = c - p0;
+    const double a = tv.dot(pv) / det;
+    const Vec3 qv = tv.cross(e1);
+    const double b = n.dot(qv) / det;
+    if (a < 0 || b < 0 || a + b > 1)
+      return std::nullopt;
+    return e2.dot(qv) / det;
+  }
+
   // A ball around the pair at half the size there; one per cell of that size.
   void add_zone(const std::pair<std::size_t, std::size_t>& pair,
                 std::unordered_set<std::uint64_t>& cells,
@@ -356,8 +488,17 @@ private:
         (cell(c.x()) * 73856093u) ^ (cell(c.y()) * 19349663u) ^ (cell(c.z()) * 83492791u);
     if (!cells.insert(key).second)
       return;
-    const std::array<double, 3> centre{c.x(), c.y(), c.z()};
-    zones.push_back({centre, 1.5 * h, 0.5 * m_sizing.factor(centre)});
+    zones.push_back(scaled_zone({c.x(), c.y(), c.z()}, 1.5 * h, 0.5));
+  }
+
+  // A zone scaling the size there by `factor`, and the size the curvature's refinement is
+  // bounded by too: where it is the curvature that sets the size across, only that bound
+  // brings the chords closer to the surface.
+  Refinement_zone scaled_zone(const std::array<double, 3>& centre, double radius,
+                              double factor) const {
+    Refinement_zone z(centre, radius, factor * m_sizing.factor(centre));
+    z.curvature_factor = factor * m_sizing.curvature_factor(centre);
+    return z;
   }
 
   Vec3 centroid(std::size_t t) const {
@@ -393,6 +534,9 @@ private:
   const std::vector<bool>& m_interior;
   const Refined& m_sizing;
   std::unordered_map<std::uint32_t, std::vector<std::uint32_t>> m_vertex_faces;
+  mutable std::unordered_map<std::uint64_t, std::optional<typename BRepTraits::Point_2>>
+      m_parameters;
+  mutable std::unordered_map<std::uint32_t, typename BRepTraits::Point_2> m_last_parameters;
 };
 
 } // namespace internal

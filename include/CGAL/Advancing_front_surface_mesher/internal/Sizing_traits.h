@@ -35,14 +35,15 @@ struct Has_curvature_aspect : std::false_type {};
 template <class S>
 struct Has_curvature_aspect<S, std::void_t<decltype(std::declval<const S&>().curvature_aspect())>>
     : std::true_type {};
-/// The size before local refinement (`unrefined_spacing(p)`), where the size has one: the curvature
-/// refines at most max_curvature_stretch times below it, whatever the zones did to the size.
+/// The size the curvature's refinement is bounded by (`curvature_spacing(p)`), where the size has
+/// one: the curvature refines at most max_curvature_stretch times below it, whatever the thin-face
+/// zones did to the size.
 template <class S, class P, class = void>
-struct Has_unrefined_spacing : std::false_type {};
+struct Has_curvature_spacing : std::false_type {};
 template <class S, class P>
-struct Has_unrefined_spacing<
+struct Has_curvature_spacing<
     S, P,
-    std::void_t<decltype(std::declval<const S&>().unrefined_spacing(std::declval<const P&>()))>>
+    std::void_t<decltype(std::declval<const S&>().curvature_spacing(std::declval<const P&>()))>>
     : std::true_type {};
 template <class S>
 struct Has_box_min_spacing<S, std::void_t<decltype(std::declval<const S&>().min_spacing(
