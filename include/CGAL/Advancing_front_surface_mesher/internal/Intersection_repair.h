@@ -100,12 +100,11 @@ public:
         out.folded_faces.push_back(fg.first);
       else if (std::optional<Close_sheets> c = close_sheets(fg.first, fg.second, pairs, ks))
         out.close_sheets.push_back(*c);
-      for (std::size_t k : ks)
-        add_zone(pairs[k], zone_cells, out.zones);
+      if (with_zones)
+        for (std::size_t k : ks)
+          add_zone(pairs[k], zone_cells, out.zones);
     }
-    if (!with_zones)
-      out.zones.clear();
-    else if (!out.close_sheets.empty())
+    if (with_zones && !out.close_sheets.empty())
       near_sheet_zones(out.zones);
     return out;
   }
@@ -456,20 +455,15 @@ private:
     }
   }
 
-  // Where the line through c along n meets triangle u, as a multiple of n (Moller-Trumbore).
+  // Where the line through c along n meets the plane of triangle u, as a multiple of n (the
+  // tree found that the segment meets the triangle); none when they are parallel.
   std::optional<double> along_normal(const Vec3& c, const Vec3& n, std::size_t u) const {
-    const Vec3 &p0 = m_p[m_t[u][0]], e1 = m_p[m_t[u][1]] - p0, e2 = m_p[m_t[u][2]] - p0;
-    const Vec3 pv = n.cross(e2);
-    const double det = e1.dot(pv);
-    if (!(std::abs(det) > 1e-300))
+    const Vec3& p0 = m_p[m_t[u][0]];
+    const Vec3 m = (m_p[m_t[u][1]] - p0).cross(m_p[m_t[u][2]] - p0);
+    const double across = n.dot(m);
+    if (!(std::abs(across) > 1e-12 * m.norm()))
       return std::nullopt;
-    const Vec3 tv = c - p0;
-    const double a = tv.dot(pv) / det;
-    const Vec3 qv = tv.cross(e1);
-    const double b = n.dot(qv) / det;
-    if (a < 0 || b < 0 || a + b > 1)
-      return std::nullopt;
-    return e2.dot(qv) / det;
+    return (p0 - c).dot(m) / across;
   }
 
   // A ball around the pair at half the size there; one per cell of that size.
