@@ -1025,6 +1025,22 @@ TEST_CASE("a plane strip 2, 1 and 0.5 target lengths wide has no sliver", "[mesh
   }
 }
 
+TEST_CASE("a strip far narrower than the size keeps it and a narrow one is refined",
+          "[mesher][quality]") {
+  // At a 250th of the size the strip is the CAD's sliver: brought down to the rule's floor
+  // (a 64th) it would hold as many slivers, only more of them.
+  for (const auto& [w, refined] : {std::pair{0.004, false}, std::pair{0.1, true}}) {
+    INFO("strip of width " << w);
+    const AFSM::Brep_3 strip = make_rectangle(10, w);
+    const Traits t(strip);
+    Output o;
+    mesh_into(t, 1.0, o, NP::refine_thin_faces(true));
+    REQUIRE(o.result.is_success());
+    CHECK((o.result.thin_faces == 1) == refined);
+    CHECK((o.mesh.number_of_faces() >= 80) == refined); // 20 at the size, 100 at 2 w
+  }
+}
+
 TEST_CASE("a thin annulus has no sliver", "[mesher][quality]") {
   for (double w : {0.5, 0.2}) {
     INFO("ring of width " << w);

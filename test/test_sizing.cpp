@@ -529,6 +529,24 @@ TEST_CASE("a locally refined size is scaled in its balls and graded back outside
   CHECK(s.spacing(P(0.9, 0, 0)) == Approx(1.0));
 }
 
+TEST_CASE("a zone with a smallest size asks for a length, not a ratio, of the base",
+          "[sizing][repair]") {
+  // A factor measured where the base is 1 asks for 0.1 there; where the base is smaller
+  // already, the zone's length (its floor) is what it asks for, and no coarsening.
+  AFSM::Refinement_zone z({0, 0, 0}, 1.0, 0.1, 3.0);
+  z.min_size = 0.1;
+  for (double h : {1.0, 0.5, 0.1, 0.05}) {
+    INFO("base size " << h);
+    const AFSM::Uniform_mesh_size_3<K> base(h);
+    AFSM::Locally_refined_mesh_size_3<AFSM::Uniform_mesh_size_3<K>> s(base);
+    s.refine({z});
+    CHECK(s.spacing(P(0.5, 0, 0)) == Approx(std::min(h, 0.1)));
+    CHECK(s.spacing(P(4, 0, 0)) == Approx(h)); // beyond the reach
+    // Half-way back: the graded factor, or the floor where the base is small.
+    CHECK(s.spacing(P(2, 0, 0)) == Approx(std::min(h, std::max(0.55 * h, 0.1))));
+  }
+}
+
 TEST_CASE("a locally refined size's pruned search gives the smallest factor of all its zones",
           "[sizing][repair]") {
   // Many overlapping balls and capsules of every scale, as the thin-face rule makes them: the

@@ -51,6 +51,8 @@ public:
   using typename Base::Vertex_range;
 
   explicit Native_brep_traits_3(const Brep_3& brep) : m_b(&brep) {}
+  /// The traits refer to the B-rep: a temporary one would be gone before the first query.
+  explicit Native_brep_traits_3(const Brep_3&&) = delete;
   const Brep_3& brep() const { return *m_b; }
 
   // Topology

@@ -17,6 +17,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <type_traits>
 #include <vector>
@@ -38,6 +39,10 @@ struct Refinement_zone {
   /// meshes cut each other their chords must come closer to the surfaces (the mesher sets it);
   /// across a thin face only the triangles' length across matters (1, the default).
   double curvature_factor = 1;
+  /// The smallest size the zone asks for, in the model's units (0: none). A factor measured where
+  /// the base size is large would otherwise bring it down as far where the base is small already
+  /// (an automatic size dips at a thin face's samples): the zone asks for a length, not a ratio.
+  double min_size = 0;
 
   Refinement_zone() = default;
   Refinement_zone(const std::array<double, 3>& c, double r, double f, double out = 0)
@@ -61,14 +66,14 @@ struct Refinement_zone {
     return std::sqrt((p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) +
                      (p[2] - q[2]) * (p[2] - q[2]));
   }
-  /// The factor the zone gives at p (1 beyond its reach).
-  double factor_at(const std::array<double, 3>& p) const {
+  /// The factor the zone gives at p (1 beyond its reach), where the base size is h.
+  double factor_at(const std::array<double, 3>& p,
+                   double h = std::numeric_limits<double>::infinity()) const {
     const double d = distance(p), r = outer();
-    if (d <= radius)
-      return factor;
     if (d >= r)
       return 1;
-    return factor + (1 - factor) * (d - radius) / (r - radius);
+    const double f = d <= radius ? factor : factor + (1 - factor) * (d - radius) / (r - radius);
+    return min_size > 0 ? std::clamp(min_size / h, f, 1.0) : f;
   }
   /// The box of the points it reaches.
   CGAL::Bbox_3 bbox() const { return bbox(outer()); }
@@ -98,12 +103,13 @@ public:
     index();
   }
 
-  /// The factor at `p`: the smallest of the zones reaching it, 1 elsewhere.
-  double factor(const std::array<double, 3>& p) const {
+  /// The factor at `p`, where the base size is `h`: the smallest of the zones reaching it, 1
+  /// elsewhere. (The zones' floors only raise their factors: the bounds stay bounds.)
+  double factor(const std::array<double, 3>& p, double h) const {
     double f = 1;
     if (!m_zones.empty())
       m_index.for_each_below([&](std::uint32_t n) { return lower_bound(n, p); }, [&] { return f; },
-                             [&](std::size_t z) { f = std::min(f, m_zones[z].factor_at(p)); });
+                             [&](std::size_t z) { f = std::min(f, m_zones[z].factor_at(p, h)); });
     return f;
   }
   /// The smallest factor of the zones reaching into `b`.
@@ -212,20 +218,24 @@ public:
   }
 
   /// The factor at `p`: the smallest of the zones reaching it, 1 elsewhere.
-  double factor(const std::array<double, 3>& p) const { return m_all.factor(p); }
+  double factor(const std::array<double, 3>& p) const {
+    return m_all.empty() ? 1.0 : m_all.factor(p, base_spacing(p));
+  }
   /// The same for the size the curvature's refinement is bounded by.
-  double curvature_factor(const std::array<double, 3>& p) const { return m_curvature.factor(p); }
+  double curvature_factor(const std::array<double, 3>& p) const {
+    return m_curvature.empty() ? 1.0 : m_curvature.factor(p, base_spacing(p));
+  }
 
   FT spacing(const Point_3& p) const {
     const double h = CGAL::to_double(m_base->spacing(p));
-    return m_all.empty() ? FT(h) : FT(h * factor(as_array(p)));
+    return m_all.empty() ? FT(h) : FT(h * m_all.factor(as_array(p), h));
   }
   /// The size the curvature's refinement is bounded by: the base's, refined only by the zones
   /// that bound the curvature (were it the refined size, each round of thin-face zones would let
   /// the curvature ask for ten times less again).
   FT curvature_spacing(const Point_3& p) const {
     const double h = CGAL::to_double(m_base->spacing(p));
-    return m_curvature.empty() ? FT(h) : FT(h * curvature_factor(as_array(p)));
+    return m_curvature.empty() ? FT(h) : FT(h * m_curvature.factor(as_array(p), h));
   }
   FT min_spacing() const { return FT(CGAL::to_double(m_base->min_spacing()) * m_all.min_factor()); }
   FT min_spacing(const CGAL::Bbox_3& b) const {
@@ -243,6 +253,9 @@ public:
   }
 
 private:
+  double base_spacing(const std::array<double, 3>& p) const {
+    return CGAL::to_double(m_base->spacing(Point_3(p[0], p[1], p[2])));
+  }
   static std::array<double, 3> as_array(const Point_3& p) {
     return {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
   }

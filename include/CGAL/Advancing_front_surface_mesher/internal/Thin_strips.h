@@ -37,13 +37,15 @@ struct Thin_strip_rule {
   /// Across a strip of width w the size is at most `across` w: a triangle of that base over the
   /// width has gamma about 0.7 at worst.
   double across = 2;
-  /// Never below this fraction of the size given: narrower strips are the CAD's slivers.
+  /// Never below this fraction of the size given: strips that would ask for less are the CAD's
+  /// slivers, left at the size.
   double min_factor = 1.0 / 64;
   /// How fast the size grows back out of a strip (length per length).
   double gradation = 0.5;
   /// Two points of one loop closer along it than this times their distance are a corner's.
   double corner_ratio = 3;
-  /// Widths below this many CAD tolerances are contacts, not strips.
+  /// Widths below this many CAD tolerances (of the face or of either side's edge) are contacts
+  /// or spikes thinner than the model is exact, not strips.
   double tolerances = 10;
 };
 
@@ -76,15 +78,17 @@ private:
   using Geometry = Face_geometry<Traits, Refined>;
 
   struct Side {
-    Vec3 a, b, inward; // inward: the face's side of the segment, in the tangent plane
-    Vec2 ua, ub;       // parameters of a and b
-    double arc = 0;    // arc length along the loop at a
+    Vec3 a, b, inward;    // inward: the face's side of the segment, in the tangent plane
+    Vec2 ua, ub;          // parameters of a and b
+    double arc = 0;       // arc length along the loop at a
+    double tolerance = 0; // the CAD's: the larger of the face's and the edge's
     std::size_t loop = 0;
     bool on_edge = false;  // on a curve of the face's boundary: not a pole
     bool obstacle = false; // a real boundary: on an edge that is not a seam
   };
   struct Want {
     double factor = 1, width = 0, size = 0;
+    double target = std::numeric_limits<double>::infinity(); // the length asked for
   };
 
   static std::array<double, 3> arr(const Vec3& p) { return {p.x(), p.y(), p.z()}; }
@@ -115,6 +119,10 @@ private:
       s.loop = loop;
       s.on_edge = src[k].edge != Segment_source::none && len > 0;
       s.obstacle = s.on_edge && !m_t.is_seam(typename Traits::Edge_index(src[k].edge), f);
+      s.tolerance = CGAL::to_double(m_t.tolerance(f));
+      if (src[k].edge != Segment_source::none)
+        s.tolerance = std::max(
+            s.tolerance, CGAL::to_double(m_t.tolerance(typename Traits::Edge_index(src[k].edge))));
       sides.push_back(s);
       arc += (s.b - s.a).norm();
       if (front[k][1] == first) { // the loop closes
@@ -142,7 +150,7 @@ private:
   // The width at p (arc length `arc` on `loop`) of side k's face, facing `inward`.
   std::optional<Vec3> across(const std::vector<Side>& sides, const std::vector<double>& loops,
                              const Box_hierarchy& index, std::size_t k, const Vec3& p, double arc,
-                             double reach, double tol) const {
+                             double reach) const {
     std::optional<Vec3> best;
     double best_d = reach;
     const CGAL::Bbox_3 box(p.x() - reach, p.y() - reach, p.z() - reach, p.x() + reach,
@@ -155,7 +163,7 @@ private:
       const double t = std::clamp((p - s.a).dot(d) / d.squaredNorm(), 0.0, 1.0);
       const Vec3 v = s.a + t * d - p;
       const double dist = v.norm();
-      if (!(dist < best_d) || dist <= m_rule.tolerances * tol)
+      if (!(dist < best_d) || dist <= m_rule.tolerances * std::max(sides[k].tolerance, s.tolerance))
         return;
       // Facing each other across the face, not back to back across a gap outside it.
       if (v.dot(sides[k].inward) < -0.2 * dist || -v.dot(s.inward) < -0.2 * dist)
@@ -177,23 +185,26 @@ private:
   // (where the side is an obstacle), and along the side as the face's metric asks (on a seam as
   // well: a seam as long as the size fans slivers out of its ends on a thin tube).
   Want want_at(const Geometry& g, const std::vector<Side>& sides, const std::vector<double>& loops,
-               const Box_hierarchy& index, std::size_t k, const Vec3& p, const Vec2& uv, double arc,
-               double tol) const {
+               const Box_hierarchy& index, std::size_t k, const Vec3& p, const Vec2& uv,
+               double arc) const {
     Want w;
     const Point_3 q(p.x(), p.y(), p.z());
     const double now = CGAL::to_double(m_sizing.spacing(q));
     const double current = m_sizing.factor(arr(p));
     std::optional<Vec3> v;
     if (sides[k].obstacle)
-      v = across(sides, loops, index, k, p, arc, now / m_rule.across, tol);
+      v = across(sides, loops, index, k, p, arc, now / m_rule.across);
     if (v) {
       const double unit = base_length(p, *v);
-      const double f = std::max(m_rule.min_factor, m_rule.across * unit);
-      // Only where the size so far is coarser than the rule by a margin.
-      if (f < 0.9 * current) {
+      const double f = m_rule.across * unit;
+      // Only where the size so far is coarser than the rule by a margin. A strip narrower than
+      // the floor keeps its size: brought down to the floor it would hold as many slivers, only
+      // smaller and far more of them, and the fronts beside it would stall in the grading.
+      if (f >= m_rule.min_factor && f < 0.9 * current) {
         w.factor = f;
         w.width = v->norm();
         w.size = v->norm() / unit;
+        w.target = f * w.size;
       }
     }
     // Along the side's direction in the tangent plane: a chord leaves the surface where it
@@ -211,6 +222,7 @@ private:
       w.factor = f;
       w.width = std::max(w.width, along);
       w.size = base;
+      w.target = std::min(w.target, f * base);
     }
     return w;
   }
@@ -230,7 +242,6 @@ private:
       }
     Box_hierarchy index;
     index.build(std::move(boxes));
-    const double tol = CGAL::to_double(m_t.tolerance(f));
     Chain chain;
     for (std::size_t k = 0; k < sides.size(); ++k) {
       const Side& s = sides[k];
@@ -239,11 +250,12 @@ private:
         const double len = (s.b - s.a).norm();
         for (double t : {0.0, 0.5, 1.0}) {
           const Want x = want_at(g, sides, loops, index, k, s.a + t * (s.b - s.a),
-                                 s.ua + t * (s.ub - s.ua), s.arc + t * len, tol);
+                                 s.ua + t * (s.ub - s.ua), s.arc + t * len);
           if (x.factor < w.factor)
             w.factor = x.factor;
           w.width = std::max(w.width, x.width);
           w.size = std::max(w.size, x.size);
+          w.target = std::min(w.target, x.target);
         }
       }
       if (w.factor < 1 && chain.extends(s, w))
@@ -282,6 +294,7 @@ private:
       want.factor = std::min(want.factor, w.factor);
       want.width = std::max(want.width, w.width);
       want.size = std::max(want.size, w.size);
+      want.target = std::min(want.target, w.target);
       return true;
     }
     void flush(const Thin_strip_rule& rule, std::vector<Refinement_zone>& out) {
@@ -293,6 +306,7 @@ private:
       z.radius = want.width;
       z.factor = want.factor;
       z.reach = z.radius + (1 - want.factor) * want.size / rule.gradation;
+      z.min_size = want.target;
       out.push_back(z);
       points.clear();
     }
