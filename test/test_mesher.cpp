@@ -681,6 +681,35 @@ TEST_CASE("a curve's turns tighter than its tolerance gather no nodes", "[mesher
   CHECK(closest > 0.1 * tol);
 }
 
+TEST_CASE("a face's triangles fill its front exactly or the face is closed again",
+          "[mesher][robustness]") {
+  const std::vector<AFSM::internal::Face_node> nodes(
+      6, {AFSM::Vec2::Zero(), Vec3::Zero(), AFSM::internal::no_vertex, Vec3::UnitZ()});
+  // A square 0-1-2-3 with a centre node 4: four triangles fill it.
+  const std::vector<std::array<std::uint32_t, 2>> square{{0, 1}, {1, 2}, {2, 3}, {3, 0}};
+  std::vector<AFSM::internal::Triangle> fan{{0, 1, 4}, {1, 2, 4}, {2, 3, 4}, {3, 0, 4}};
+  CHECK(AFSM::internal::fills_front(nodes, fan, square));
+  auto without = fan;
+  without.pop_back(); // a gap
+  CHECK_FALSE(AFSM::internal::fills_front(nodes, without, square));
+  auto twice = fan;
+  twice.push_back(fan[0]); // a triangle laid twice
+  CHECK_FALSE(AFSM::internal::fills_front(nodes, twice, square));
+  auto outside = fan;
+  outside.push_back({1, 0, 5}); // beyond a side
+  outside.push_back({0, 5, 1});
+  CHECK_FALSE(AFSM::internal::fills_front(nodes, outside, square));
+  // A slit 4-5 across the square (a side and its reverse both on the front): a triangle on
+  // each of its sides.
+  const std::vector<std::array<std::uint32_t, 2>> slit{{0, 1}, {1, 2}, {2, 3},
+                                                       {3, 0}, {4, 5}, {5, 4}};
+  std::vector<AFSM::internal::Triangle> around{{0, 1, 5}, {0, 5, 4}, {1, 2, 5},
+                                               {0, 4, 3}, {2, 3, 4}, {2, 4, 5}};
+  CHECK(AFSM::internal::fills_front(nodes, around, slit));
+  around.pop_back();
+  CHECK_FALSE(AFSM::internal::fills_front(nodes, around, slit));
+}
+
 TEST_CASE("curves closer than their chords' sagitta are refined until the front is valid",
           "[mesher][robustness]") {
   // An annulus 0.001 wide whose circles start at different angles: at the size, the outer

@@ -16,6 +16,7 @@
 #include <CGAL/Advancing_front_surface_mesher/internal/Curve_discretizer.h>
 #include <CGAL/Advancing_front_surface_mesher/internal/Enhancer.h>
 #include <CGAL/Advancing_front_surface_mesher/internal/Face_geometry.h>
+#include <CGAL/Advancing_front_surface_mesher/internal/Face_mesh_border.h>
 #include <CGAL/Advancing_front_surface_mesher/internal/Front_crossings.h>
 #include <CGAL/Advancing_front_surface_mesher/internal/Front_triangulator.h>
 #include <CGAL/Advancing_front_surface_mesher/internal/Hole_closer.h>
@@ -163,6 +164,9 @@ public:
       rep.status = tri.run(mesh, front);
       if (rep.status == Face_status::front_stalled || rep.status == Face_status::step_limit)
         close_by_fallback(g, mesh, tri.remaining_sides(), front, rep);
+      if (rep.status == Face_status::meshed &&
+          !internal::fills_front(mesh.nodes, mesh.triangles, front))
+        close_whole_face(g, mesh, front, rep);
     }
     auto t1 = std::chrono::steady_clock::now();
     m_seconds_triangulate += std::chrono::duration<double>(t1 - t0).count();
@@ -506,6 +510,29 @@ private:
     rep.status = Face_status::meshed;
     rep.reason.clear();
     rep.fallback_sides = closed->size();
+  }
+
+  // A face whose triangles do not fill its front exactly (a gap between the front's triangles
+  // and the fallback's: the merged mesh would have free edges inside the face) is closed again
+  // from its initial front by the triangulation alone, or fails.
+  static void close_whole_face(const Geometry& g, Face_mesh& mesh, const Front& initial,
+                               Face_report& rep) {
+    mesh.nodes.resize(mesh.boundary_nodes);
+    mesh.triangles.clear();
+    internal::Hole_closer<Geometry> whole(g, mesh);
+    rep.fallback_nodes = 0;
+    rep.fallback_sides = 0;
+    if (whole.close(initial) && internal::fills_front(mesh.nodes, mesh.triangles, initial)) {
+      rep.fallback_nodes = whole.added_nodes();
+      rep.fallback_sides = initial.size();
+      return;
+    }
+    mesh.nodes.resize(mesh.boundary_nodes);
+    mesh.triangles.clear();
+    rep.status = Face_status::front_stalled;
+    rep.reason = "its triangles left gaps inside the face, and the constrained Delaunay "
+                 "triangulation of the whole face failed: " +
+                 (whole.failure().empty() ? std::string("it left gaps too") : whole.failure());
   }
 
   // Tries the triangle with the existing copies of its corners, then with a new copy of each
