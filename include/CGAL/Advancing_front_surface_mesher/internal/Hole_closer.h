@@ -198,8 +198,8 @@ private:
       if (add.empty())
         return true;
       for (const Vec2& uv : add) {
-        if (m_added >= limit)
-          return true;
+        if (m_added >= limit) // the faces the last insertions made are not marked yet
+          return mark(sides);
         const std::size_t before = m_cdt.number_of_vertices();
         const Vh v = m_cdt.insert(mapped(uv));
         if (m_cdt.number_of_vertices() == before)
