@@ -492,24 +492,32 @@ private:
   static void close_by_fallback(const Geometry& g, Face_mesh& mesh, const Front& open,
                                 const Front& initial, Face_report& rep) {
     internal::Hole_closer<Geometry> closer(g, mesh);
-    const Front* closed = &open;
-    if (!closer.close(open)) {
-      mesh.nodes.resize(mesh.boundary_nodes);
-      mesh.triangles.clear();
-      internal::Hole_closer<Geometry> whole(g, mesh);
-      if (!whole.close(initial)) {
-        rep.reason +=
-            "; the constrained Delaunay fallback could not close the face: " + whole.failure();
-        return;
-      }
-      closed = &initial;
-      rep.fallback_nodes = whole.added_nodes();
-    } else {
+    std::string why;
+    if (closer.close(open)) {
       rep.fallback_nodes = closer.added_nodes();
+      rep.fallback_sides = open.size();
+    } else if (!close_whole(g, mesh, initial, rep, why)) {
+      rep.reason += "; the constrained Delaunay fallback could not close the face: " + why;
+      return;
     }
     rep.status = Face_status::meshed;
     rep.reason.clear();
-    rep.fallback_sides = closed->size();
+  }
+
+  // The whole face closed by the constrained Delaunay triangulation from its initial front
+  // (the mesh reset to its boundary nodes first); `why` says why not.
+  static bool close_whole(const Geometry& g, Face_mesh& mesh, const Front& initial,
+                          Face_report& rep, std::string& why) {
+    mesh.nodes.resize(mesh.boundary_nodes);
+    mesh.triangles.clear();
+    internal::Hole_closer<Geometry> whole(g, mesh);
+    if (!whole.close(initial)) {
+      why = whole.failure();
+      return false;
+    }
+    rep.fallback_nodes = whole.added_nodes();
+    rep.fallback_sides = initial.size();
+    return true;
   }
 
   // A face whose triangles do not fill its front exactly (a gap between the front's triangles
@@ -517,22 +525,18 @@ private:
   // from its initial front by the triangulation alone, or fails.
   static void close_whole_face(const Geometry& g, Face_mesh& mesh, const Front& initial,
                                Face_report& rep) {
+    std::string why;
+    if (close_whole(g, mesh, initial, rep, why) &&
+        internal::fills_front(mesh.nodes, mesh.triangles, initial))
+      return;
     mesh.nodes.resize(mesh.boundary_nodes);
     mesh.triangles.clear();
-    internal::Hole_closer<Geometry> whole(g, mesh);
     rep.fallback_nodes = 0;
     rep.fallback_sides = 0;
-    if (whole.close(initial) && internal::fills_front(mesh.nodes, mesh.triangles, initial)) {
-      rep.fallback_nodes = whole.added_nodes();
-      rep.fallback_sides = initial.size();
-      return;
-    }
-    mesh.nodes.resize(mesh.boundary_nodes);
-    mesh.triangles.clear();
     rep.status = Face_status::front_stalled;
     rep.reason = "its triangles left gaps inside the face, and the constrained Delaunay "
                  "triangulation of the whole face failed: " +
-                 (whole.failure().empty() ? std::string("it left gaps too") : whole.failure());
+                 (why.empty() ? std::string("it left gaps too") : why);
   }
 
   // Tries the triangle with the existing copies of its corners, then with a new copy of each
