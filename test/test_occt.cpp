@@ -243,6 +243,31 @@ TEST_CASE("unsewn faces are sewn so that their meshes conform", "[occt]") {
   CHECK(r.boundary_edges == 0);
 }
 
+TEST_CASE("wireframe beside the faces sets no size", "[occt][rasterization]") {
+  // A 2 x 3 x 4 box and, in the same file, a construction edge two million long: the sizes
+  // follow the box, not the edge (taken with it, the relative sizes are a million times too
+  // coarse and the automatic size's background asks for more cells than it may hold).
+  BRep_Builder b;
+  TopoDS_Compound c;
+  b.MakeCompound(c);
+  b.Add(c, BRepPrimAPI_MakeBox(2, 3, 4).Shape());
+  b.Add(c, BRepBuilderAPI_MakeEdge(gp_Pnt(-1e6, 0, 0), gp_Pnt(1e6, 0, 0)).Edge());
+  const std::string path = "afsm_test_wireframe.brep";
+  BRepTools::Write(c, path.c_str());
+  const AFSM::Cad_model m = AFSM::read_cad_model(path);
+  std::remove(path.c_str());
+  CHECK(m.diagonal == Approx(std::sqrt(29.0)).epsilon(1e-3));
+  const Traits brep(m.shape);
+  const AFSM::Rasterization_parameters p{m.diagonal / 500, m.diagonal / 40, 0.26};
+  const AFSM::Brep_rasterization r = AFSM::rasterize_brep(brep, p);
+  CHECK(r.curve_boxes > 0);
+  const CGAL::Bbox_3 e = AFSM::raster_extent(r);
+  CHECK(e.xmin() > -1);
+  CHECK(e.xmax() < 3);
+  const auto bg = AFSM::make_cartesian_background<K>(r, p.max_length, 0.3);
+  CHECK(bg.spacing(K::Point_3(1, 1.5, 2)) <= p.max_length + 1e-9);
+}
+
 TEST_CASE("a cavity touching the outer shell is found and removed; one inside is kept", "[occt]") {
   // A 10 mm cube with two cavities: one strictly inside, one sharing the plane x = 0.
   const TopoDS_Shape outer = BRepPrimAPI_MakeBox(10, 10, 10).Shape();

@@ -162,6 +162,11 @@ public:
       internal::Front_triangulator<Geometry, Priority, Visitor> tri(g, m_priority, m_visitor, o,
                                                                     rep);
       rep.status = tri.run(mesh, front);
+      // A stalled front's holes are refined by the fallback first: closed from their own nodes
+      // alone they come out as fans of slivers across the hole.
+      if (rep.status == Face_status::front_stalled &&
+          !close_holes(g, mesh, tri.remaining_sides(), rep))
+        rep.status = tri.force_holes();
       if (rep.status == Face_status::front_stalled || rep.status == Face_status::step_limit)
         close_by_fallback(g, mesh, tri.remaining_sides(), front, rep);
       if (rep.status == Face_status::meshed &&
@@ -491,17 +496,26 @@ private:
   // keeps its failure when even that fails.
   static void close_by_fallback(const Geometry& g, Face_mesh& mesh, const Front& open,
                                 const Front& initial, Face_report& rep) {
-    internal::Hole_closer<Geometry> closer(g, mesh);
     std::string why;
-    if (closer.close(open)) {
-      rep.fallback_nodes = closer.added_nodes();
-      rep.fallback_sides = open.size();
-    } else if (!close_whole(g, mesh, initial, rep, why)) {
+    if (!close_holes(g, mesh, open, rep) && !close_whole(g, mesh, initial, rep, why)) {
       rep.reason += "; the constrained Delaunay fallback could not close the face: " + why;
       return;
     }
     rep.status = Face_status::meshed;
     rep.reason.clear();
+  }
+
+  // The holes on the left of `open` closed by the constrained Delaunay triangulation; the face
+  // is meshed then. False, the mesh untouched, where the triangulation cannot keep them.
+  static bool close_holes(const Geometry& g, Face_mesh& mesh, const Front& open, Face_report& rep) {
+    internal::Hole_closer<Geometry> closer(g, mesh);
+    if (!closer.close(open))
+      return false;
+    rep.fallback_nodes = closer.added_nodes();
+    rep.fallback_sides = open.size();
+    rep.status = Face_status::meshed;
+    rep.reason.clear();
+    return true;
   }
 
   // The whole face closed by the constrained Delaunay triangulation from its initial front

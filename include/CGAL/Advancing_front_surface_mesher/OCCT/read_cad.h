@@ -160,9 +160,14 @@ inline std::size_t free_edges(const TopoDS_Shape& s) {
   return n;
 }
 
+// The faces' box: what is meshed sets the sizes, not the wireframe a file may carry beside it
+// (construction edges of a frame a million units wide around a part of a hundred).
 inline double diagonal(const TopoDS_Shape& s) {
   Bnd_Box box;
-  BRepBndLib::Add(s, box);
+  for (TopExp_Explorer e(s, TopAbs_FACE); e.More(); e.Next())
+    BRepBndLib::Add(e.Current(), box);
+  if (box.IsVoid())
+    BRepBndLib::Add(s, box);
   if (box.IsVoid())
     return 0;
   double x0, y0, z0, x1, y1, z1;

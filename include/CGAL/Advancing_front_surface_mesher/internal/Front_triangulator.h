@@ -157,37 +157,55 @@ public:
       add_side(s[0], s[1]);
     // Each step makes a triangle or defers a side, so a face that needs many times the steps
     // its metric asks for is looping: the budget bounds its time.
-    const std::size_t max_steps =
-        m_opt.max_steps
-            ? m_opt.max_steps
-            : std::size_t(std::min(20 * expected_triangles(), 1e12)) + 100 * sides.size() + 20000;
+    m_max_steps = m_opt.max_steps ? m_opt.max_steps
+                                  : std::size_t(std::min(20 * expected_triangles(), 1e12)) +
+                                        100 * sides.size() + 20000;
+    return advance_front();
+  }
+
+  /// After run() stalled: the loops of up to forced_hole sides are closed from their own nodes
+  /// whatever the shape (a strip thinner than the size leaves no other way), and the front goes
+  /// on; a second stall is final. For the holes the constrained Delaunay fallback could not
+  /// close: it refines a hole with interior nodes, this does not.
+  Face_status force_holes() {
+    if (m_hole_limit == forced_hole)
+      return Face_status::front_stalled;
+    m_hole_limit = forced_hole;
+    requeue_deferred();
+    return advance_front();
+  }
+
+  /// The front sides still open, each with the region to close on its left.
+  /// The front sides still open, each with the region to close on its left.
+  std::vector<std::array<std::uint32_t, 2>> remaining_sides() const {
+    std::vector<std::array<std::uint32_t, 2>> r;
+    for (const Side& s : m_sides)
+      if (s.alive)
+        r.push_back({s.a, s.b});
+    return r;
+  }
+
+private:
+  // Steps until the front is closed, the budget is spent or no side advances in a whole pass
+  // (a stall: the sides left are in m_deferred).
+  Face_status advance_front() {
     // Steps cost more where the front is tangled (candidates by the hundred, 3D tests): the
     // work they do is bounded too, by what ten candidates a step would cost. Counted, not
     // timed, so that the same input stops at the same place on any machine.
-    const std::size_t max_work = 10 * max_steps;
-    std::vector<std::uint32_t> deferred;
-    std::size_t progress_mark = 0;
+    const std::size_t max_work = 10 * m_max_steps;
+    std::size_t progress_mark = m_mesh->triangles.size();
     while (m_alive_sides > 0) {
       if (m_visitor.stop_requested())
         return Face_status::stopped;
       if (m_heap.empty()) {
-        if (deferred.empty())
+        if (m_deferred.empty())
           break;
         if (m_mesh->triangles.size() == progress_mark) {
-          // No side advanced in a whole pass: once, the loops of up to forced_hole sides are
-          // closed from their own nodes whatever the shape (a strip thinner than the size
-          // leaves no other way); a second stall is final.
-          if (m_hole_limit == forced_hole) {
-            describe_stall(deferred);
-            return Face_status::front_stalled;
-          }
-          m_hole_limit = forced_hole;
+          describe_stall();
+          return Face_status::front_stalled;
         }
         progress_mark = m_mesh->triangles.size();
-        for (std::uint32_t s : deferred)
-          if (m_sides[s].alive)
-            push(s);
-        deferred.clear();
+        requeue_deferred();
         continue;
       }
       if (m_heap.size() > 4 * m_alive_sides + 1024)
@@ -196,8 +214,8 @@ public:
       m_heap.pop();
       if (!m_sides[sid].alive)
         continue; // a side is in the heap at most once: pushed when created or re-queued
-      if (++m_steps > max_steps) {
-        m_report.reason = "more than " + std::to_string(max_steps) + " steps";
+      if (++m_steps > m_max_steps) {
+        m_report.reason = "more than " + std::to_string(m_max_steps) + " steps";
         return Face_status::step_limit;
       }
       if (m_work > max_work) {
@@ -214,22 +232,19 @@ public:
       if (!done && (done = close_small_hole(sid)))
         ++m_report.relaxations;
       if (!done)
-        deferred.push_back(sid);
+        m_deferred.push_back(sid);
       m_visitor.on_front_size(m_g.face(), m_mesh->triangles.size(), m_alive_sides);
     }
     return m_alive_sides == 0 ? Face_status::meshed : Face_status::front_stalled;
   }
 
-  /// The front sides still open, each with the region to close on its left.
-  std::vector<std::array<std::uint32_t, 2>> remaining_sides() const {
-    std::vector<std::array<std::uint32_t, 2>> r;
-    for (const Side& s : m_sides)
-      if (s.alive)
-        r.push_back({s.a, s.b});
-    return r;
+  void requeue_deferred() {
+    for (std::uint32_t s : m_deferred)
+      if (m_sides[s].alive)
+        push(s);
+    m_deferred.clear();
   }
 
-private:
   struct Side {
     std::uint32_t a, b;
     bool alive;
@@ -241,7 +256,7 @@ private:
     double search, quality, cos_normal, corner_cos_normal, clearance, node_clearance;
   };
   static constexpr std::size_t max_candidates = 128;
-  // The largest loop closed from its own nodes: always, and once the front has stalled.
+  // The largest loop closed from its own nodes: always, and in force_holes().
   static constexpr std::size_t small_hole = 6, forced_hole = 256;
   std::size_t m_hole_limit = small_hole;
   static constexpr Level levels[3] = {{1.6, 0.30, 0.30, 0.5, 0.45, 0.72},
@@ -471,7 +486,6 @@ private:
 
   bool valid(std::uint32_t a, std::uint32_t b, std::uint32_t c, const Level& lv,
              const Local_metric& lm, double r, bool is_new) {
-    const Eigen::Matrix2d& m = lm.uv;
     const Vec2 &A = node(a).uv, &B = node(b).uv, &C = node(c).uv;
     if (!left_turn(A, B, C))
       return false;
@@ -503,18 +517,21 @@ private:
     const bool ac_closes = find_side(c, a) != no_id, cb_closes = find_side(b, c) != no_id;
     if (!topologically_valid(a, b, c, ac_closes, cb_closes))
       return false;
-    if (is_new && !clearance_ok(c, m, r, lv))
+    // Where the parametrization is distorted, 2D and 3D can disagree (paper section 3):
+    // clearances are measured in 3D there (on a sheared patch the side's uv metric misjudges
+    // lengths a side away, and every closing triangle would reach across).
+    const bool in_3d = needs_3d_check(a, b, c, lm);
+    if (is_new && !clearance_ok(c, lm, in_3d, r, lv))
       return false;
     // No front node next to a new edge either: passing that close would leave a sliver pocket
     // in the front (rows of nodes on symmetric surfaces are exactly collinear).
-    if (!ac_closes && !edge_clear(a, c, m, r, lv))
+    if (!ac_closes && !edge_clear(a, c, lm, in_3d, r, lv))
       return false;
-    if (!cb_closes && !edge_clear(c, b, m, r, lv))
+    if (!cb_closes && !edge_clear(c, b, lm, in_3d, r, lv))
       return false;
-    // Where the parametrization is distorted, 2D and 3D can disagree (paper section 3): the new
-    // edges must also keep a 3D distance from the nearby front sides, and the triangle must cut
-    // none of the face's triangles.
-    if (needs_3d_check(a, b, c, lm)) {
+    // There too the new edges must keep a 3D distance from the nearby front sides, and the
+    // triangle must cut none of the face's triangles.
+    if (in_3d) {
       if (!clear_in_3d(a, b, c, ac_closes, cb_closes, lo, hi) || !clear_of_triangles(a, b, c)) {
         ++m_report.rejected_3d;
         return false;
@@ -724,26 +741,56 @@ private:
     return ok;
   }
 
-  bool edge_clear(std::uint32_t i, std::uint32_t j, const Eigen::Matrix2d& m, double r,
+  // Where the metric units are 1: the parameter plane mapped by the factor of the side's uv
+  // metric, or, where the parametrization is distorted (the side's uv metric is wrong a length
+  // away), the 3D chords mapped by its 3D metric.
+  struct Clearance_space {
+    Eigen::Matrix2d uv;
+    Eigen::Matrix3d xyz;
+    bool in_3d;
+  };
+  Clearance_space clearance_space(const Local_metric& lm, bool in_3d) const {
+    return {Eigen::Matrix2d(Eigen::LLT<Eigen::Matrix2d>(lm.uv).matrixL()).transpose(),
+            in_3d ? Eigen::Matrix3d(Eigen::LLT<Eigen::Matrix3d>(lm.xyz).matrixU())
+                  : Eigen::Matrix3d::Zero(),
+            in_3d};
+  }
+  Vec3 mapped(const Clearance_space& sp, std::uint32_t i) const {
+    if (sp.in_3d)
+      return sp.xyz * node(i).point;
+    const Vec2 x = sp.uv * node(i).uv;
+    return Vec3(x.x(), x.y(), 0);
+  }
+  // The parameter box that holds the points within `reach` metric units of the box [lo, hi];
+  // doubled where distances are taken in 3D, the uv metric only estimating them there.
+  static std::pair<Vec2, Vec2> search_box(const Vec2& lo, const Vec2& hi, const Local_metric& lm,
+                                          double reach, bool in_3d) {
+    const Eigen::Matrix2d mi = lm.uv.inverse();
+    const Vec2 ext = (in_3d ? 2.0 : 1.0) * reach *
+                     Vec2(std::sqrt(std::max(mi(0, 0), 0.0)), std::sqrt(std::max(mi(1, 1), 0.0)));
+    return {lo - ext, hi + ext};
+  }
+  static double point_segment_distance(const Vec3& x, const Vec3& p, const Vec3& q) {
+    const Vec3 pq = q - p;
+    const double t = std::clamp((x - p).dot(pq) / std::max(pq.squaredNorm(), 1e-300), 0.0, 1.0);
+    return (p + t * pq - x).norm();
+  }
+
+  // No front node next to the new edge (i, j).
+  bool edge_clear(std::uint32_t i, std::uint32_t j, const Local_metric& lm, bool in_3d, double r,
                   const Level& lv) {
     const double need = 0.5 * lv.clearance * r;
-    const Eigen::Matrix2d mi = m.inverse();
-    const Vec2 ext(need * std::sqrt(std::max(mi(0, 0), 0.0)),
-                   need * std::sqrt(std::max(mi(1, 1), 0.0)));
+    const Clearance_space sp = clearance_space(lm, in_3d);
     const Vec2 &I = node(i).uv, &J = node(j).uv;
-    const Eigen::Matrix2d lt =
-        Eigen::Matrix2d(Eigen::LLT<Eigen::Matrix2d>(m).matrixL()).transpose();
-    const Vec2 P = lt * I, Q = lt * J, pq = Q - P;
+    const Vec3 P = mapped(sp, i), Q = mapped(sp, j);
+    const auto [lo, hi] = search_box(I.cwiseMin(J), I.cwiseMax(J), lm, need, in_3d);
     bool ok = true;
     m_grid.for_nodes(
-        I.cwiseMin(J) - ext, I.cwiseMax(J) + ext, [&](std::uint32_t k) { return m_degree[k] > 0; },
+        lo, hi, [&](std::uint32_t k) { return m_degree[k] > 0; },
         [&](std::uint32_t k) {
-          if (!ok || k == i || k == j)
-            return;
-          const Vec2 X = lt * node(k).uv;
-          const double t =
-              std::clamp((X - P).dot(pq) / std::max(pq.squaredNorm(), 1e-300), 0.0, 1.0);
-          if ((P + t * pq - X).norm() < need)
+          // In 3D the other copies of a seam node are the node itself.
+          if (ok && k != i && k != j && !(in_3d && (same_vertex(k, i) || same_vertex(k, j))) &&
+              point_segment_distance(mapped(sp, k), P, Q) < need)
             ok = false;
         });
     return ok;
@@ -758,36 +805,28 @@ private:
   }
 
   // A new node keeps a distance from the front: from its nodes and sides, in the metric.
-  bool clearance_ok(std::uint32_t c, const Eigen::Matrix2d& m, double r, const Level& lv) {
+  bool clearance_ok(std::uint32_t c, const Local_metric& lm, bool in_3d, double r,
+                    const Level& lv) {
     const double need = lv.clearance * r; // metric units
     const double need_node = lv.node_clearance * r;
-    const double far = std::max(need, need_node);
-    const Eigen::Matrix2d mi = m.inverse();
-    const Vec2 ext(far * std::sqrt(std::max(mi(0, 0), 0.0)),
-                   far * std::sqrt(std::max(mi(1, 1), 0.0)));
-    const Vec2 C = node(c).uv;
-    const Eigen::LLT<Eigen::Matrix2d> llt(m);
-    const Eigen::Matrix2d lt = Eigen::Matrix2d(llt.matrixL()).transpose();
-    const Vec2 Cn = lt * C;
+    const Clearance_space sp = clearance_space(lm, in_3d);
+    const Vec2& C = node(c).uv;
+    const Vec3 Cn = mapped(sp, c);
+    const auto [lo, hi] = search_box(C, C, lm, std::max(need, need_node), in_3d);
     bool ok = true;
     m_grid.for_nodes(
-        C - ext, C + ext, [&](std::uint32_t i) { return m_degree[i] > 0; },
+        lo, hi, [&](std::uint32_t i) { return m_degree[i] > 0; },
         [&](std::uint32_t i) {
-          if (ok && i != c && (lt * node(i).uv - Cn).norm() < need_node)
+          if (ok && i != c && (mapped(sp, i) - Cn).norm() < need_node)
             ok = false;
         });
     if (!ok)
       return false;
     m_grid.for_sides(
-        C - ext, C + ext, [&](std::uint32_t s) { return m_sides[s].alive; },
+        lo, hi, [&](std::uint32_t s) { return m_sides[s].alive; },
         [&](std::uint32_t s) {
-          if (!ok)
-            return;
-          const Vec2 P = lt * node(m_sides[s].a).uv, Q = lt * node(m_sides[s].b).uv;
-          const Vec2 pq = Q - P;
-          const double t =
-              std::clamp((Cn - P).dot(pq) / std::max(pq.squaredNorm(), 1e-300), 0.0, 1.0);
-          if ((P + t * pq - Cn).norm() < need)
+          if (ok &&
+              point_segment_distance(Cn, mapped(sp, m_sides[s].a), mapped(sp, m_sides[s].b)) < need)
             ok = false;
         });
     return ok;
@@ -810,7 +849,8 @@ private:
     m_visitor.on_triangle_created(m_g.face(), a, b, c);
   }
 
-  void describe_stall(const std::vector<std::uint32_t>& deferred) {
+  void describe_stall() {
+    const std::vector<std::uint32_t>& deferred = m_deferred;
     std::size_t open = 0;
     const Side* first = nullptr;
     for (std::uint32_t s : deferred)
@@ -862,8 +902,10 @@ private:
   std::vector<std::pair<double, std::uint32_t>> m_cand; // reused: no allocation per step
   std::size_t m_alive_sides = 0;
   std::size_t m_steps = 0;
-  std::size_t m_work = 0;   // candidates gathered and triangles tested in 3D
-  double m_side_length = 1; // the initial front's mean side length in 3D
+  std::size_t m_max_steps = 0;
+  std::vector<std::uint32_t> m_deferred; // sides no level could advance in this pass
+  std::size_t m_work = 0;                // candidates gathered and triangles tested in 3D
+  double m_side_length = 1;              // the initial front's mean side length in 3D
   Triangle_hash_3 m_tri_index;
   bool m_tri_indexed = false;
 };
