@@ -219,7 +219,7 @@ private:
     if constexpr (Has_curvature_aspect<Sizing>::value)
       return m_s.curvature_aspect();
     else
-      return default_curvature_aspect;
+      return max_curvature_stretch;
   }
 
   const Traits& m_t;
