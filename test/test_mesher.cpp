@@ -1094,23 +1094,28 @@ TEST_CASE("a tube thinner than the size has no sliver along its seam", "[mesher]
   require_no_sliver(AFSM::make_cylinder(0.1, 10), 1.0);
 }
 
-TEST_CASE("a strip whose parametrization shears along it has no sliver", "[mesher][quality]") {
-  // A plane strip 20 long and 3 wide, u along it: x = 20 u on one side, 20 (0.1 u + 0.9 u^3)
-  // on the other, so that the lines u = const lean up to 7 lengths along the strip. The
-  // side's uv metric then misjudges distances a length away: a new node's clearance from the
-  // front is measured in 3D there, else every closing triangle reaches across the strip.
-  const double bottom[4] = {0, 20.0 / 3, 40.0 / 3, 20}, top[4] = {0, 2.0 / 3, 4.0 / 3, 20};
-  std::vector<Vec3> pts;
-  for (int i = 0; i < 4; ++i)
-    for (double y : {0.0, 3.0})
-      pts.emplace_back(y == 0 ? bottom[i] : top[i], y, 0.0);
-  const AFSM::Brep_3 strip = AFSM::make_nurbs_patch(
-      AFSM::Nurbs_surface(3, {0, 0, 0, 0, 1, 1, 1, 1}, 1, {0, 0, 1, 1}, 4, 2, pts));
-  const Traits t(strip);
-  Output o;
-  mesh_into(t, 1.0, o);
-  REQUIRE(o.result.is_success());
-  const auto [poor, worst] = poor_triangles(o.mesh, 0.3);
-  INFO(o.mesh.number_of_faces() << " triangles, worst gamma " << worst);
-  CHECK(poor == 0);
+TEST_CASE("a strip whose parametrization shears along it keeps its triangles' shape",
+          "[mesher][quality]") {
+  // A plane strip two target lengths wide, u along it: x = L u on one side, L (a u + (1 - a)
+  // u^3) on the other, so that the lines u = const lean up to a third of L along the strip.
+  // The side's uv metric misjudges distances a length away there: measured in it, a new node's
+  // clearance from the front is refused and the front closes with far nodes (worst gamma 0.40
+  // to 0.74); measured in 3D, the strip keeps two rows of near-equilateral triangles.
+  for (double length : {20.0, 40.0})
+    for (double a : {0.1, 0.02}) {
+      INFO("strip of length " << length << ", a = " << a);
+      const double bottom[4] = {0, length / 3, 2 * length / 3, length};
+      const double top[4] = {0, length * a / 3, 2 * length * a / 3, length};
+      std::vector<Vec3> pts;
+      for (int i = 0; i < 4; ++i)
+        for (double y : {0.0, 2.0})
+          pts.emplace_back(y == 0 ? bottom[i] : top[i], y, 0.0);
+      const AFSM::Brep_3 strip = AFSM::make_nurbs_patch(
+          AFSM::Nurbs_surface(3, {0, 0, 0, 0, 1, 1, 1, 1}, 1, {0, 0, 1, 1}, 4, 2, pts));
+      const Traits t(strip);
+      Output o;
+      mesh_into(t, 1.0, o);
+      REQUIRE(o.result.is_success());
+      CHECK(poor_triangles(o.mesh, 0.75).first == 0);
+    }
 }
