@@ -176,7 +176,6 @@ public:
   }
 
   /// The front sides still open, each with the region to close on its left.
-  /// The front sides still open, each with the region to close on its left.
   std::vector<std::array<std::uint32_t, 2>> remaining_sides() const {
     std::vector<std::array<std::uint32_t, 2>> r;
     for (const Side& s : m_sides)
@@ -750,10 +749,10 @@ private:
     bool in_3d;
   };
   Clearance_space clearance_space(const Local_metric& lm, bool in_3d) const {
+    if (in_3d)
+      return {Eigen::Matrix2d::Zero(), Eigen::LLT<Eigen::Matrix3d>(lm.xyz).matrixU(), true};
     return {Eigen::Matrix2d(Eigen::LLT<Eigen::Matrix2d>(lm.uv).matrixL()).transpose(),
-            in_3d ? Eigen::Matrix3d(Eigen::LLT<Eigen::Matrix3d>(lm.xyz).matrixU())
-                  : Eigen::Matrix3d::Zero(),
-            in_3d};
+            Eigen::Matrix3d::Zero(), false};
   }
   Vec3 mapped(const Clearance_space& sp, std::uint32_t i) const {
     if (sp.in_3d)
@@ -770,10 +769,9 @@ private:
                      Vec2(std::sqrt(std::max(mi(0, 0), 0.0)), std::sqrt(std::max(mi(1, 1), 0.0)));
     return {lo - ext, hi + ext};
   }
+  // A point's distance to a segment: the segment distance from a degenerate one.
   static double point_segment_distance(const Vec3& x, const Vec3& p, const Vec3& q) {
-    const Vec3 pq = q - p;
-    const double t = std::clamp((x - p).dot(pq) / std::max(pq.squaredNorm(), 1e-300), 0.0, 1.0);
-    return (p + t * pq - x).norm();
+    return segment_distance(x, x, p, q);
   }
 
   // No front node next to the new edge (i, j).
