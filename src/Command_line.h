@@ -199,8 +199,7 @@ inline po::options_description mesh_option_descriptions(Mesh_options& o, std::st
       "ideal-point", po::value(&o.ideal_point)->default_value(o.ideal_point),
       "ideal-point method: improved or standard")("no-enhance", "skip edge swaps and smoothing")(
       "thin-refinement", "bring the size down across faces narrower than it (at most twice "
-                         "their width), along boundaries to the faces' curvature, and keep "
-                         "curvature-refined triangles at most twice as long as wide (experimental: "
+                         "their width) (experimental: "
                          "fewer slivers, more triangles)")(
       "check-3d", "check every new triangle against its face's mesh in 3D (by default only "
                   "where the parametrization is distorted)")(

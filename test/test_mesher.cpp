@@ -1027,11 +1027,11 @@ std::pair<std::size_t, double> poor_triangles(const Mesh& m, double g) {
   return {n, worst};
 }
 
-void require_no_sliver(const AFSM::Brep_3& shape, double h) {
+void require_no_sliver(const AFSM::Brep_3& shape, double h, bool thin_rule = true) {
   const Traits t(shape);
   REQUIRE(AFSM::validate_brep(t).is_valid());
   Output o;
-  mesh_into(t, h, o, NP::refine_thin_faces(true));
+  mesh_into(t, h, o, NP::refine_thin_faces(thin_rule));
   REQUIRE(o.result.is_success());
   CHECK(CGAL::is_valid_polygon_mesh(o.mesh));
   CHECK(o.result.nonmanifold_edges == 0);
@@ -1085,13 +1085,40 @@ TEST_CASE("a thin annulus has no sliver", "[mesher][quality]") {
 }
 
 TEST_CASE("a fillet of radius h / 10 between two planes has no sliver", "[mesher][quality]") {
-  require_no_sliver(make_fillet(0.1, 4, 4), 1.0);
+  // With the default options too: the curvature bounds the triangles' length along the fillet,
+  // and its straight edges follow (the size alone would cut them in four).
+  for (bool thin_rule : {false, true}) {
+    INFO("thin-face rule " << thin_rule);
+    require_no_sliver(make_fillet(0.1, 4, 4), 1.0, thin_rule);
+  }
 }
 
 TEST_CASE("a tube thinner than the size has no sliver along its seam", "[mesher][quality]") {
   // Ten target lengths long, a fifth of one across: the seam is a straight line that the size
   // alone would cut in ten, against triangles a twentieth of a length wide around the tube.
-  require_no_sliver(AFSM::make_cylinder(0.1, 10), 1.0);
+  const AFSM::Brep_3 tube = AFSM::make_cylinder(0.1, 10);
+  require_no_sliver(tube, 1.0);
+  // Without the thin-face rule too, where the seam follows the tube's curvature: no sliver on
+  // the tube itself. (Its caps, ten-sided disks far smaller than the size, then get a fan of
+  // slivers.)
+  const Traits t(tube);
+  Output o;
+  mesh_into(t, 1.0, o);
+  REQUIRE(o.result.is_success());
+  std::size_t poor = 0, side = 0;
+  for (auto f : o.mesh.faces()) {
+    std::array<Vec3, 3> p;
+    int k = 0;
+    for (auto v : CGAL::vertices_around_face(o.mesh.halfedge(f), o.mesh))
+      p[k++] = Vec3(o.mesh.point(v).x(), o.mesh.point(v).y(), o.mesh.point(v).z());
+    const double z = (p[0].z() + p[1].z() + p[2].z()) / 3;
+    if (z > 1e-9 && z < 10 - 1e-9) {
+      ++side;
+      poor += AFSM::internal::gamma_quality(p[0], p[1], p[2]) < 0.3;
+    }
+  }
+  CHECK(side > 100);
+  CHECK(poor == 0);
 }
 
 TEST_CASE("a strip whose parametrization shears along it keeps its triangles' shape",

@@ -127,7 +127,7 @@ TEST_CASE("a size with stretching directions gives triangles of that ratio and d
 
 TEST_CASE("a tube far thinner than the size is meshed closed, along its axis", "[metric][mesher]") {
   // Circumference 0.31 at size 0.5: the elements across follow the curvature (36 degrees
-  // each), the ones along it stay longer, within a stretch of 10.
+  // each), the ones along it stay longer, within a stretch of 2.
   const AFSM::Brep_3 b = AFSM::make_cylinder(0.05, 2);
   const Traits t(b);
   Mesh m;

@@ -269,10 +269,9 @@ void check_sizing(const Sizing& sizing) {
 ///   \cgalParamNBegin{repair_intersections} `false`: no intersection check nor repair after
 ///     the merge (default `true`). \cgalParamNEnd
 ///   \cgalParamNBegin{refine_thin_faces} `true`: across faces narrower than the size, the size
-///     follows their width (at most twice the width across, in the size's metric), the size along
-///     a face's boundary follows the face's own metric there, and the curvature refines faces
-///     with triangles at most twice as long as wide (default `false`: it does not yet keep
-///     every mesh free of self-intersections, see the package's notes). \cgalParamNEnd
+///     follows their width (at most twice the width across, in the size's metric), and the size
+///     along a face's boundary follows the face's own metric there (default `false`: it does not
+///     yet keep every mesh free of self-intersections, see the package's notes). \cgalParamNEnd
 ///   \cgalParamNBegin{visitor} a model of `AdvancingFrontMesherVisitor`. \cgalParamNEnd
 ///   \cgalParamNBegin{verbose} print a summary to `std::cerr` (default `false`). \cgalParamNEnd
 /// \cgalNamedParamsEnd
@@ -368,7 +367,6 @@ Mesher_result advancing_front_surface_mesh(const BRepTraits& brep, const Sizing&
   const auto t0 = clock::now();
   mesher.discretize_curves();
   if (choose_parameter(get_parameter(np, internal_np::refine_thin_faces), false)) {
-    refined.set_curvature_aspect(internal::isotropic_curvature_aspect);
     internal::refine_thin_faces(brep, mesher, refined, faces, result);
   }
   result.boundary_splits = mesher.boundary_splits();

@@ -40,6 +40,7 @@
 #include <type_traits>
 #include <unordered_set>
 #include <limits>
+#include <optional>
 #include <vector>
 
 namespace CGAL {
@@ -104,9 +105,11 @@ public:
     m_num.number_of_vertices = m_brep.number_of_vertices();
     m_num.vertex = internal::pole_vertex_ids(m_brep);
     const std::vector<std::size_t> min_segments = internal::minimum_segments(m_brep);
+    std::vector<std::optional<Geometry>> faces(m_brep.number_of_faces());
     for (auto e : m_brep.edges())
       m_num.edges.push_back(
-          bounds_a_face(e) ? internal::discretize_edge(m_brep, e, m_sizing, min_segments[e.id()])
+          bounds_a_face(e) ? internal::discretize_edge(m_brep, e, m_sizing, min_segments[e.id()],
+                                                       density_along_faces(e, faces))
                            : unused_edge(e));
     number_boundary_nodes();
     m_discretized = true;
@@ -371,6 +374,31 @@ public:
   }
 
 private:
+  // Nodes per unit length along an edge where its faces' curvature asks for shorter triangles
+  // than the size (a small fillet, a thin tube's seam): a boundary segment as long as the size
+  // beside triangles a fraction of it fans slivers into the face.
+  auto density_along_faces(typename BRepTraits::Edge_index e,
+                           std::vector<std::optional<Geometry>>& faces) const {
+    for (auto c : m_brep.coedges(e)) {
+      auto& g = faces[m_brep.face(c).id()];
+      if (!g)
+        g.emplace(m_brep, m_brep.face(c), m_sizing);
+    }
+    return [this, e, &faces](double t, const Vec3& tangent) {
+      double density = 0;
+      for (auto c : m_brep.coedges(e)) {
+        const Geometry& g = *faces[m_brep.face(c).id()];
+        if (!g.follows_curvature())
+          continue;
+        const auto p = m_brep.parameter_point(c, t);
+        const internal::Local_metric lm =
+            g.local_metric(Vec2(CGAL::to_double(p.x()), CGAL::to_double(p.y())));
+        if (lm.anisotropic)
+          density = std::max(density, std::sqrt(std::max(tangent.dot(lm.xyz * tangent), 0.0)));
+      }
+      return density;
+    };
+  }
   // Edges of no face (construction lines, wires of a drawing, often unbounded) are not meshed:
   // their ends only.
   bool bounds_a_face(typename BRepTraits::Edge_index e) const {

@@ -195,7 +195,8 @@ public:
   const Base& base() const { return *m_base; }
 
   /// How much longer than wide a triangle may be where only the surface's curvature asks for
-  /// a smaller size (10 by default; the thin-face rule sets 2, for gamma above 0.7 there).
+  /// a smaller size (2 by default, for gamma above 0.7 there; 10 gives slivers of gamma 0.12 on
+  /// every small fillet).
   double curvature_aspect() const { return m_curvature_aspect; }
   void set_curvature_aspect(double a) { m_curvature_aspect = a; }
   const std::vector<Refinement_zone>& zones() const { return m_all.zones(); }
@@ -263,7 +264,7 @@ private:
   const Base* m_base;
   internal::Zone_set m_all;       // every zone
   internal::Zone_set m_curvature; // the zones that bound the curvature's refinement
-  double m_curvature_aspect = 10;
+  double m_curvature_aspect = 2;
 };
 
 } // namespace Advancing_front_surface_mesher

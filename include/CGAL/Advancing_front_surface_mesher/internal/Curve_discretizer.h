@@ -114,11 +114,18 @@ void drop_nodes_at_vertices(const Traits& tr, typename Traits::Edge_index e, std
   d.t.resize(w);
 }
 
-/// Depends only on the edge, the size specification and `min_segments` (from the B-rep's
-/// topology): the same nodes whichever face or process asks.
-template <class Traits, class Sizing>
+/// No nodes per unit length beyond the size specification's and the curve's own.
+struct No_face_density {
+  double operator()(double, const Vec3&) const { return 0; }
+};
+
+/// Depends only on the edge, the size specification, `min_segments` (from the B-rep's
+/// topology) and `face_density(t, unit_tangent)` (nodes per unit length its faces ask for at
+/// t): the same nodes whichever face or process asks.
+template <class Traits, class Sizing, class FaceDensity = No_face_density>
 Edge_discretization discretize_edge(const Traits& tr, typename Traits::Edge_index e,
-                                    const Sizing& sizing, std::size_t min_segments = 1) {
+                                    const Sizing& sizing, std::size_t min_segments = 1,
+                                    const FaceDensity& face_density = FaceDensity()) {
   using Point_3 = typename Traits::Point_3;
   Edge_discretization d;
   const auto range = tr.parameter_range(e);
@@ -158,8 +165,10 @@ Edge_discretization discretize_edge(const Traits& tr, typename Traits::Edge_inde
                   CGAL::to_double(ev.d2.z()));
     const double speed = d1.norm();
     const double curvature = speed > 0 ? d1.cross(d2).norm() / (speed * speed * speed) : 0.0;
-    return std::max(size_density(to_vec3(ev.point), d1 / speed),
-                    std::min(curvature, max_curvature) / max_segment_angle);
+    const Vec3 tangent = d1 / speed;
+    return std::max({size_density(to_vec3(ev.point), tangent),
+                     std::min(curvature, max_curvature) / max_segment_angle,
+                     tangent.allFinite() ? face_density(t, tangent) : 0.0});
   };
   // Samples dense enough that h varies little between them: a first coarse estimate of the
   // segment count sets the final sampling.

@@ -41,6 +41,8 @@ public:
   Face_index face() const { return m_f; }
   const Parameter_box& box() const { return m_box; }
   double tolerance() const { return CGAL::to_double(m_t.tolerance(m_f)); }
+  /// Whether the face's curvature may ask for a finer size than the specification somewhere.
+  bool follows_curvature() const { return m_follow_curvature; }
 
   Surface_derivatives evaluate(const Vec2& uv, int order) const {
     const auto e = m_t.evaluate(m_f, Point_2(uv.x(), uv.y()), order);
@@ -219,7 +221,7 @@ private:
     if constexpr (Has_curvature_aspect<Sizing>::value)
       return m_s.curvature_aspect();
     else
-      return max_curvature_stretch;
+      return default_curvature_aspect;
   }
 
   const Traits& m_t;

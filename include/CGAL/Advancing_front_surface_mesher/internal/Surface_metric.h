@@ -30,13 +30,13 @@ constexpr double max_surface_angle = 2 * 3.14159265358979323846 / 10;
 /// a size that varies about the trigger, cut through the other wall (a chord turning by 90
 /// degrees sinks 0.29 radii below the surface).
 constexpr double curvature_trigger = 1.0;
-/// How much longer than across the curvature an element may be along it, when the size
-/// specification is isotropic and only the curvature asks for a smaller size; also how much
-/// smaller than the specified size the curvature may make it.
+/// How much smaller than the specified size the curvature may make it.
 constexpr double max_curvature_stretch = 10;
-/// The same bound with the thin-face rule: at 2 a stretched equilateral triangle keeps gamma
-/// 0.74; at 10 it is a sliver of gamma 0.12 on every small fillet.
-constexpr double isotropic_curvature_aspect = 2;
+/// How much longer than across the curvature an element may be along it, when the size
+/// specification is isotropic and only the curvature asks for a smaller size: at 2 a stretched
+/// equilateral triangle keeps gamma 0.74; at 10 it is a sliver of gamma 0.12 on every small
+/// fillet (4.6 % of a B-spline model's triangles below 0.3, 0.27 % at 2).
+constexpr double default_curvature_aspect = 2;
 
 /// A metric at one point of a face: in parameter space (2 x 2) and in 3D space (3 x 3, exact on
 /// the tangent plane, the finest tangent size along the normal).
