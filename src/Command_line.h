@@ -199,8 +199,7 @@ inline po::options_description mesh_option_descriptions(Mesh_options& o, std::st
       "ideal-point", po::value(&o.ideal_point)->default_value(o.ideal_point),
       "ideal-point method: improved or standard")("no-enhance", "skip edge swaps and smoothing")(
       "thin-refinement", "bring the size down across faces narrower than it (at most twice "
-                         "their width) (experimental: "
-                         "fewer slivers, more triangles)")(
+                         "their width; experimental: fewer slivers, more triangles)")(
       "check-3d", "check every new triangle against its face's mesh in 3D (by default only "
                   "where the parametrization is distorted)")(
       "report", po::value(&o.report), "write a JSON report (per face, stages, quality, checks)")(

@@ -107,10 +107,11 @@ public:
     const std::vector<std::size_t> min_segments = internal::minimum_segments(m_brep);
     std::vector<std::optional<Geometry>> faces(m_brep.number_of_faces());
     for (auto e : m_brep.edges())
-      m_num.edges.push_back(
-          bounds_a_face(e) ? internal::discretize_edge(m_brep, e, m_sizing, min_segments[e.id()],
-                                                       density_along_faces(e, faces))
-                           : unused_edge(e));
+      m_num.edges.push_back(internal::bounds_a_face(m_brep, e)
+                                ? internal::discretize_edge(m_brep, e, m_sizing,
+                                                            min_segments[e.id()],
+                                                            density_along_faces(e, faces))
+                                : unused_edge(e));
     number_boundary_nodes();
     m_discretized = true;
     // A front whose polygon crosses itself cannot be meshed: the crossing segments are halved
@@ -399,11 +400,7 @@ private:
       return density;
     };
   }
-  // Edges of no face (construction lines, wires of a drawing, often unbounded) are not meshed:
-  // their ends only.
-  bool bounds_a_face(typename BRepTraits::Edge_index e) const {
-    return m_brep.coedges(e).begin() != m_brep.coedges(e).end();
-  }
+  // An edge of no face is not meshed: its ends only.
   internal::Edge_discretization unused_edge(typename BRepTraits::Edge_index e) const {
     const auto [t0, t1] = m_brep.parameter_range(e);
     internal::Edge_discretization d;

@@ -103,9 +103,8 @@ Brep_rasterization rasterize_brep(const Traits& tr, const Rasterization_paramete
   Brep_rasterization r;
   std::vector<std::vector<Raster_segment>> segments(tr.number_of_edges());
   for (auto e : tr.edges()) {
-    // An edge of no face is wireframe beside the model (a construction frame far larger than
-    // the part): it is not meshed and asks for no size.
-    if (tr.coedges(e).begin() == tr.coedges(e).end())
+    // A construction frame far larger than the part would set the sizes otherwise.
+    if (!internal::bounds_a_face(tr, e))
       continue;
     segments[e.id()] = rasterize_curve(tr, e, edge_p[e.id()]);
     // A curve shorter than Lmin asks for its own length, but not below a tenth of Lmin: an

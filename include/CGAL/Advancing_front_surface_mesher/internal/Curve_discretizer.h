@@ -114,6 +114,13 @@ void drop_nodes_at_vertices(const Traits& tr, typename Traits::Edge_index e, std
   d.t.resize(w);
 }
 
+/// Whether an edge bounds a face: edges of none (construction lines, a drawing's wires, often
+/// unbounded) are wireframe beside the model, neither meshed nor sized.
+template <class Traits>
+bool bounds_a_face(const Traits& tr, typename Traits::Edge_index e) {
+  return tr.coedges(e).begin() != tr.coedges(e).end();
+}
+
 /// No nodes per unit length beyond the size specification's and the curve's own.
 struct No_face_density {
   double operator()(double, const Vec3&) const { return 0; }
@@ -177,12 +184,16 @@ Edge_discretization discretize_edge(const Traits& tr, typename Traits::Edge_inde
     cum.assign(n + 1, 0.0);
     for (int i = 0; i <= n; ++i)
       ts[i] = t0 + (t1 - t0) * i / n;
+    // Each sample's density once: with the faces' metrics it is the costly part.
+    double left = density(ts[0]);
     for (int i = 0; i < n; ++i) {
       const double len = CGAL::to_double(tr.arc_length(e, ts[i], ts[i + 1]));
       const double mid = 0.5 * (ts[i] + ts[i + 1]);
+      const double right = density(ts[i + 1]);
       // Simpson's rule for the density over the piece.
-      const double w = (density(ts[i]) + 4 * density(mid) + density(ts[i + 1])) / 6;
+      const double w = (left + 4 * density(mid) + right) / 6;
       cum[i + 1] = cum[i] + len * w;
+      left = right;
     }
   };
   std::vector<double> ts, cum;

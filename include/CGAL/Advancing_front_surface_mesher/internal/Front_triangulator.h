@@ -848,10 +848,9 @@ private:
   }
 
   void describe_stall() {
-    const std::vector<std::uint32_t>& deferred = m_deferred;
     std::size_t open = 0;
     const Side* first = nullptr;
-    for (std::uint32_t s : deferred)
+    for (std::uint32_t s : m_deferred)
       if (m_sides[s].alive) {
         ++open;
         if (!first)
@@ -865,21 +864,6 @@ private:
          << n.point.x() << ", " << n.point.y() << ", " << n.point.z() << ")";
     }
     m_report.reason = os.str();
-#ifdef AFSM_DEBUG_STALL
-    for (std::uint32_t s : deferred)
-      if (m_sides[s].alive) {
-        const auto& sd = m_sides[s];
-        std::fprintf(stderr, "side %u: %u (%.17g %.17g) -> %u (%.17g %.17g) in %u out %u\n", s,
-                     sd.a, node(sd.a).uv.x(), node(sd.a).uv.y(), sd.b, node(sd.b).uv.x(),
-                     node(sd.b).uv.y(), m_in[sd.a], m_out[sd.b]);
-        for (std::size_t t = 0; t < m_mesh->triangles.size(); ++t) {
-          const auto& tr = m_mesh->triangles[t];
-          if (tr[0] == sd.a || tr[1] == sd.a || tr[2] == sd.a)
-            std::fprintf(stderr, "   tri %zu: %u %u %u\n", t, tr[0], tr[1], tr[2]);
-        }
-      }
-    std::fprintf(stderr, "boundary nodes %zu\n", m_mesh->boundary_nodes);
-#endif
   }
 
   const Geometry& m_g;

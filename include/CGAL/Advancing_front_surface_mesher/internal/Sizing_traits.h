@@ -29,7 +29,7 @@ struct Has_box_min_spacing : std::false_type {};
 
 /// How much longer along the curvature than across it a triangle may be on a face the
 /// curvature refines: the size's own bound where it has one (`curvature_aspect()`),
-/// max_curvature_stretch otherwise.
+/// default_curvature_aspect otherwise.
 template <class S, class = void>
 struct Has_curvature_aspect : std::false_type {};
 template <class S>
