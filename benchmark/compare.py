@@ -19,6 +19,11 @@ triangle of side h has area sqrt(3)/4 h^2). The default run takes N = 10 000 on 
 /usr/bin/time, in the same run; a run is stopped after --timeout (30) seconds and --memory
 (8) GiB. All meshes of a model are graded by one `afsm grade` call.
 
+`--triangles auto` compares the automatic sizes instead: ours (`afsm mesh --auto`) and Gmsh's
+size from curvature between the same bounds (`-clmin D/500 -clmax D/40 -clcurv 24`, D the
+bounding-box diagonal: our defaults, 15 degrees per element); conformity and distances are
+measured against D/500 there, and the meshers without an automatic size are not run.
+
 Usage (from the project root, after building with -DAFSM_WITH_OCCT=ON
 -DAFSM_BUILD_BENCHMARKS=ON in build/):
   /usr/bin/python3 benchmark/compare.py [--build build] [--full] [--models a.step ...]
@@ -79,12 +84,14 @@ def run(cmd, timeout, memory_gib):
 
 
 def model_info(afsm, model):
-    """(area, faces) of a model, from `afsm info`."""
+    """(area, faces, bounding-box diagonal) of a model, from `afsm info`."""
     out = subprocess.run([afsm, "info", model], stdout=subprocess.PIPE,
                          stderr=subprocess.DEVNULL, text=True).stdout
     a = re.search(r"area ([0-9.e+-]+)", out)
     f = re.search(r"(\d+) faces", out)
-    return (float(a.group(1)) if a else None), (int(f.group(1)) if f else None)
+    d = re.search(r"diagonal ([0-9.e+-]+)", out)
+    return ((float(a.group(1)) if a else None), (int(f.group(1)) if f else None),
+            (float(d.group(1)) if d else None))
 
 
 def last_error(log):
@@ -111,9 +118,10 @@ def gmsh_failed_faces(log):
 def afsm_mesher(priority, ideal):
     def mesher(tools, model, h, base):
         out = base + ".msh"
-        cmd = [tools["afsm"], "mesh", model, "-o", out, "--size", repr(h), "--priority",
-               priority, "--ideal-point", ideal, "--report", base + ".json", "-q",
-               "--allow-partial", "--max-triangles", "2e7"]
+        size = ["--auto"] if isinstance(h, Automatic) else ["--size", repr(h)]
+        cmd = [tools["afsm"], "mesh", model, "-o", out] + size + [
+            "--priority", priority, "--ideal-point", ideal, "--report", base + ".json", "-q",
+            "--allow-partial", "--max-triangles", "2e7"]
 
         def failed(_log):
             try:
@@ -128,10 +136,31 @@ def afsm_mesher(priority, ideal):
 def gmsh_mesher(algo, threads):
     def mesher(tools, model, h, base):
         out = base + ".msh"
-        return ([tools["gmsh"], model, "-2", "-algo", algo, "-clmin", repr(h), "-clmax",
-                 repr(h), "-nt", str(threads), "-format", "msh41", "-o", out], out,
-                gmsh_failed_faces)
+        if isinstance(h, Automatic):  # our automatic size's bounds and angle, by curvature
+            size = ["-clmin", repr(h.lmin), "-clmax", repr(h.lmax), "-clcurv",
+                    repr(360 / h.angle)]
+        else:
+            size = ["-clmin", repr(h), "-clmax", repr(h)]
+        return ([tools["gmsh"], model, "-2", "-algo", algo] + size +
+                ["-nt", str(threads), "-format", "msh41", "-o", out], out, gmsh_failed_faces)
     return mesher
+
+
+class Automatic(float):
+    """The automatic size: ours (`afsm mesh --auto`); a peer that has one (Gmsh: by curvature,
+    between two bounds) gets our bounds and angle, the others are not run. As a number it is lmin, the
+    length the grades measure conformity and distances against."""
+
+    def __new__(cls, lmin, lmax, angle):
+        a = super().__new__(cls, lmin)
+        a.lmin, a.lmax, a.angle = lmin, lmax, angle
+        return a
+
+
+def automatic_size(diagonal):
+    """Our automatic size's default bounds and angle on a model of that bounding-box diagonal
+    (`afsm mesh --help`: Lmin = diagonal / 500, Lmax = diagonal / 40, 15 degrees)."""
+    return Automatic(diagonal / 500, diagonal / 40, 15.0)
 
 
 def netgen_mesher(tools, model, h, base):
@@ -250,7 +279,7 @@ def run_all(args):
     work = tempfile.mkdtemp(prefix="afsm_compare_")
     rows = []
     for model in models:
-        area, faces = model_info(tools["afsm"], model)
+        area, faces, diagonal = model_info(tools["afsm"], model)
         for n in sizes:
             if not area:
                 for name, kind, options, _ in meshers:
@@ -258,9 +287,12 @@ def run_all(args):
                                        ("", math.nan, math.nan, math.nan, ""), None, None,
                                        "afsm info cannot read the model"))
                 continue
-            h = math.sqrt(4 * area / (math.sqrt(3) * n))
+            h = automatic_size(diagonal) if n == "auto" else math.sqrt(
+                4 * area / (math.sqrt(3) * n))
             runs = []
             for name, kind, options, mesher in meshers:
+                if n == "auto" and kind not in ("afsm", "gmsh"):
+                    continue  # no automatic size of its own to compare
                 if kind not in tools:
                     rows.append(row_of(model, faces, n, h, name, options,
                                        ("", math.nan, math.nan, math.nan, ""), None, None,
@@ -283,7 +315,7 @@ def run_all(args):
                     msg = grade_msg or f"no mesh written: {last_error(result[4])}"
                 rows.append(row_of(model, faces, n, h, name, options, result, g, failed, msg))
                 r = rows[-1]
-                print(f"{r['model']:24} {n:7} {name:24} {r['status']:8} "
+                print(f"{r['model']:24} {n:>7} {name:24} {r['status']:8} "
                       f"{r['triangles'] or '':>8} {result[1]:7.2f} s {r['message'][:60]}",
                       flush=True)
                 for ext in (".msh", ".off", ".json"):
@@ -352,7 +384,9 @@ def main():
     ap.add_argument("--models", nargs="*")
     ap.add_argument("--meshers", nargs="*", help="kinds (afsm gmsh netgen cgal) or names")
     ap.add_argument("--full", action="store_true", help="also about 25 000 triangles")
-    ap.add_argument("--triangles", nargs="*", type=int, help="the target counts instead")
+    ap.add_argument("--triangles", nargs="*", type=lambda v: v if v == "auto" else int(v),
+                    help="the target counts instead; auto: the automatic size (ours with "
+                    "--auto, Gmsh by curvature between its bounds)")
     ap.add_argument("--timeout", type=float, default=30)
     ap.add_argument("--memory", type=float, default=8, help="GiB per run")
     ap.add_argument("--out", default=os.path.join(HERE, "results", "compare"))

@@ -50,8 +50,8 @@ struct Mesh_options {
   std::string priority = "old-sides-first";
   std::string ideal_point = "improved";
   bool enhance = true;
-  bool thin_faces = false; ///< the thin-strip rule (--thin-refinement)
-  bool check_3d = false;   ///< the 3D check on every candidate triangle
+  bool thin_faces = true; ///< the thin-strip rule (off with --no-thin-refinement)
+  bool check_3d = false;  ///< the 3D check on every candidate triangle
   bool allow_partial = false;
   bool self_intersections = true;
   std::size_t repair_rounds = 3; ///< meshing again finer around intersecting triangles
@@ -198,8 +198,9 @@ inline po::options_description mesh_option_descriptions(Mesh_options& o, std::st
       "front priority: old-sides-first or shortest-side-first")(
       "ideal-point", po::value(&o.ideal_point)->default_value(o.ideal_point),
       "ideal-point method: improved or standard")("no-enhance", "skip edge swaps and smoothing")(
-      "thin-refinement", "bring the size down across faces narrower than it (at most twice "
-                         "their width; experimental: fewer slivers, more triangles)")(
+      "no-thin-refinement", "keep the size across faces narrower than it (by default it is "
+                            "brought down to at most three times their width: fewer slivers, more "
+                            "triangles)")("thin-refinement", "the default (kept for scripts)")(
       "check-3d", "check every new triangle against its face's mesh in 3D (by default only "
                   "where the parametrization is distorted)")(
       "report", po::value(&o.report), "write a JSON report (per face, stages, quality, checks)")(
@@ -342,7 +343,7 @@ inline std::optional<Mesh_options> parse_mesh_options(const std::vector<std::str
   if (!faces.empty())
     o.faces = parse_id_list(faces, "faces");
   o.enhance = vm.count("no-enhance") == 0;
-  o.thin_faces = vm.count("thin-refinement") > 0;
+  o.thin_faces = vm.count("no-thin-refinement") == 0;
   o.check_3d = vm.count("check-3d") > 0;
   o.allow_partial = vm.count("allow-partial") > 0;
   o.self_intersections = vm.count("no-self-intersection-check") == 0;

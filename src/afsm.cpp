@@ -419,10 +419,15 @@ int run_mesh(const Mesh_options& o) {
     r.dropped_faces = drop_duplicate_faces(mesh, fp, r.result);
   const Indexed_triangles m = indexed(mesh, fp);
   const double h = r.size;
+  // Judged against the size the mesh was made for: across thin faces and where meshes crossed
+  // it is finer than the size given, on purpose.
+  AFSM::internal::Zone_set made_for;
+  made_for.add(r.result.size_zones);
   r.quality = AFSM::mesh_quality(
       m.points, m.triangles,
       [&](const std::array<double, 3>& x) {
-        return sizes ? target(K::Point_3(x[0], x[1], x[2])) : h;
+        const double given = sizes ? target(K::Point_3(x[0], x[1], x[2])) : h;
+        return given * made_for.factor(x, given);
       },
       false);
   constexpr std::size_t worst_triangles = 20;

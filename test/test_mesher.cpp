@@ -622,7 +622,8 @@ TEST_CASE("a loop of two edges gets a front of four sides", "[mesher][robustness
                                       tc, ta)}});
   const Traits t(b);
   Output o;
-  mesh_into(t, 5.0, o); // a size far larger than the face
+  // A size far larger than the face, kept there: the thin-face rule would refine it.
+  mesh_into(t, 5.0, o, NP::refine_thin_faces(false));
   REQUIRE(o.result.failed_faces() == 0);
   CHECK(o.result.triangles >= 2);
   CHECK(o.result.boundary_edges == 4);
@@ -1066,7 +1067,7 @@ TEST_CASE("a strip far narrower than the size keeps it and a narrow one is refin
     mesh_into(t, 1.0, o, NP::refine_thin_faces(true));
     REQUIRE(o.result.is_success());
     CHECK((o.result.thin_faces == 1) == refined);
-    CHECK((o.mesh.number_of_faces() >= 80) == refined); // 20 at the size, 100 at 2 w
+    CHECK((o.mesh.number_of_faces() >= 50) == refined); // 20 at the size, 67 at 3 w
   }
 }
 
@@ -1079,7 +1080,7 @@ TEST_CASE("a thin annulus has no sliver", "[mesher][quality]") {
   const AFSM::Brep_3 ring = make_annulus(3, 3.2);
   const Traits t(ring);
   Output o;
-  mesh_into(t, 1.0, o);
+  mesh_into(t, 1.0, o, NP::refine_thin_faces(false));
   REQUIRE(o.result.is_success());
   CHECK(poor_triangles(o.mesh, 0.3).first > 0);
 }
@@ -1103,7 +1104,7 @@ TEST_CASE("a tube thinner than the size has no sliver along its seam", "[mesher]
   // slivers.)
   const Traits t(tube);
   Output o;
-  mesh_into(t, 1.0, o);
+  mesh_into(t, 1.0, o, NP::refine_thin_faces(false));
   REQUIRE(o.result.is_success());
   std::size_t poor = 0, side = 0;
   for (auto f : o.mesh.faces()) {

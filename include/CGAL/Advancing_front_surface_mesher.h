@@ -191,7 +191,7 @@ void repair_intersections(const BRepTraits& brep, Mesher& mesher, Refined& refin
     for (std::uint32_t f : a.folded_faces)
       mesher.check_3d_everywhere(FaceIndex(f));
     const Boundary_numbering before = mesher.boundary_numbering();
-    mesher.discretize_curves();
+    mesher.discretize_curves(a.zones);
     result.boundary_splits = mesher.boundary_splits();
     mesher.remesh_changed(faces, meshes, before, a.zones, result);
     mesher.split_shared_chords(faces, meshes);
@@ -219,7 +219,7 @@ void refine_thin_faces(const BRepTraits& brep, Mesher& mesher, Refined& refined,
     refined.refine(zones);
     result.thin_strip_zones += zones.size();
     result.thin_faces = std::size_t(std::count(thin.begin(), thin.end(), true));
-    mesher.discretize_curves();
+    mesher.discretize_curves(zones);
   }
 }
 
@@ -268,10 +268,10 @@ void check_sizing(const Sizing& sizing) {
 ///     (default: the faces joined through shared edges). \cgalParamNEnd
 ///   \cgalParamNBegin{repair_intersections} `false`: no intersection check nor repair after
 ///     the merge (default `true`). \cgalParamNEnd
-///   \cgalParamNBegin{refine_thin_faces} `true`: across faces narrower than the size, the size
-///     follows their width (at most twice the width across, in the size's metric), and the size
-///     along a face's boundary follows the face's own metric there (default `false`: it does not
-///     yet keep every mesh free of self-intersections, see the package's notes). \cgalParamNEnd
+///   \cgalParamNBegin{refine_thin_faces} across faces narrower than the size, the size follows
+///     their width (at most three times the width across, in the size's metric), and the size along
+///     a face's boundary follows the face's own metric there (default `true`; `false` keeps the
+///     size, and slivers, across thin strips). \cgalParamNEnd
 ///   \cgalParamNBegin{visitor} a model of `AdvancingFrontMesherVisitor`. \cgalParamNEnd
 ///   \cgalParamNBegin{verbose} print a summary to `std::cerr` (default `false`). \cgalParamNEnd
 /// \cgalNamedParamsEnd
@@ -366,7 +366,7 @@ Mesher_result advancing_front_surface_mesh(const BRepTraits& brep, const Sizing&
   internal::exclude_invalid_faces(validation, faces, result);
   const auto t0 = clock::now();
   mesher.discretize_curves();
-  if (choose_parameter(get_parameter(np, internal_np::refine_thin_faces), false)) {
+  if (choose_parameter(get_parameter(np, internal_np::refine_thin_faces), true)) {
     internal::refine_thin_faces(brep, mesher, refined, faces, result);
   }
   result.boundary_splits = mesher.boundary_splits();
@@ -428,6 +428,7 @@ Mesher_result advancing_front_surface_mesh(const BRepTraits& brep, const Sizing&
       get_parameter(np, internal_np::vertex_brep_entity_map),
       CGAL::Constant_property_map<typename GT::vertex_descriptor, Brep_entity>(Brep_entity()));
   mesher.write(merged, mesh, vpm, fpm, ecm, vem, result);
+  result.size_zones = refined.zones();
   result.seconds_merge += std::chrono::duration<double>(clock::now() - t3).count();
   visitor.on_stage_finished("merge", result.seconds_merge);
 

@@ -13,6 +13,8 @@
 #include <CGAL/Advancing_front_surface_mesher/Front_priority.h>
 #include <CGAL/Advancing_front_surface_mesher/Mesher_result.h>
 #include <CGAL/Advancing_front_surface_mesher/Mesher_visitor.h>
+#include <CGAL/Advancing_front_surface_mesher/Sizing/Refinement_zone.h>
+#include <CGAL/Advancing_front_surface_mesher/internal/Box_hierarchy.h>
 #include <CGAL/Advancing_front_surface_mesher/internal/Curve_discretizer.h>
 #include <CGAL/Advancing_front_surface_mesher/internal/Enhancer.h>
 #include <CGAL/Advancing_front_surface_mesher/internal/Face_geometry.h>
@@ -100,18 +102,50 @@ public:
 
   /// Step 1: the nodes of every B-rep edge, once; both faces of an edge use them.
   void discretize_curves() {
+    std::vector<internal::Edge_discretization> old;
+    discretize_curves_keeping(old, internal::Box_hierarchy());
+  }
+  /// Step 1 again after the size was brought down in `zones`: the edges out of their reach
+  /// keep their nodes (their sizes did not change), the others are divided anew.
+  void discretize_curves(const std::vector<Refinement_zone>& zones) {
+    std::vector<std::pair<CGAL::Bbox_3, std::size_t>> boxes;
+    for (std::size_t z = 0; z < zones.size(); ++z)
+      boxes.push_back({zones[z].bbox(), z});
+    internal::Box_hierarchy reach;
+    reach.build(std::move(boxes));
+    std::vector<internal::Edge_discretization> old = std::move(m_num.edges);
+    discretize_curves_keeping(old, reach);
+  }
+
+  /// The boundary segments halved because an initial front crossed itself there.
+  std::size_t boundary_splits() const {
+    std::size_t n = 0;
+    for (const internal::Edge_discretization& d : m_num.edges)
+      n += d.splits;
+    return n;
+  }
+  const internal::Boundary_numbering& boundary_numbering() const { return m_num; }
+
+private:
+  // The nodes of every edge but those in `old` (same ids) whose nodes lie out of `changed`'s
+  // boxes, then the splits that part crossing fronts.
+  void discretize_curves_keeping(std::vector<internal::Edge_discretization>& old,
+                                 const internal::Box_hierarchy& changed) {
     m_num = internal::Boundary_numbering();
-    m_boundary_splits = 0;
     m_num.number_of_vertices = m_brep.number_of_vertices();
     m_num.vertex = internal::pole_vertex_ids(m_brep);
     const std::vector<std::size_t> min_segments = internal::minimum_segments(m_brep);
     std::vector<std::optional<Geometry>> faces(m_brep.number_of_faces());
-    for (auto e : m_brep.edges())
-      m_num.edges.push_back(internal::bounds_a_face(m_brep, e)
-                                ? internal::discretize_edge(m_brep, e, m_sizing,
-                                                            min_segments[e.id()],
-                                                            density_along_faces(e, faces))
-                                : unused_edge(e));
+    for (auto e : m_brep.edges()) {
+      if (e.id() < old.size() && !reaches(changed, old[e.id()]))
+        m_num.edges.push_back(std::move(old[e.id()]));
+      else
+        m_num.edges.push_back(internal::bounds_a_face(m_brep, e)
+                                  ? internal::discretize_edge(m_brep, e, m_sizing,
+                                                              min_segments[e.id()],
+                                                              density_along_faces(e, faces))
+                                  : unused_edge(e));
+    }
     number_boundary_nodes();
     m_discretized = true;
     // A front whose polygon crosses itself cannot be meshed: the crossing segments are halved
@@ -129,10 +163,29 @@ public:
       m_visitor.on_edge_discretized(e, m_num.edges[e.id()].t.size());
   }
 
-  /// The boundary segments halved because an initial front crossed itself there.
-  std::size_t boundary_splits() const { return m_boundary_splits; }
-  const internal::Boundary_numbering& boundary_numbering() const { return m_num; }
+  // Whether a box of `changed` meets the edge: its nodes' box grown by half its longest
+  // segment, for the curve between nodes.
+  static bool reaches(const internal::Box_hierarchy& changed,
+                      const internal::Edge_discretization& d) {
+    if (d.points.empty())
+      return true;
+    CGAL::Bbox_3 b;
+    double longest = 0;
+    for (std::size_t k = 0; k < d.points.size(); ++k) {
+      const Vec3& p = d.points[k];
+      b += CGAL::Bbox_3(p.x(), p.y(), p.z(), p.x(), p.y(), p.z());
+      if (k > 0)
+        longest = std::max(longest, (p - d.points[k - 1]).norm());
+    }
+    const double r = 0.5 * longest;
+    b = CGAL::Bbox_3(b.xmin() - r, b.ymin() - r, b.zmin() - r, b.xmax() + r, b.ymax() + r,
+                     b.zmax() + r);
+    bool hit = false;
+    changed.for_each_overlapping(b, [&](std::size_t) { hit = true; });
+    return hit;
+  }
 
+public:
   /// Step 2: the face's boundary nodes (into `mesh`) and its initial front.
   Front initial_front(Face_index f, Face_mesh& mesh) const {
     require_discretized();
@@ -342,7 +395,6 @@ public:
       m_check_3d.resize(f.id() + 1, false);
     m_check_3d[f.id()] = true;
   }
-
   /// Step 6, after the size was refined in `zones` and the curves discretized again: meshes
   /// again each face the zones reach or whose boundary nodes moved since `before`; the others
   /// keep their mesh, with their boundary nodes renumbered. Returns the faces meshed again.
@@ -509,7 +561,7 @@ private:
         d.t.insert(d.t.begin() + std::ptrdiff_t(*it + 1), t);
         d.points.insert(d.points.begin() + std::ptrdiff_t(*it + 1),
                         internal::to_vec3(m_brep.point(e, t)));
-        ++m_boundary_splits;
+        ++d.splits;
       }
     }
     return any;
@@ -707,7 +759,6 @@ private:
   std::vector<bool> m_check_3d; // faces checked in 3D everywhere
   internal::Boundary_numbering m_num;
   bool m_discretized = false;
-  std::size_t m_boundary_splits = 0;
   std::vector<std::vector<std::size_t>> m_crossed; ///< per face: edges whose curves cross
   double m_seconds_triangulate = 0, m_seconds_enhance = 0;
 };

@@ -8,6 +8,8 @@
 // What a run of the mesher reports: a status per face with its reason, counts, timings per
 // stage, and the statistics of the ideal-point computation (paper figures 7-9).
 
+#include <CGAL/Advancing_front_surface_mesher/Sizing/Refinement_zone.h>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -210,6 +212,9 @@ struct Mesher_result {
   /// Capsules along the boundaries of faces narrower than the size, where it was brought down
   /// to follow their width (the thin-strip rule), and the faces they lie on.
   std::size_t thin_strip_zones = 0, thin_faces = 0;
+  /// Every zone the size was brought down in (thin faces, crossings): refining the size given
+  /// by them (`Locally_refined_mesh_size_3::refine`) gives the size the mesh was made for.
+  std::vector<Refinement_zone> size_zones;
   std::vector<Cad_defect> cad_defects;
   std::vector<Close_sheets> close_sheets; ///< pairs left where the surfaces lie too close
   double seconds_discretize = 0, seconds_triangulate = 0, seconds_enhance = 0, seconds_merge = 0;

@@ -27,6 +27,7 @@ namespace internal {
 struct Edge_discretization {
   std::vector<double> t;
   std::vector<Vec3> points;
+  std::size_t splits = 0; ///< segments halved to part a face's crossing initial front
   std::size_t segments() const { return t.empty() ? 0 : t.size() - 1; }
 };
 

@@ -189,9 +189,11 @@ private:
   // (a stall: the sides left are in m_deferred).
   Face_status advance_front() {
     // Steps cost more where the front is tangled (candidates by the hundred, 3D tests): the
-    // work they do is bounded too, by what ten candidates a step would cost. Counted, not
-    // timed, so that the same input stops at the same place on any machine.
-    const std::size_t max_work = 10 * m_max_steps;
+    // work they do is bounded too, by what forty candidates a step would cost (a front grading
+    // out of a thin strip's zone, which the expected count samples too coarsely to see, tests
+    // a few hundred a step for a while). Counted, not timed, so that the same input stops at
+    // the same place on any machine.
+    const std::size_t max_work = 40 * m_max_steps;
     std::size_t progress_mark = m_mesh->triangles.size();
     while (m_alive_sides > 0) {
       if (m_visitor.stop_requested())

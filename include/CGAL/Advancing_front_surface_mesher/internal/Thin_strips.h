@@ -35,8 +35,14 @@ namespace internal {
 /// The constants of the thin-strip rule.
 struct Thin_strip_rule {
   /// Across a strip of width w the size is at most `across` w: a triangle of that base over the
-  /// width has gamma about 0.7 at worst.
-  double across = 2;
+  /// width has gamma 0.56 at worst (0.7 at two widths, at the cost of half again as many
+  /// triangles across thin strips).
+  double across = 3;
+  /// Along a boundary the size is brought down to the face's metric there where that is
+  /// shorter than this times the size: a boundary twice as long as the triangles across it
+  /// makes slivers on the first row, one a little longer only makes them longer (and the zones
+  /// reach the faces around: a tube's wall would be refined whole for its seam).
+  double along = 0.5;
   /// Never below this fraction of the size given: strips that would ask for less are the CAD's
   /// slivers, left at the size.
   double min_factor = 1.0 / 64;
@@ -218,7 +224,7 @@ private:
         jd.norm() > 0 ? Vec3(jd.normalized()) : Vec3((sides[k].b - sides[k].a).normalized());
     const double base = 1 / base_length(p, t);
     const double f = std::max(m_rule.min_factor, along / base);
-    if (f < 0.9 * current && f < w.factor) {
+    if (f < m_rule.along * current && f < w.factor) {
       w.factor = f;
       w.width = std::max(w.width, along);
       w.size = base;
