@@ -44,20 +44,23 @@ def main():
             continue
         cells, ok = [], True
 
+        def failed(r):  # a peer that wrote an empty mesh meshed nothing
+            return r["status"] == "failed" or not number(r["triangles"])
+
         def figures(r):
-            if r["status"] == "failed":
-                return ["failed: " + str(r["message"])[:40], "", "", ""]
+            if failed(r):
+                return ["failed: " + (str(r["message"])[:40] or "no triangle"), "", "", ""]
             return [str(r["triangles"]), f"{number(r['gamma_p1']):.3f}",
                     f"{100 * number(r['gamma_below_0_3']):.3f} %",
                     f"{number(r['gamma_median']):.3f}"]
         cells = figures(o) + figures(p)
-        if o["status"] == "failed":
+        if failed(o):
             ok = False
-        elif p["status"] != "failed":
+        elif not failed(p):
             ok = (number(o["gamma_p1"]) >= number(p["gamma_p1"]) and
                   number(o["gamma_below_0_3"]) <= number(p["gamma_below_0_3"]))
         for m, r in ((a.ours, o), (a.peer, p)):
-            if r["status"] != "failed":
+            if not failed(r):
                 medians[m].append(number(r["gamma_median"]))
         wins += ok
         total += 1
