@@ -231,7 +231,8 @@ inline nlohmann::ordered_json to_json(const Run_report& r) {
   j["intersection_repair"] = {{"pairs_found", r.result.intersecting_pairs_found},
                               {"pairs_left", r.result.intersecting_pairs_left},
                               {"rounds", r.result.repair_rounds},
-                              {"refinement_zones", r.result.refinement_zones}};
+                              {"refinement_zones", r.result.refinement_zones},
+                              {"fold_guarded_faces", r.result.fold_guarded_faces}};
   j["thin_strips"] = {{"faces", r.result.thin_faces}, {"zones", r.result.thin_strip_zones}};
   nlohmann::ordered_json defects = nlohmann::ordered_json::array();
   for (const AFSM::Cad_defect& d : r.result.cad_defects)
@@ -434,11 +435,23 @@ inline void print_summary(std::ostream& os, const Run_report& r) {
     os << "  fallback: " << r.result.fallback_faces()
        << " faces closed by constrained Delaunay where the front "
        << "stopped (" << fallback_sides << " open sides)\n";
-  if (r.result.refinement_zones > 0)
+  if (r.result.repair_rounds > 0) {
     os << "  repair: " << r.result.intersecting_pairs_found
-       << " intersecting triangle pairs after the merge; the faces around them meshed again "
-       << "with the size halved in " << r.result.refinement_zones << " places, "
-       << r.result.repair_rounds << " rounds: " << r.result.intersecting_pairs_left << " left\n";
+       << " intersecting triangle pairs after the merge; ";
+    if (!r.result.fold_guarded_faces.empty()) {
+      const bool one = r.result.fold_guarded_faces.size() == 1;
+      os << (one ? "face" : "faces");
+      for (std::size_t f : r.result.fold_guarded_faces)
+        os << " " << f;
+      os << (one ? " (cutting itself)" : " (cutting themselves)")
+         << " meshed again with the 3D check and no swaps or smoothing, ";
+    }
+    if (r.result.refinement_zones > 0)
+      os << "the faces around them meshed again with the size halved in "
+         << r.result.refinement_zones << " places, ";
+    os << r.result.repair_rounds << (r.result.repair_rounds == 1 ? " round: " : " rounds: ")
+       << r.result.intersecting_pairs_left << " left\n";
+  }
   for (std::size_t i = 0; i < r.cad_repairs.size() && i < shown_cad_repairs; ++i)
     os << "  CAD REPAIR: " << r.cad_repairs[i] << "\n";
   if (r.cad_repairs.size() > shown_cad_repairs)

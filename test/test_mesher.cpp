@@ -682,6 +682,78 @@ TEST_CASE("a curve's turns tighter than its tolerance gather no nodes", "[mesher
   CHECK(closest > 0.1 * tol);
 }
 
+namespace {
+// A straight edge from (0, 0, 0) to (1, 0, 0) whose second derivative spikes at t = 0.5 (as at a
+// writer's knot): a curvature of 1e6 where the tangent does not turn at all.
+struct Spiking_edge {
+  using FT = double;
+  using Point_3 = K::Point_3;
+  using Vector_3 = K::Vector_3;
+  using Edge_index = int;
+  using Vertex_index = int;
+  struct Curve_evaluation {
+    Point_3 point;
+    Vector_3 d1, d2;
+  };
+  std::pair<double, double> parameter_range(int) const { return {0, 1}; }
+  int source(int) const { return 0; }
+  int target(int) const { return 1; }
+  Point_3 point(int v) const { return Point_3(v, 0, 0); }
+  Point_3 point(int, double t) const { return Point_3(t, 0, 0); }
+  bool is_degenerate(int) const { return false; }
+  double tolerance(int) const { return 1e-7; }
+  double arc_length(int, double a, double b) const { return std::abs(b - a); }
+  Curve_evaluation evaluate(int, double t, int = 0) const {
+    return {Point_3(t, 0, 0), Vector_3(1, 0, 0),
+            Vector_3(0, std::abs(t - 0.5) < 1e-9 ? 1e6 : 0, 0)};
+  }
+};
+} // namespace
+
+TEST_CASE("a face whose mesh cuts itself is meshed again guarded before its size is halved",
+          "[mesher][repair]") {
+  // Two triangles of one plane face crossing each other, no corner inside the face: nothing
+  // tells the CAD's fold from the mesh's.
+  const AFSM::Brep_3 square = make_rectangle(2, 2);
+  const Traits t(square);
+  const std::vector<Vec3> points{Vec3(0, 0, 0),        Vec3(2, 0, 0),        Vec3(1, 1, 0),
+                                 Vec3(0.8, 0.4, -0.5), Vec3(1.2, 0.4, -0.5), Vec3(1, 0.4, 0.5)};
+  const std::vector<std::array<std::uint32_t, 3>> triangles{{0, 1, 2}, {3, 4, 5}};
+  const std::vector<std::uint32_t> face{0, 0};
+  const std::vector<std::size_t> group{0};
+  const std::vector<bool> interior(points.size(), false);
+  const AFSM::Uniform_mesh_size_3<K> base(0.5);
+  AFSM::Locally_refined_mesh_size_3<AFSM::Uniform_mesh_size_3<K>> sizing(base);
+  using Classifier = AFSM::internal::Intersection_classifier<
+      Traits, std::vector<Vec3>, std::vector<std::array<std::uint32_t, 3>>, decltype(sizing)>;
+  const auto first =
+      Classifier(t, points, triangles, face, group, interior, sizing).run(true, [](std::uint32_t) {
+        return false;
+      });
+  CHECK(first.pairs == 1);
+  CHECK(first.folded_faces == std::vector<std::uint32_t>{0});
+  CHECK(first.zones.empty()); // the same size first, without swaps and with the 3D check
+  const auto again =
+      Classifier(t, points, triangles, face, group, interior, sizing).run(true, [](std::uint32_t) {
+        return true;
+      });
+  CHECK(again.folded_faces.empty());
+  CHECK_FALSE(again.zones.empty()); // guarded already: only a finer mesh can mend it
+}
+
+TEST_CASE("a spike of a curve's curvature where it does not turn gathers no nodes",
+          "[mesher][robustness]") {
+  // Sampled at the spike, the curvature would be integrated over a whole sample piece: a cluster
+  // of nodes a micrometre apart beside segments of the size (slivers at the boundary).
+  const auto nodes =
+      AFSM::internal::discretize_edge(Spiking_edge(), 0, AFSM::Uniform_mesh_size_3<K>(0.1));
+  CHECK(nodes.segments() == 10);
+  double closest = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 1; k < nodes.points.size(); ++k)
+    closest = std::min(closest, (nodes.points[k] - nodes.points[k - 1]).norm());
+  CHECK(closest > 0.09);
+}
+
 TEST_CASE("a face's triangles fill its front exactly or the face is closed again",
           "[mesher][robustness]") {
   const std::vector<AFSM::internal::Face_node> nodes(

@@ -160,7 +160,7 @@ void repair_intersections(const BRepTraits& brep, Mesher& mesher, Refined& refin
         Intersection_classifier<BRepTraits, std::vector<Vec3>,
                                 std::vector<std::array<std::uint32_t, 3>>, Refined>(
             brep, merged.points, merged.triangles, merged.triangle_face, groups, interior, refined)
-            .run(round < max_rounds);
+            .run(round < max_rounds, [&](std::uint32_t f) { return mesher.guarded(FaceIndex(f)); });
     if (round == 0)
       result.intersecting_pairs_found = long(a.pairs);
     result.intersecting_pairs_left = long(a.pairs);
@@ -172,13 +172,16 @@ void repair_intersections(const BRepTraits& brep, Mesher& mesher, Refined& refin
     // not a mesh's: stop there.
     const bool diverging =
         best && result.intersecting_pairs_left > 2 * best->second.intersecting_pairs_left + 100;
-    if (a.zones.empty() || round == max_rounds || diverging || visitor.stop_requested()) {
+    if ((a.zones.empty() && a.folded_faces.empty()) || round == max_rounds || diverging ||
+        visitor.stop_requested()) {
       if (!better) {
         const std::size_t rounds = result.repair_rounds, zones = result.refinement_zones;
+        std::vector<std::size_t> guarded = std::move(result.fold_guarded_faces);
         merged = std::move(best->first);
         result = std::move(best->second);
         result.repair_rounds = rounds;
         result.refinement_zones = zones;
+        result.fold_guarded_faces = std::move(guarded);
       }
       return;
     }
@@ -186,10 +189,12 @@ void repair_intersections(const BRepTraits& brep, Mesher& mesher, Refined& refin
       best.emplace(merged, result);
     refined.refine(a.zones);
     result.refinement_zones += a.zones.size();
-    // A face that cut itself is meshed again with the 3D check on every candidate: where its
-    // parametrization is distorted was not measured well enough.
-    for (std::uint32_t f : a.folded_faces)
-      mesher.check_3d_everywhere(FaceIndex(f));
+    // A face that cut itself is meshed again with its folds guarded: where its parametrization
+    // is distorted was not measured well enough.
+    for (std::uint32_t f : a.folded_faces) {
+      mesher.guard_folds(FaceIndex(f));
+      result.fold_guarded_faces.push_back(f);
+    }
     const Boundary_numbering before = mesher.boundary_numbering();
     mesher.discretize_curves(a.zones);
     result.boundary_splits = mesher.boundary_splits();

@@ -214,8 +214,7 @@ public:
       typename internal::Front_triangulator<Geometry, Priority, Visitor>::Options o;
       o.method = m_opt.ideal_point;
       o.max_steps = m_opt.max_steps;
-      o.check_3d_everywhere =
-          m_opt.check_3d_everywhere || (f.id() < m_check_3d.size() && m_check_3d[f.id()]);
+      o.check_3d_everywhere = m_opt.check_3d_everywhere || guarded(f);
       internal::Front_triangulator<Geometry, Priority, Visitor> tri(g, m_priority, m_visitor, o,
                                                                     rep);
       rep.status = tri.run(mesh, front);
@@ -232,7 +231,9 @@ public:
     }
     auto t1 = std::chrono::steady_clock::now();
     m_seconds_triangulate += std::chrono::duration<double>(t1 - t0).count();
-    if (rep.status == Face_status::meshed && m_opt.enhance)
+    // The enhancer's moves are judged in the parameter plane and the surface's normal, neither of
+    // which tells the two sheets of a fold apart.
+    if (rep.status == Face_status::meshed && m_opt.enhance && !guarded(f))
       internal::Enhancer<Geometry>(g, mesh, rep.anisotropic_sides > 0).run();
     m_seconds_enhance +=
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
@@ -388,16 +389,20 @@ public:
     result.triangles = num_faces(g);
   }
 
-  /// The 3D check on every candidate of face `f` from now on (a face whose mesh cut itself
-  /// where the parametrization did not look distorted).
-  void check_3d_everywhere(Face_index f) {
-    if (f.id() >= m_check_3d.size())
-      m_check_3d.resize(f.id() + 1, false);
-    m_check_3d[f.id()] = true;
+  /// Face `f` meshed from now on with the 3D check on every candidate and neither swaps nor
+  /// smoothing (a face whose mesh cut itself where the parametrization did not look
+  /// distorted), and meshed again by the next `remesh_changed`.
+  void guard_folds(Face_index f) {
+    if (f.id() >= m_guarded.size())
+      m_guarded.resize(f.id() + 1, false);
+    m_guarded[f.id()] = true;
+    m_newly_guarded.push_back(f.id());
   }
+  bool guarded(Face_index f) const { return f.id() < m_guarded.size() && m_guarded[f.id()]; }
   /// Step 6, after the size was refined in `zones` and the curves discretized again: meshes
-  /// again each face the zones reach or whose boundary nodes moved since `before`; the others
-  /// keep their mesh, with their boundary nodes renumbered. Returns the faces meshed again.
+  /// again each face the zones reach, whose boundary nodes moved since `before` or that
+  /// `guard_folds` named since; the others keep their mesh, with their boundary nodes
+  /// renumbered. Returns the faces meshed again.
   template <class Zones>
   std::size_t remesh_changed(const std::vector<Face_index>& faces, std::vector<Face_mesh>& meshes,
                              const internal::Boundary_numbering& before, const Zones& zones,
@@ -408,7 +413,9 @@ public:
       Face_report& r = result.faces[faces[i].id()];
       if (r.status == Face_status::stopped || r.status == Face_status::invalid_brep)
         continue;
-      if (!boundary_moved(faces[i], before) && !reached(meshes[i], zones)) {
+      const bool guarded_now = std::find(m_newly_guarded.begin(), m_newly_guarded.end(),
+                                         faces[i].id()) != m_newly_guarded.end();
+      if (!guarded_now && !boundary_moved(faces[i], before) && !reached(meshes[i], zones)) {
         renumber_boundary(meshes[i], before);
         continue;
       }
@@ -423,6 +430,7 @@ public:
         meshes[i].triangles.clear();
       ++remeshed;
     }
+    m_newly_guarded.clear();
     return remeshed;
   }
 
@@ -756,7 +764,8 @@ private:
   const Priority& m_priority;
   Visitor& m_visitor;
   Options m_opt;
-  std::vector<bool> m_check_3d; // faces checked in 3D everywhere
+  std::vector<bool> m_guarded;              // faces meshed with their folds guarded
+  std::vector<std::size_t> m_newly_guarded; // to mesh again
   internal::Boundary_numbering m_num;
   bool m_discretized = false;
   std::vector<std::vector<std::size_t>> m_crossed; ///< per face: edges whose curves cross

@@ -209,6 +209,9 @@ struct Mesher_result {
   long intersecting_pairs_found = -1, intersecting_pairs_left = -1;
   std::size_t repair_rounds = 0;
   std::size_t refinement_zones = 0; ///< balls in which the size was halved
+  /// Faces whose mesh cut itself, meshed again with the 3D check on every candidate and
+  /// without swaps or smoothing (see `Advancing_front_mesher::guard_folds`).
+  std::vector<std::size_t> fold_guarded_faces;
   /// Capsules along the boundaries of faces narrower than the size, where it was brought down
   /// to follow their width (the thin-strip rule), and the faces they lie on.
   std::size_t thin_strip_zones = 0, thin_faces = 0;

@@ -159,24 +159,37 @@ Edge_discretization discretize_edge(const Traits& tr, typename Traits::Edge_inde
     }
     return 1.0 / spacing(x);
   };
-  // Nodes per unit length: the size specification's, and at least one per max_segment_angle of
-  // turning, so that a hole or fillet much smaller than the size is still a polygon that keeps
-  // its shape (and its distance to the loops around it). Turning on a radius below the edge's
-  // tolerance is not the CAD's shape (a writer's cusp or zig-zag, where the curvature has no
-  // bound): it is not followed.
-  const double max_curvature = 1 / CGAL::to_double(tr.tolerance(e));
-  auto density = [&](double t) {
+  // Nodes per unit length at t that the size specification and the faces ask for, the unit
+  // tangent and the curvature there.
+  struct Sample {
+    double density;
+    Vec3 tangent;
+    double curvature;
+  };
+  auto sample = [&](double t) {
     const auto ev = tr.evaluate(e, t, 2);
-    const Vec3 d1(CGAL::to_double(ev.d1.x()), CGAL::to_double(ev.d1.y()),
-                  CGAL::to_double(ev.d1.z()));
-    const Vec3 d2(CGAL::to_double(ev.d2.x()), CGAL::to_double(ev.d2.y()),
-                  CGAL::to_double(ev.d2.z()));
+    const Vec3 d1 = to_vec3(ev.d1), d2 = to_vec3(ev.d2);
     const double speed = d1.norm();
-    const double curvature = speed > 0 ? d1.cross(d2).norm() / (speed * speed * speed) : 0.0;
     const Vec3 tangent = d1 / speed;
-    return std::max({size_density(to_vec3(ev.point), tangent),
-                     std::min(curvature, max_curvature) / max_segment_angle,
-                     tangent.allFinite() ? face_density(t, tangent) : 0.0});
+    const double face = tangent.allFinite() ? face_density(t, tangent) : 0.0;
+    return Sample{std::max(size_density(to_vec3(ev.point), tangent), face), tangent,
+                  speed > 0 ? d1.cross(d2).norm() / (speed * speed * speed) : 0.0};
+  };
+  // Besides, at least one node per max_segment_angle the curve turns through, so that a hole or
+  // fillet much smaller than the size is still a polygon that keeps its shape (and its distance
+  // to the loops around it). A piece turns through the angle between its end tangents, at most
+  // as fast as its curvature at the samples says: a spike of the curvature at a sample where
+  // the curve barely turns (a knot's zig-zag) is no turning, and a kink between samples is a
+  // corner, not an arc to follow. Turning on a radius below the edge's tolerance is not the
+  // CAD's shape (a writer's cusp): it is not followed either.
+  const double max_curvature = 1 / CGAL::to_double(tr.tolerance(e));
+  auto turning_nodes = [&](const Sample& a, const Sample& m, const Sample& b, double len) {
+    if (!a.tangent.allFinite() || !b.tangent.allFinite())
+      return 0.0;
+    const double turn = std::atan2(a.tangent.cross(b.tangent).norm(), a.tangent.dot(b.tangent));
+    const double curvature =
+        std::min({std::max({a.curvature, m.curvature, b.curvature}), max_curvature});
+    return std::min(turn, len * curvature) / max_segment_angle;
   };
   // Samples dense enough that h varies little between them: a first coarse estimate of the
   // segment count sets the final sampling.
@@ -185,15 +198,14 @@ Edge_discretization discretize_edge(const Traits& tr, typename Traits::Edge_inde
     cum.assign(n + 1, 0.0);
     for (int i = 0; i <= n; ++i)
       ts[i] = t0 + (t1 - t0) * i / n;
-    // Each sample's density once: with the faces' metrics it is the costly part.
-    double left = density(ts[0]);
+    // Each sample once: with the faces' metrics it is the costly part.
+    Sample left = sample(ts[0]);
     for (int i = 0; i < n; ++i) {
       const double len = CGAL::to_double(tr.arc_length(e, ts[i], ts[i + 1]));
-      const double mid = 0.5 * (ts[i] + ts[i + 1]);
-      const double right = density(ts[i + 1]);
+      const Sample mid = sample(0.5 * (ts[i] + ts[i + 1])), right = sample(ts[i + 1]);
       // Simpson's rule for the density over the piece.
-      const double w = (left + 4 * density(mid) + right) / 6;
-      cum[i + 1] = cum[i] + len * w;
+      const double w = (left.density + 4 * mid.density + right.density) / 6;
+      cum[i + 1] = cum[i] + std::max(len * w, turning_nodes(left, mid, right, len));
       left = right;
     }
   };

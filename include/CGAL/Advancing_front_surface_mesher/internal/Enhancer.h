@@ -19,6 +19,7 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <unordered_set>
 #include <vector>
 
@@ -42,7 +43,10 @@ public:
     }
   }
 
-  void run(int swap_passes = 3, int smoothing_passes = 3) {
+  /// Below this quality a triangle's corners get the worst-first pass.
+  static constexpr double poor = 0.5;
+
+  void run(int swap_passes = 3, int smoothing_passes = 3, int worst_passes = 2) {
     for (int i = 0; i < swap_passes; ++i)
       if (swap_pass() == 0)
         break;
@@ -51,6 +55,12 @@ public:
     for (int i = 0; i < swap_passes; ++i)
       if (swap_pass() == 0)
         break;
+    // Then the worst triangles' corners, a bounded number of times, each followed by swaps.
+    for (int i = 0; i < worst_passes; ++i) {
+      if (worst_first_pass(poor) == 0)
+        break;
+      swap_pass();
+    }
   }
 
 private:
@@ -189,8 +199,8 @@ private:
     return swaps;
   }
 
-  void smooth_pass() {
-    // The triangles around every node, in compressed rows (no allocation per node).
+  // The triangles around every node, in compressed rows (no allocation per node).
+  void index_stars() {
     const std::size_t n = m_m.nodes.size();
     m_start.assign(n + 1, 0);
     for (const Triangle& t : m_m.triangles)
@@ -203,54 +213,156 @@ private:
     for (std::uint32_t t = 0; t < m_m.triangles.size(); ++t)
       for (std::uint32_t v : m_m.triangles[t])
         m_around[m_fill[v]++] = t;
-    for (std::uint32_t v = std::uint32_t(m_m.boundary_nodes); v < n; ++v) {
-      const std::uint32_t* first = m_around.data() + m_start[v];
-      const std::uint32_t* last = m_around.data() + m_start[v + 1];
-      if (first == last)
+  }
+  const std::uint32_t* star_begin(std::uint32_t v) const { return m_around.data() + m_start[v]; }
+  const std::uint32_t* star_end(std::uint32_t v) const { return m_around.data() + m_start[v + 1]; }
+
+  struct Star {
+    double worst = 1, sum = 0, tilt = 1;
+    bool valid = true;
+  };
+  // The shapes of the triangles around v, and whether each is valid: turns left in the
+  // parameter plane, faces the surface's way, and is tilted from it no more than `min_tilt`
+  // (a cosine) allows.
+  Star star(std::uint32_t v, double min_tilt = -2) const {
+    Star s;
+    for (const std::uint32_t* t = star_begin(v); t != star_end(v); ++t) {
+      const Triangle& tr = m_m.triangles[*t];
+      const double q = quality(tr[0], tr[1], tr[2]), tilt = normal_agreement(tr[0], tr[1], tr[2]);
+      s.worst = std::min(s.worst, q);
+      s.sum += q;
+      s.tilt = std::min(s.tilt, tilt);
+      s.valid = s.valid && left_turn(tr[0], tr[1], tr[2]) && facing(tr[0], tr[1], tr[2]) &&
+                tilt >= min_tilt;
+    }
+    return s;
+  }
+
+  struct Saved_node {
+    Face_node node;
+    Eigen::Matrix3d metric;
+  };
+  Saved_node save(std::uint32_t v) const {
+    return {m_m.nodes[v], m_anisotropic ? m_metric[v] : Eigen::Matrix3d::Zero()};
+  }
+  void restore(std::uint32_t v, const Saved_node& s) {
+    m_m.nodes[v] = s.node;
+    if (m_anisotropic)
+      m_metric[v] = s.metric;
+  }
+  // Moves node v to the surface point nearest `target`, sought from its parameters; false
+  // where the projection fails (the node stays).
+  bool move(std::uint32_t v, const Vec3& target) {
+    const auto uv = m_g.project(target, m_m.nodes[v].uv);
+    if (!uv)
+      return false;
+    m_m.nodes[v].uv = *uv;
+    m_m.nodes[v].point = m_g.point(*uv);
+    m_m.nodes[v].normal = m_g.natural_normal(*uv);
+    if (m_anisotropic)
+      m_metric[v] = m_g.local_metric(*uv).xyz;
+    return true;
+  }
+
+  // The mean of v's neighbours, each counted once per triangle side.
+  Vec3 neighbour_mean(std::uint32_t v) const {
+    Vec3 mean = Vec3::Zero();
+    for (const std::uint32_t* t = star_begin(v); t != star_end(v); ++t)
+      for (std::uint32_t w : m_m.triangles[*t])
+        if (w != v)
+          mean += m_m.nodes[w].point;
+    return mean / double(2 * (star_end(v) - star_begin(v)));
+  }
+
+  void smooth_pass() {
+    index_stars();
+    for (std::uint32_t v = std::uint32_t(m_m.boundary_nodes); v < m_m.nodes.size(); ++v) {
+      if (star_begin(v) == star_end(v))
         continue;
-      Vec3 mean = Vec3::Zero();
-      double old_q = 1, old_sum = 0, old_tilt = 1;
-      for (const std::uint32_t* t = first; t != last; ++t) {
-        const Triangle& tr = m_m.triangles[*t];
-        for (std::uint32_t w : tr)
-          if (w != v)
-            mean += m_m.nodes[w].point;
-        const double q = quality(tr[0], tr[1], tr[2]);
-        old_q = std::min(old_q, q);
-        old_sum += q;
-        old_tilt = std::min(old_tilt, normal_agreement(tr[0], tr[1], tr[2]));
-      }
-      mean /= double(2 * (last - first));
-      const auto uv = m_g.project(mean, m_m.nodes[v].uv);
-      if (!uv)
+      const Star old = star(v);
+      const Saved_node saved = save(v);
+      if (!move(v, neighbour_mean(v)))
         continue;
-      const Face_node saved = m_m.nodes[v];
-      m_m.nodes[v].uv = *uv;
-      m_m.nodes[v].point = m_g.point(*uv);
-      m_m.nodes[v].normal = m_g.natural_normal(*uv);
-      Eigen::Matrix3d saved_metric = Eigen::Matrix3d::Zero();
-      if (m_anisotropic) {
-        saved_metric = m_metric[v];
-        m_metric[v] = m_g.local_metric(*uv).xyz;
-      }
-      double new_q = 1, new_sum = 0;
-      bool ok = true;
-      for (const std::uint32_t* t = first; t != last && ok; ++t) {
-        const Triangle& tr = m_m.triangles[*t];
-        ok = left_turn(tr[0], tr[1], tr[2]) && facing(tr[0], tr[1], tr[2]) &&
-             normal_agreement(tr[0], tr[1], tr[2]) >= std::min(0.5, old_tilt);
-        const double q = quality(tr[0], tr[1], tr[2]);
-        new_q = std::min(new_q, q);
-        new_sum += q;
-      }
+      const Star now = star(v, std::min(0.5, old.tilt));
       // Better on average without making the worst triangle bad: a good star may trade a little
       // of its best shape for its mean.
-      if (!ok || new_q < std::min(old_q, 0.7) || new_sum <= old_sum) {
-        m_m.nodes[v] = saved;
-        if (m_anisotropic)
-          m_metric[v] = saved_metric;
+      if (!now.valid || now.worst < std::min(old.worst, 0.7) || now.sum <= old.sum)
+        restore(v, saved);
+    }
+  }
+
+  // Where corner v of triangle (v, a, b) would make it equilateral, in the triangle's plane.
+  Vec3 apex_over(std::uint32_t a, std::uint32_t b, std::uint32_t v) const {
+    const Vec3 &pa = m_m.nodes[a].point, &pb = m_m.nodes[b].point, &pv = m_m.nodes[v].point;
+    const Vec3 n = (pb - pa).cross(pv - pa);
+    if (!(n.norm() > 0))
+      return pv;
+    return 0.5 * (pa + pb) + (std::sqrt(3.0) / 2) * n.normalized().cross(pb - pa);
+  }
+  // The two other corners of the worst triangle around v, in its turning order (no_id: none).
+  std::array<std::uint32_t, 2> worst_side(std::uint32_t v) const {
+    std::array<std::uint32_t, 2> side{no_id, no_id};
+    double worst = 2;
+    for (const std::uint32_t* t = star_begin(v); t != star_end(v); ++t) {
+      const Triangle& tr = m_m.triangles[*t];
+      const double q = quality(tr[0], tr[1], tr[2]);
+      if (q < worst) {
+        worst = q;
+        const int k = tr[0] == v ? 0 : tr[1] == v ? 1 : 2;
+        side = {tr[(k + 1) % 3], tr[(k + 2) % 3]};
       }
     }
+    return side;
+  }
+
+  // The interior corners of the triangles poorer than `poor`, worst first, each moved to
+  // whichever of a few positions raises the worst triangle around it most: the mean of the
+  // neighbours serves the average, not the worst. Returns how many nodes moved.
+  std::size_t worst_first_pass(double poor) {
+    index_stars();
+    std::vector<std::pair<double, std::uint32_t>> order;
+    for (const Triangle& t : m_m.triangles) {
+      if (collapsed(t))
+        continue;
+      const double q = quality(t[0], t[1], t[2]);
+      if (q < poor)
+        for (std::uint32_t v : t)
+          if (v >= m_m.boundary_nodes)
+            order.push_back({q, v});
+    }
+    std::sort(order.begin(), order.end());
+    std::vector<char> done(m_m.nodes.size(), 0);
+    std::size_t moved = 0;
+    for (const auto& [q, v] : order) {
+      if (done[v])
+        continue;
+      done[v] = 1;
+      const std::array<std::uint32_t, 2> side = worst_side(v);
+      if (side[0] == no_id)
+        continue;
+      const Star old = star(v);
+      const Vec3 here = m_m.nodes[v].point, apex = apex_over(side[0], side[1], v),
+                 mean = neighbour_mean(v);
+      const Saved_node saved = save(v);
+      std::optional<Saved_node> best;
+      double best_worst = old.worst + 1e-3;
+      for (const Vec3& target : {apex, mean, Vec3(0.5 * (here + apex)), Vec3(0.5 * (here + mean)),
+                                 Vec3(0.5 * (apex + mean))}) {
+        if (move(v, target)) {
+          const Star now = star(v, std::min(0.5, old.tilt));
+          if (now.valid && now.worst > best_worst) {
+            best_worst = now.worst;
+            best = save(v);
+          }
+        }
+        restore(v, saved);
+      }
+      if (best) {
+        restore(v, *best);
+        ++moved;
+      }
+    }
+    return moved;
   }
 
   const Geometry& m_g;

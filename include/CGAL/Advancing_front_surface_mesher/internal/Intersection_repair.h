@@ -44,7 +44,7 @@ struct Intersection_analysis {
   std::vector<Refinement_zone> zones;
   std::vector<Cad_defect> defects;
   std::vector<Close_sheets> close_sheets;
-  std::vector<std::uint32_t> folded_faces; ///< faces with intersecting pairs of their own
+  std::vector<std::uint32_t> folded_faces; ///< unguarded faces with intersecting pairs of their own
 };
 
 /// What the intersecting pairs of a mesh (`points`, `triangles`, the CAD face of each) say.
@@ -65,7 +65,10 @@ public:
         m_interior(interior), m_sizing(sizing) {}
 
   /// `with_zones`: whether the refinement zones are wanted (not after the last round).
-  Intersection_analysis run(bool with_zones = true) {
+  /// `guarded(f)`: whether face f was meshed with its folds guarded already; the pairs of a face
+  /// of its own get zones only then (it is meshed again guarded at the same size first).
+  template <class Guarded>
+  Intersection_analysis run(bool with_zones, const Guarded& guarded) {
     Intersection_analysis out;
     std::vector<std::array<double, 3>> pts(m_p.size());
     for (std::size_t i = 0; i < m_p.size(); ++i)
@@ -96,10 +99,14 @@ public:
         out.defects.push_back(*d);
         continue;
       }
-      if (fg.first == fg.second)
+      const bool folded = fg.first == fg.second;
+      if (folded && !guarded(fg.first)) {
         out.folded_faces.push_back(fg.first);
-      else if (std::optional<Close_sheets> c = close_sheets(fg.first, fg.second, pairs, ks))
-        out.close_sheets.push_back(*c);
+        continue;
+      }
+      if (!folded)
+        if (std::optional<Close_sheets> c = close_sheets(fg.first, fg.second, pairs, ks))
+          out.close_sheets.push_back(*c);
       if (with_zones)
         for (std::size_t k : ks)
           add_zone(pairs[k], zone_cells, out.zones);
