@@ -221,10 +221,10 @@ private:
     double worst = 1, sum = 0, tilt = 1;
     bool valid = true;
   };
-  // The shapes of the triangles around v, and whether each is valid: turns left in the
-  // parameter plane, faces the surface's way, and is tilted from it no more than `min_tilt`
-  // (a cosine) allows.
-  Star star(std::uint32_t v, double min_tilt = -2) const {
+  // The shapes of the triangles around v and, given `min_tilt` (a cosine), whether each is
+  // valid: turns left in the parameter plane, faces the surface's way, and is tilted from it no
+  // more than min_tilt allows. The star as it stands needs no validity: it is not tested.
+  Star star(std::uint32_t v, std::optional<double> min_tilt = std::nullopt) const {
     Star s;
     for (const std::uint32_t* t = star_begin(v); t != star_end(v); ++t) {
       const Triangle& tr = m_m.triangles[*t];
@@ -232,8 +232,8 @@ private:
       s.worst = std::min(s.worst, q);
       s.sum += q;
       s.tilt = std::min(s.tilt, tilt);
-      s.valid = s.valid && left_turn(tr[0], tr[1], tr[2]) && facing(tr[0], tr[1], tr[2]) &&
-                tilt >= min_tilt;
+      s.valid = s.valid && (!min_tilt || (tilt >= *min_tilt && left_turn(tr[0], tr[1], tr[2]) &&
+                                          facing(tr[0], tr[1], tr[2])));
     }
     return s;
   }
