@@ -1100,7 +1100,9 @@ std::pair<std::size_t, double> poor_triangles(const Mesh& m, double g) {
   return {n, worst};
 }
 
-void require_no_sliver(const AFSM::Brep_3& shape, double h, bool thin_rule = true) {
+// At most `allowed` triangles below gamma 0.3 (a corner sharper than about 12 degrees is one).
+void require_no_sliver(const AFSM::Brep_3& shape, double h, bool thin_rule = true,
+                       std::size_t allowed = 0) {
   const Traits t(shape);
   REQUIRE(AFSM::validate_brep(t).is_valid());
   Output o;
@@ -1115,7 +1117,7 @@ void require_no_sliver(const AFSM::Brep_3& shape, double h, bool thin_rule = tru
   if (const char* dump = std::getenv("AFSM_TEST_DUMP")) // to look at a failing mesh
     CGAL::IO::write_polygon_mesh(
         std::string(dump) + std::to_string(o.mesh.number_of_faces()) + ".off", o.mesh);
-  CHECK(poor == 0);
+  CHECK(poor <= allowed);
 }
 
 } // namespace
@@ -1125,6 +1127,23 @@ TEST_CASE("a plane strip 2, 1 and 0.5 target lengths wide has no sliver", "[mesh
     INFO("strip of width " << w);
     require_no_sliver(make_rectangle(10, w), 1.0);
   }
+}
+
+TEST_CASE("a sharp corner has the one triangle its angle allows and no other sliver",
+          "[mesher][quality]") {
+  // The triangle in a corner of angle a has gamma 0.3 at best for a = 12 degrees; the width
+  // next to it grows with the distance, and the triangles there follow it.
+  const double degree = 3.14159265358979323846 / 180;
+  for (double a : {2.0, 4.0, 8.0, 16.0, 30.0}) {
+    INFO("corner of " << a << " degrees");
+    const double c = 10 * std::cos(a * degree / 2), s = 10 * std::sin(a * degree / 2);
+    require_no_sliver(make_polygon({AFSM::Vec2(0, 0), AFSM::Vec2(c, -s), AFSM::Vec2(c, s)}), 1.0,
+                      true, a < 12 ? 1 : 0);
+  }
+  // A thin diamond: two corners of 5.7 degrees at either end of a strip one size wide.
+  require_no_sliver(make_polygon({AFSM::Vec2(0, 0), AFSM::Vec2(10, -0.5), AFSM::Vec2(20, 0),
+                                  AFSM::Vec2(10, 0.5)}),
+                    1.0, true, 2);
 }
 
 TEST_CASE("a strip far narrower than the size keeps it and a narrow one is refined",

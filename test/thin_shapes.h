@@ -13,6 +13,7 @@
 #include <CGAL/Advancing_front_surface_mesher/Geometry/Plane.h>
 
 #include <array>
+#include <vector>
 
 namespace afsm_test {
 
@@ -33,6 +34,26 @@ inline AFSM::Brep_3 make_rectangle(double a, double b) {
     const Vec3 &p = c[k], &q = c[(k + 1) % 4];
     const auto e = r.add_edge(AFSM::Line_segment<3>(p, q), v[k], v[(k + 1) % 4]);
     loop.push_back({e, false, AFSM::Line_segment<2>(Vec2(p.x(), p.y()), Vec2(q.x(), q.y()))});
+  }
+  r.add_loop(f, loop);
+  return r;
+}
+
+/// The polygon through `corners` (counter-clockwise) in the plane z = 0: one face, line edges.
+inline AFSM::Brep_3 make_polygon(const std::vector<AFSM::Vec2>& corners) {
+  using AFSM::Vec2;
+  using AFSM::Vec3;
+  AFSM::Brep_3 r;
+  std::vector<AFSM::Brep_3::Vertex_index> v;
+  for (const Vec2& c : corners)
+    v.push_back(r.add_vertex(Vec3(c.x(), c.y(), 0)));
+  const auto f = r.add_face(AFSM::Plane(AFSM::Frame(Vec3::Zero(), Vec3::UnitZ(), Vec3::UnitX())));
+  std::vector<AFSM::Brep_3::Loop_item> loop;
+  for (std::size_t k = 0; k < corners.size(); ++k) {
+    const Vec2 &p = corners[k], &q = corners[(k + 1) % corners.size()];
+    const auto e = r.add_edge(AFSM::Line_segment<3>(Vec3(p.x(), p.y(), 0), Vec3(q.x(), q.y(), 0)),
+                              v[k], v[(k + 1) % corners.size()]);
+    loop.push_back({e, false, AFSM::Line_segment<2>(p, q)});
   }
   r.add_loop(f, loop);
   return r;

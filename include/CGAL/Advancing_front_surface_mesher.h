@@ -215,7 +215,8 @@ void refine_thin_faces(const BRepTraits& brep, Mesher& mesher, Refined& refined,
   for (int round = 0; round < 2; ++round) {
     std::vector<FaceIndex> reached;
     const std::vector<Refinement_zone> zones =
-        Thin_strip_finder<BRepTraits, Refined>(brep, refined, mesher.boundary_numbering())
+        Thin_strip_finder<BRepTraits, Refined>(brep, refined, mesher.boundary_numbering(),
+                                               mesher.wedge_corners())
             .zones(faces, &reached);
     if (zones.empty())
       return;

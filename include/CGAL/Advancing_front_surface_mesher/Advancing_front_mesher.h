@@ -23,6 +23,7 @@
 #include <CGAL/Advancing_front_surface_mesher/internal/Front_triangulator.h>
 #include <CGAL/Advancing_front_surface_mesher/internal/Hole_closer.h>
 #include <CGAL/Advancing_front_surface_mesher/internal/Initial_front.h>
+#include <CGAL/Advancing_front_surface_mesher/internal/Wedge_corners.h>
 
 #include <CGAL/boost/graph/Euler_operations.h>
 #include <CGAL/boost/graph/helpers.h>
@@ -125,6 +126,8 @@ public:
     return n;
   }
   const internal::Boundary_numbering& boundary_numbering() const { return m_num; }
+  /// The faces' sharp corners, towards which their edges were graded.
+  const internal::Wedge_corners& wedge_corners() const { return m_wedges; }
 
 private:
   // The nodes of every edge but those in `old` (same ids) whose nodes lie out of `changed`'s
@@ -135,16 +138,17 @@ private:
     m_num.number_of_vertices = m_brep.number_of_vertices();
     m_num.vertex = internal::pole_vertex_ids(m_brep);
     const std::vector<std::size_t> min_segments = internal::minimum_segments(m_brep);
+    m_wedges = internal::wedge_corners(m_brep, m_sizing);
     std::vector<std::optional<Geometry>> faces(m_brep.number_of_faces());
     for (auto e : m_brep.edges()) {
       if (e.id() < old.size() && !reaches(changed, old[e.id()]))
         m_num.edges.push_back(std::move(old[e.id()]));
       else
-        m_num.edges.push_back(internal::bounds_a_face(m_brep, e)
-                                  ? internal::discretize_edge(m_brep, e, m_sizing,
-                                                              min_segments[e.id()],
-                                                              density_along_faces(e, faces))
-                                  : unused_edge(e));
+        m_num.edges.push_back(
+            internal::bounds_a_face(m_brep, e)
+                ? internal::discretize_edge(m_brep, e, m_sizing, min_segments[e.id()],
+                                            density_along_faces(e, faces), m_wedges.finest(e.id()))
+                : unused_edge(e));
     }
     number_boundary_nodes();
     m_discretized = true;
@@ -445,8 +449,9 @@ private:
       if (!g)
         g.emplace(m_brep, m_brep.face(c), m_sizing);
     }
-    return [this, e, &faces](double t, const Vec3& tangent) {
-      double density = 0;
+    const bool wedge = m_wedges.graded(e.id());
+    return [this, e, &faces, wedge](double t, const Vec3& tangent) {
+      double density = wedge ? m_wedges.density(e.id(), internal::to_vec3(m_brep.point(e, t))) : 0;
       for (auto c : m_brep.coedges(e)) {
         const Geometry& g = *faces[m_brep.face(c).id()];
         if (!g.follows_curvature())
@@ -767,6 +772,7 @@ private:
   std::vector<bool> m_guarded;              // faces meshed with their folds guarded
   std::vector<std::size_t> m_newly_guarded; // to mesh again
   internal::Boundary_numbering m_num;
+  internal::Wedge_corners m_wedges;
   bool m_discretized = false;
   std::vector<std::vector<std::size_t>> m_crossed; ///< per face: edges whose curves cross
   double m_seconds_triangulate = 0, m_seconds_enhance = 0;

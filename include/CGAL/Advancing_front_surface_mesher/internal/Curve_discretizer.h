@@ -129,11 +129,13 @@ struct No_face_density {
 
 /// Depends only on the edge, the size specification, `min_segments` (from the B-rep's
 /// topology) and `face_density(t, unit_tangent)` (nodes per unit length its faces ask for at
-/// t): the same nodes whichever face or process asks.
+/// t; `finest`, when positive, the shortest length over which it varies much): the same nodes
+/// whichever face or process asks.
 template <class Traits, class Sizing, class FaceDensity = No_face_density>
 Edge_discretization discretize_edge(const Traits& tr, typename Traits::Edge_index e,
                                     const Sizing& sizing, std::size_t min_segments = 1,
-                                    const FaceDensity& face_density = FaceDensity()) {
+                                    const FaceDensity& face_density = FaceDensity(),
+                                    double finest = 0) {
   using Point_3 = typename Traits::Point_3;
   Edge_discretization d;
   const auto range = tr.parameter_range(e);
@@ -209,17 +211,19 @@ Edge_discretization discretize_edge(const Traits& tr, typename Traits::Edge_inde
       left = right;
     }
   };
+  const double length = CGAL::to_double(tr.arc_length(e, t0, t1));
   std::vector<double> ts, cum;
   integrate(16, ts, cum);
-  const int n = static_cast<int>(std::min(1e6, std::max(16.0, 8 * std::ceil(cum.back()))));
+  double n = std::max(16.0, 8 * std::ceil(cum.back()));
+  if (finest > 0)
+    n = std::max(n, std::min(2e5, std::ceil(4 * length / finest)));
   if (n > 16)
-    integrate(n, ts, cum);
+    integrate(static_cast<int>(std::min(1e6, n)), ts, cum);
   const double total = cum.back();
   const bool closed = tr.source(e) == tr.target(e);
   // A closed edge needs three segments to bound anything; a strongly curved one two, so that
   // two edges between the same vertices never collapse onto one chord.
   const double chord = (ps - pt).norm();
-  const double length = CGAL::to_double(tr.arc_length(e, t0, t1));
   std::size_t fewest = min_segments;
   if (closed)
     fewest = std::max<std::size_t>(fewest, 3);

@@ -84,6 +84,19 @@ inline double gamma_quality(const Vec3& a, const Vec3& b, const Vec3& c) {
   return den > 0 ? 16 * area2 / den : 0.0;
 }
 
+/// The best quality of a triangle with an angle `theta` (radians, at most 60 degrees): that
+/// of the isosceles one, sin^2 theta / ((1 + sin theta/2) sin theta/2).
+inline double best_quality_with_angle(double theta) {
+  const double h = std::sin(theta / 2), s = std::sin(theta);
+  return h > 0 ? s * s / ((1 + h) * h) : 0.0;
+}
+
+/// The angle at a of the triangle (a, b, c), in radians.
+inline double corner_angle(const Vec3& a, const Vec3& b, const Vec3& c) {
+  const Vec3 u = b - a, v = c - a;
+  return std::atan2(u.cross(v).norm(), u.dot(v));
+}
+
 /// The shape quality measured in a metric: that of the triangle mapped to the space where the
 /// metric is the identity (the plain 3D quality for an isotropic metric).
 inline double metric_quality(const Vec3& a, const Vec3& b, const Vec3& c, const Local_metric& lm) {
@@ -429,7 +442,14 @@ private:
     // The new point competes as if it were at half the target distance from the ideal point:
     // existing nodes closer than that are preferred to creating a node next to them.
     const double new_rank = 0.5 * r;
-    bool tried_new = !ideal_ok;
+    // A loop of three sides is closed by its triangle; split by a new node only when that
+    // cannot be, at the last level.
+    const bool three_sides = prev != no_id && prev == next;
+    if (three_sides && valid(a, b, prev, lv, lm, r, false)) {
+      commit(sid, prev);
+      return true;
+    }
+    bool tried_new = !ideal_ok || (three_sides && level < 2);
     for (const auto& [dist, i] : cand) {
       if (!tried_new && dist > new_rank) {
         tried_new = true;
@@ -492,6 +512,7 @@ private:
       return false;
     if (same_vertex(a, c) || same_vertex(b, c))
       return false;
+    const bool ac_closes = find_side(c, a) != no_id, cb_closes = find_side(b, c) != no_id;
     // 3D: orientation against the surface and shape, except for the triangles on a pole side,
     // which collapse at the merge by design.
     if (!same_vertex(a, b)) {
@@ -511,11 +532,25 @@ private:
         if (n.squaredNorm() > 0.25 && nt.dot(n) < lv.corner_cos_normal * ntn)
           return false;
       }
-      if (metric_quality(pa, pb, pc, lm) < lv.quality)
+      // A front corner sharper than the bar allows is closed by nothing better than its
+      // isosceles triangle: one nearly as good passes (any later triangle there is worse).
+      // A loop of three sides is its triangle, whatever its sharpest corner.
+      double bar = lv.quality;
+      if (!lm.anisotropic) {
+        double corner = 3.2;
+        if (ac_closes)
+          corner = std::min(corner, corner_angle(pa, pb, pc));
+        if (cb_closes)
+          corner = std::min(corner, corner_angle(pb, pc, pa));
+        if (ac_closes && cb_closes)
+          corner = std::min(corner, corner_angle(pc, pa, pb));
+        if (corner < 1)
+          bar = std::min(bar, 0.9 * best_quality_with_angle(corner));
+      }
+      if (metric_quality(pa, pb, pc, lm) < bar)
         return false;
     }
     const Vec2 lo = A.cwiseMin(B).cwiseMin(C), hi = A.cwiseMax(B).cwiseMax(C);
-    const bool ac_closes = find_side(c, a) != no_id, cb_closes = find_side(b, c) != no_id;
     if (!topologically_valid(a, b, c, ac_closes, cb_closes))
       return false;
     // Where the parametrization is distorted, 2D and 3D can disagree (paper section 3):
@@ -526,9 +561,9 @@ private:
       return false;
     // No front node next to a new edge either: passing that close would leave a sliver pocket
     // in the front (rows of nodes on symmetric surfaces are exactly collinear).
-    if (!ac_closes && !edge_clear(a, c, lm, in_3d, r, lv))
+    if (!ac_closes && !edge_clear(a, c, lm, in_3d, r, lv, cb_closes))
       return false;
-    if (!cb_closes && !edge_clear(c, b, lm, in_3d, r, lv))
+    if (!cb_closes && !edge_clear(c, b, lm, in_3d, r, lv, ac_closes))
       return false;
     // There too the new edges must keep a 3D distance from the nearby front sides, and the
     // triangle must cut none of the face's triangles.
@@ -777,12 +812,14 @@ private:
   }
 
   // No front node next to the new edge (i, j).
+  // An edge that closes a front corner (its triangle's other two sides are on the front) is
+  // as long as the corner's sides are: it keeps a distance in proportion to its own length.
   bool edge_clear(std::uint32_t i, std::uint32_t j, const Local_metric& lm, bool in_3d, double r,
-                  const Level& lv) {
-    const double need = 0.5 * lv.clearance * r;
+                  const Level& lv, bool closes_corner = false) {
     const Clearance_space sp = clearance_space(lm, in_3d);
     const Vec2 &I = node(i).uv, &J = node(j).uv;
     const Vec3 P = mapped(sp, i), Q = mapped(sp, j);
+    const double need = 0.5 * lv.clearance * (closes_corner ? std::min(r, (P - Q).norm()) : r);
     const auto [lo, hi] = search_box(I.cwiseMin(J), I.cwiseMax(J), lm, need, in_3d);
     bool ok = true;
     m_grid.for_nodes(

@@ -17,6 +17,7 @@
 #include <CGAL/Advancing_front_surface_mesher/Sizing/Locally_refined_mesh_size_3.h>
 #include <CGAL/Advancing_front_surface_mesher/internal/Box_hierarchy.h>
 #include <CGAL/Advancing_front_surface_mesher/internal/Initial_front.h>
+#include <CGAL/Advancing_front_surface_mesher/internal/Wedge_corners.h>
 
 #include <CGAL/number_utils.h>
 
@@ -37,7 +38,7 @@ struct Thin_strip_rule {
   /// Across a strip of width w the size is at most `across` w: a triangle of that base over the
   /// width has gamma 0.56 at worst (0.7 at two widths, at the cost of half again as many
   /// triangles across thin strips).
-  double across = 3;
+  double across = Wedge_corners::across;
   /// Along a boundary the size is brought down to the face's metric there where that is
   /// shorter than this times the size: a boundary twice as long as the triangles across it
   /// makes slivers on the first row, one a little longer only makes them longer (and the zones
@@ -61,9 +62,11 @@ public:
   using Face_index = typename Traits::Face_index;
   using Point_3 = typename Refined::Point_3;
 
+  /// The two edges of a wedge in `wedges` do not count as a strip: the discretization grades
+  /// them towards their corner.
   Thin_strip_finder(const Traits& t, const Refined& sizing, const Boundary_numbering& num,
-                    const Thin_strip_rule& rule = Thin_strip_rule())
-      : m_t(t), m_sizing(sizing), m_num(num), m_rule(rule) {}
+                    const Wedge_corners& wedges, const Thin_strip_rule& rule = Thin_strip_rule())
+      : m_t(t), m_sizing(sizing), m_num(num), m_wedges(wedges), m_rule(rule) {}
 
   /// The zones that bring the size across the faces' thin parts down to the rule's, where the
   /// size (with its zones so far) is above it.
@@ -89,6 +92,7 @@ private:
     double arc = 0;       // arc length along the loop at a
     double tolerance = 0; // the CAD's: the larger of the face's and the edge's
     std::size_t loop = 0;
+    std::size_t edge = Segment_source::none;
     bool on_edge = false;  // on a curve of the face's boundary: not a pole
     bool obstacle = false; // a real boundary: on an edge that is not a seam
   };
@@ -123,6 +127,7 @@ private:
       s.inward = len > 0 ? Vec3(s.inward / len) : Vec3::Zero();
       s.arc = arc;
       s.loop = loop;
+      s.edge = src[k].edge;
       s.on_edge = src[k].edge != Segment_source::none && len > 0;
       s.obstacle = s.on_edge && !m_t.is_seam(typename Traits::Edge_index(src[k].edge), f);
       s.tolerance = CGAL::to_double(m_t.tolerance(f));
@@ -154,9 +159,9 @@ private:
   }
 
   // The width at p (arc length `arc` on `loop`) of side k's face, facing `inward`.
-  std::optional<Vec3> across(const std::vector<Side>& sides, const std::vector<double>& loops,
-                             const Box_hierarchy& index, std::size_t k, const Vec3& p, double arc,
-                             double reach) const {
+  std::optional<Vec3> across(Face_index f, const std::vector<Side>& sides,
+                             const std::vector<double>& loops, const Box_hierarchy& index,
+                             std::size_t k, const Vec3& p, double arc, double reach) const {
     std::optional<Vec3> best;
     double best_d = reach;
     const CGAL::Bbox_3 box(p.x() - reach, p.y() - reach, p.z() - reach, p.x() + reach,
@@ -175,6 +180,8 @@ private:
       if (v.dot(sides[k].inward) < -0.2 * dist || -v.dot(s.inward) < -0.2 * dist)
         return;
       if (s.loop == sides[k].loop) {
+        if (m_wedges.is_pair(f.id(), s.edge, sides[k].edge))
+          return;
         const double L = loops[s.loop];
         double along = std::abs(s.arc + t * d.norm() - arc);
         along = std::min(along, L - along);
@@ -199,7 +206,7 @@ private:
     const double current = m_sizing.factor(arr(p));
     std::optional<Vec3> v;
     if (sides[k].obstacle)
-      v = across(sides, loops, index, k, p, arc, now / m_rule.across);
+      v = across(g.face(), sides, loops, index, k, p, arc, now / m_rule.across);
     if (v) {
       const double unit = base_length(p, *v);
       const double f = m_rule.across * unit;
@@ -321,6 +328,7 @@ private:
   const Traits& m_t;
   const Refined& m_sizing;
   const Boundary_numbering& m_num;
+  const Wedge_corners& m_wedges;
   Thin_strip_rule m_rule;
 };
 
