@@ -110,6 +110,27 @@ Vec3 point_at_distance(const Traits& tr, typename Traits::Edge_index e, bool at_
   return to_vec3(tr.point(e, 0.5 * (near_t + far_t)));
 }
 
+/// The angle of a face at the corner v (unit normal n) where edge `ein` ends and `eout`
+/// starts, between their chords of length r in the tangent plane. None where an edge leaves the
+/// plane within r (the face bends sharply there, or its normal is not the edges'), or is within
+/// a millionth of r of the corner (a point, not a side).
+template <class Traits>
+std::optional<double> corner_angle_at(const Traits& tr, typename Traits::Edge_index ein,
+                                      bool in_at_source, typename Traits::Edge_index eout,
+                                      bool out_at_source, const Vec3& v, const Vec3& n, double r) {
+  const Vec3 ca = point_at_distance(tr, eout, out_at_source, r) - v;
+  const Vec3 cb = point_at_distance(tr, ein, in_at_source, r) - v;
+  const Vec3 a = ca - ca.dot(n) * n, b = cb - cb.dot(n) * n;
+  if (!(a.norm() > 1e-6 * r) || !(b.norm() > 1e-6 * r) || !(a.norm() > 0.5 * ca.norm()) ||
+      !(b.norm() > 0.5 * cb.norm()))
+    return std::nullopt;
+  // The face lies left of its loops about its normal: its angle turns from `out` to `in`.
+  double angle = std::atan2(a.cross(b).dot(n), a.dot(b));
+  if (!std::isfinite(angle))
+    return std::nullopt;
+  return angle < 0 ? angle + 2 * 3.14159265358979323846 : angle;
+}
+
 /// The wedges of every face of `tr`, at the sizes of `sizing`.
 template <class Traits, class Sizing>
 Wedge_corners wedge_corners(const Traits& tr, const Sizing& sizing) {
@@ -135,26 +156,29 @@ Wedge_corners wedge_corners(const Traits& tr, const Sizing& sizing) {
         const double h = CGAL::to_double(sizing.spacing(Point_3(v.x(), v.y(), v.z())));
         if (!(h > 0))
           continue;
-        const Vec3 a = point_at_distance(tr, eout, out_at_source, h) - v;
-        const Vec3 b = point_at_distance(tr, ein, in_at_source, h) - v;
         const auto uv = tr.parameter_point(out, tv);
         Vec3 n = to_vec3(tr.normal(f, Point_2(uv.x(), uv.y())));
         if (tr.is_reversed(f))
           n = -n;
-        // The face lies left of its loops about its normal: its angle turns from `out` to `in`.
-        // A corner's edges reach out of it (an edge within a millionth of the size of its
-        // vertex is a point, not a side).
-        if (!(a.norm() > 1e-6 * h) || !(b.norm() > 1e-6 * h))
+        if (!(n.norm() > 0.5))
           continue;
-        double angle = std::atan2(a.cross(b).dot(n), a.dot(b));
-        if (!std::isfinite(angle))
-          continue;
-        if (angle < 0)
-          angle += 2 * 3.14159265358979323846;
-        if (angle >= Wedge_corners::max_angle)
+        n.normalize();
+        // Measured at the size and at four times it, the wider: a wedge keeps its angle over
+        // the distance it is graded on, a border that wiggles at the size's scale does not.
+        std::optional<double> angle;
+        for (double r : {h, 4 * h}) {
+          const std::optional<double> x =
+              corner_angle_at(tr, ein, in_at_source, eout, out_at_source, v, n, r);
+          if (!x) {
+            angle.reset();
+            break;
+          }
+          angle = angle ? std::max(*angle, *x) : *x;
+        }
+        if (!angle || *angle >= Wedge_corners::max_angle)
           continue;
         const Wedge_end end{
-            v, Wedge_corners::across * std::sin(std::max(angle, Wedge_corners::min_angle)), h};
+            v, Wedge_corners::across * std::sin(std::max(*angle, Wedge_corners::min_angle)), h};
         for (const auto& [e, src] :
              {std::pair(eout, out_at_source), std::pair(ein, in_at_source)}) {
           auto& slot = w.ends[e.id()][src ? 0 : 1];
