@@ -44,9 +44,9 @@ struct Wedge_end {
 /// form one (in a face).
 struct Wedge_corners {
   /// Corners sharper than this (in the face) are graded.
-  static constexpr double max_angle = 40 * 3.14159265358979323846 / 180;
+  static constexpr double max_angle = 40 * internal::pi / 180;
   /// Sharper ones are graded as this: a tangent corner (a cusp) widens faster than any wedge.
-  static constexpr double min_angle = 1 * 3.14159265358979323846 / 180;
+  static constexpr double min_angle = 1 * internal::pi / 180;
   /// Segments at most this many widths long: a triangle of that base over the width has
   /// gamma 0.56 at worst (the thin-strip rule's).
   static constexpr double across = 3;
@@ -96,10 +96,10 @@ Vec3 point_at_distance(const Traits& tr, typename Traits::Edge_index e, bool at_
   const Vec3 v = to_vec3(tr.point(e, end));
   auto distance = [&](double t) { return (to_vec3(tr.point(e, t)) - v).norm(); };
   double far_t = at_source ? hi : lo;
-  if (!(distance(far_t) > r)) {
+  if (const double to_far = distance(far_t); !(to_far > r)) {
     const double mid = 0.5 * (lo + hi);
-    if (!(distance(mid) > r))
-      return to_vec3(tr.point(e, distance(mid) > distance(far_t) ? mid : far_t));
+    if (const double to_mid = distance(mid); !(to_mid > r))
+      return to_vec3(tr.point(e, to_mid > to_far ? mid : far_t));
     far_t = mid;
   }
   double near_t = end;
@@ -128,7 +128,7 @@ std::optional<double> corner_angle_at(const Traits& tr, typename Traits::Edge_in
   double angle = std::atan2(a.cross(b).dot(n), a.dot(b));
   if (!std::isfinite(angle))
     return std::nullopt;
-  return angle < 0 ? angle + 2 * 3.14159265358979323846 : angle;
+  return angle < 0 ? angle + internal::two_pi : angle;
 }
 
 /// The wedges of every face of `tr`, at the sizes of `sizing`.
