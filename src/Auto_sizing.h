@@ -204,6 +204,9 @@ automatic_size(const AFSM::Cad_model& m, const Traits& brep, const Auto_options&
       AFSM::make_cartesian_background<Kernel>(r, p.max_length, o.slope);
   report.used = true;
   report.lmin = p.min_length;
+  report.smallest_lmin = p.min_length;
+  for (const AFSM::Rasterization_group& g : groups)
+    report.smallest_lmin = std::min(report.smallest_lmin, g.parameters.min_length);
   report.lmax = p.max_length;
   report.angle_degrees = o.angle_degrees;
   report.slope = o.slope;

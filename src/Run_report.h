@@ -36,6 +36,8 @@ namespace AFSM = CGAL::Advancing_front_surface_mesher;
 struct Auto_report {
   bool used = false;
   double lmin = 0, lmax = 0, angle_degrees = 0, slope = 0;
+  /// The smallest Lmin of the model's and its groups' (the floor of the curvature's sizes).
+  double smallest_lmin = 0;
   std::size_t groups = 0, curve_boxes = 0, surface_boxes = 0, leaves = 0, corners = 0;
   double seconds_rasterize = 0, seconds_octree = 0;
   /// The side of the leaf holding a raster box's centre over the box's sample length.

@@ -217,7 +217,7 @@ std::vector<std::size_t> face_groups(const Traits& brep, const TopoDS_Shape& sha
 template <class Priority, class Sizing>
 AFSM::Mesher_result mesh_with(const Traits& brep, const Sizing& size, Mesh& mesh,
                               const Mesh_options& o, const std::vector<std::size_t>& groups,
-                              Progress_visitor& progress,
+                              double curvature_floor, Progress_visitor& progress,
                               Mesh::Property_map<Mesh::Face_index, std::size_t> fp) {
   std::vector<std::size_t> faces = o.faces;
   if (faces.empty())
@@ -236,9 +236,10 @@ AFSM::Mesher_result mesh_with(const Traits& brep, const Sizing& size, Mesh& mesh
   const auto np7 = AFSM_np::front_priority(Priority(), np6);
   const auto np8 = AFSM_np::faces_to_mesh(faces, np7);
   const auto np9 = AFSM_np::refine_thin_faces(o.thin_faces, np8);
+  const auto np10 = AFSM_np::minimum_curvature_size(curvature_floor, np9);
   return AFSM::advancing_front_surface_mesh(
       brep, size, mesh,
-      AFSM_np::skip_invalid_faces(true, np9).visitor(std::ref(progress)).face_patch_map(fp));
+      AFSM_np::skip_invalid_faces(true, np10).visitor(std::ref(progress)).face_patch_map(fp));
 }
 
 // The later face of each pair that lies on one another in the CAD, left out of the mesh (the
@@ -387,10 +388,14 @@ int run_mesh(const Mesh_options& o) {
   clock.lap();
   try {
     const std::vector<std::size_t> groups = face_groups(*brep, r.model.shape);
+    // An automatic size follows the curvature down to its Lmin already: no finer there.
+    const double floor = r.automatic.used ? r.automatic.smallest_lmin : 0.0;
     auto run = [&](const auto& size) {
       return o.priority == "shortest-side-first"
-                 ? mesh_with<AFSM::Shortest_side_first>(*brep, size, mesh, o, groups, progress, fp)
-                 : mesh_with<AFSM::Old_sides_first>(*brep, size, mesh, o, groups, progress, fp);
+                 ? mesh_with<AFSM::Shortest_side_first>(*brep, size, mesh, o, groups, floor,
+                                                        progress, fp)
+                 : mesh_with<AFSM::Old_sides_first>(*brep, size, mesh, o, groups, floor, progress,
+                                                    fp);
     };
     r.result = with_grid ? run(*with_grid) : sizes ? run(*sizes) : run(r.size);
   } catch (const std::length_error& e) {

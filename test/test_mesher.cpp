@@ -13,6 +13,7 @@
 #include <CGAL/Advancing_front_surface_mesher/IO/write_mesh.h>
 
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
+#include <CGAL/Polygon_mesh_processing/measure.h>
 #include <CGAL/Polygon_mesh_processing/orientation.h>
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
 #include <CGAL/Polygon_mesh_processing/shape_predicates.h>
@@ -1144,6 +1145,36 @@ TEST_CASE("a sharp corner has the one triangle its angle allows and no other sli
   require_no_sliver(make_polygon({AFSM::Vec2(0, 0), AFSM::Vec2(10, -0.5), AFSM::Vec2(20, 0),
                                   AFSM::Vec2(10, 0.5)}),
                     1.0, true, 2);
+}
+
+TEST_CASE("a groove narrower than the curvature's floor is stepped over without slivers",
+          "[mesher][quality]") {
+  // A groove 0.08 wide next to the border of a sheet meshed at 0.1: its curvature asks for
+  // sizes of 0.012. With the floor an automatic size gives (its Lmin, here the size), the
+  // triangles keep the size and span the groove, though their corners' normals point up its
+  // two walls.
+  const double h = 0.1;
+  const AFSM::Brep_3 sheet = make_grooved_sheet(0.08, 0.05);
+  const Traits t(sheet);
+  REQUIRE(AFSM::validate_brep(t).is_valid());
+  Output o;
+  mesh_into(t, h, o, NP::minimum_curvature_size(h));
+  if (const char* dump = std::getenv("AFSM_TEST_DUMP"))
+    CGAL::IO::write_polygon_mesh(std::string(dump) + "groove.off", o.mesh);
+  REQUIRE(o.result.is_success());
+  CHECK(CGAL::is_valid_polygon_mesh(o.mesh));
+  CHECK_FALSE(PMP::does_self_intersect(o.mesh));
+  const auto [poor, worst] = poor_triangles(o.mesh, 0.3);
+  INFO(o.mesh.number_of_faces() << " triangles, worst gamma " << worst);
+  CHECK(poor == 0);
+  // Inside the face, the floor holds (the curvature alone would ask for edges of 0.012 there);
+  // the edges crossing the groove follow their own turning.
+  double shortest = std::numeric_limits<double>::infinity();
+  for (auto e : o.mesh.edges())
+    if (!get(o.on_edge, e))
+      shortest = std::min(shortest, PMP::edge_length(e, o.mesh));
+  INFO("shortest edge inside the face " << shortest);
+  CHECK(shortest > 0.5 * h);
 }
 
 TEST_CASE("a strip far narrower than the size keeps it and a narrow one is refined",

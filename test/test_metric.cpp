@@ -74,14 +74,17 @@ TEST_CASE("metric algebra: intersection, stretch limit, curvature, lift and pull
   M2 gc;
   gc << r * r, 0, 0, 1;
   double k = 0;
-  const M2 c = AFSM::internal::curvature_metric(e, gc, 0.5, 1e9, k);
+  const M2 c = AFSM::internal::curvature_metric(e, gc, 0.5, 1e9, k, 1e9);
   CHECK(k == Approx(2));
   // One target length per 0.5 rad around: 0.25 of arc, i.e. 0.5 of u.
   CHECK(c(0, 0) == Approx(1 / (0.5 * 0.5)));
   CHECK(c(1, 1) == Approx(0).margin(1e-12));
-  // Clamped curvature.
-  AFSM::internal::curvature_metric(e, gc, 0.5, 1.0, k);
+  // Clamped curvature: the cylinder turns away from its normal Su x Sv (outwards), so only the
+  // bound of the curvatures turning that way applies.
+  AFSM::internal::curvature_metric(e, gc, 0.5, 1.0, k, 1e9);
   CHECK(k == Approx(1));
+  AFSM::internal::curvature_metric(e, gc, 0.5, 1e9, k, 1.0);
+  CHECK(k == Approx(2));
   // Lifting to 3D and pulling back gives the parameter-space metric again.
   const M2 m = Eigen::Vector2d(3, 7).asDiagonal();
   const Eigen::Matrix3d t = AFSM::internal::lift_metric(m, gc, e.du, e.dv);

@@ -10,6 +10,8 @@
 #include <CGAL/Advancing_front_surface_mesher/Geometry/Circle_arc.h>
 #include <CGAL/Advancing_front_surface_mesher/Geometry/Cylinder.h>
 #include <CGAL/Advancing_front_surface_mesher/Geometry/Line_segment.h>
+#include <CGAL/Advancing_front_surface_mesher/Geometry/Nurbs_curve.h>
+#include <CGAL/Advancing_front_surface_mesher/Geometry/Nurbs_surface.h>
 #include <CGAL/Advancing_front_surface_mesher/Geometry/Plane.h>
 
 #include <array>
@@ -124,6 +126,43 @@ inline AFSM::Brep_3 make_fillet(double radius, double side, double depth) {
                   {end_b, false, Line2(Vec2(side, 0), Vec2(side, depth))},
                   {top_b, false, Line2(Vec2(side, depth), Vec2(0, depth))},
                   {eb, true, Line2(Vec2(0, 0), Vec2(0, depth), 0, depth)}});
+  return b;
+}
+
+/// A unit square sheet z = f(x), y in [0, 1], one B-spline face whose profile slopes gently
+/// down towards its border x = 1, turns sharply at the bottom of a groove `width` wide and
+/// `depth` deep, and rises steeply to the border (as a surface fitted to a terrain overshoots at
+/// its border): concave there with a radius of about width / 2, mildly convex elsewhere.
+inline AFSM::Brep_3 make_grooved_sheet(double width, double depth) {
+  using AFSM::Vec2;
+  using AFSM::Vec3;
+  const std::vector<Vec2> profile{
+      {0, 0}, {0.5, 0}, {1 - width, -depth}, {1 - 0.5 * width, -depth}, {1, 0}};
+  // Knots at the control points' averages: the parameter runs nearly as x.
+  std::vector<double> knots{0, 0, 0};
+  for (std::size_t j = 1; j + 2 < profile.size(); ++j)
+    knots.push_back(0.5 * (profile[j].x() + profile[j + 1].x()));
+  knots.insert(knots.end(), {1, 1, 1});
+  std::vector<Vec3> points, row0, row1;
+  for (const Vec2& p : profile) {
+    row0.emplace_back(p.x(), 0, p.y());
+    row1.emplace_back(p.x(), 1, p.y());
+    points.insert(points.end(), {row0.back(), row1.back()});
+  }
+  AFSM::Brep_3 b;
+  const auto v00 = b.add_vertex(row0.front()), v10 = b.add_vertex(row0.back()),
+             v11 = b.add_vertex(row1.back()), v01 = b.add_vertex(row1.front());
+  const auto bottom = b.add_edge(AFSM::Nurbs_curve<3>(2, knots, row0), v00, v10);
+  const auto right = b.add_edge(AFSM::Line_segment<3>(row0.back(), row1.back()), v10, v11);
+  const auto top = b.add_edge(AFSM::Nurbs_curve<3>(2, knots, row1), v01, v11);
+  const auto left = b.add_edge(AFSM::Line_segment<3>(row1.front(), row0.front()), v01, v00);
+  const auto f =
+      b.add_face(AFSM::Nurbs_surface(2, knots, 1, {0, 0, 1, 1}, profile.size(), 2, points));
+  using Line2 = AFSM::Line_segment<2>;
+  b.add_loop(f, {{bottom, false, Line2(Vec2(0, 0), Vec2(1, 0))},
+                 {right, false, Line2(Vec2(1, 0), Vec2(1, 1))},
+                 {top, true, Line2(Vec2(0, 1), Vec2(1, 1))},
+                 {left, false, Line2(Vec2(0, 1), Vec2(0, 0))}});
   return b;
 }
 

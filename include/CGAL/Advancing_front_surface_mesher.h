@@ -278,6 +278,10 @@ void check_sizing(const Sizing& sizing) {
 ///     their width (at most three times the width across, in the size's metric), and the size along
 ///     a face's boundary follows the face's own metric there (default `true`; `false` keeps the
 ///     size, and slivers, across thin strips). \cgalParamNEnd
+///   \cgalParamNBegin{minimum_curvature_size} the smallest size the concave curvature of a
+///     free-form face may ask for (default 0: down to a tenth of the size). An automatic size,
+///     which follows the curvature down to its own floor, passes that floor: a groove narrower
+///     than the size beside it is then stepped over rather than followed by slivers. \cgalParamNEnd
 ///   \cgalParamNBegin{visitor} a model of `AdvancingFrontMesherVisitor`. \cgalParamNEnd
 ///   \cgalParamNBegin{verbose} print a summary to `std::cerr` (default `false`). \cgalParamNEnd
 /// \cgalNamedParamsEnd
@@ -353,6 +357,8 @@ Mesher_result advancing_front_surface_mesh(const BRepTraits& brep, const Sizing&
   // The size as given until intersections ask for it finer somewhere.
   using Refined = Locally_refined_mesh_size_3<Sizing>;
   Refined refined(sizing);
+  refined.set_minimum_curvature_spacing(
+      double(choose_parameter(get_parameter(np, internal_np::minimum_curvature_size), 0.0)));
   using Mesher = Advancing_front_mesher<BRepTraits, Refined, Priority_t, Visitor_t>;
   typename Mesher::Options opt;
   opt.ideal_point = choose_parameter(get_parameter(np, internal_np::ideal_point_method),

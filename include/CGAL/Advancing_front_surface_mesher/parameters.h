@@ -30,6 +30,7 @@ enum maximum_repair_rounds_t { maximum_repair_rounds };
 enum face_groups_t { face_groups };
 enum check_3d_everywhere_t { check_3d_everywhere };
 enum refine_thin_faces_t { refine_thin_faces };
+enum minimum_curvature_size_t { minimum_curvature_size };
 } // namespace internal_np
 
 namespace parameters {
@@ -72,6 +73,10 @@ CGAL_AFSM_NAMED_PARAMETER(check_3d_everywhere)
 /// three times the width across a strip, in the size's metric) and along boundaries to the faces'
 /// curvature; on by default.
 CGAL_AFSM_NAMED_PARAMETER(refine_thin_faces)
+/// The smallest size the concave curvature of a free-form face may ask for (`double`; default
+/// 0: ten times below the specified size). An automatic size, which follows the curvature down
+/// to its own floor, passes that floor: a groove narrower than it is stepped over.
+CGAL_AFSM_NAMED_PARAMETER(minimum_curvature_size)
 
 #undef CGAL_AFSM_NAMED_PARAMETER
 

@@ -178,6 +178,15 @@ public:
     const double h = CGAL::to_double(m_base->spacing(p));
     return m_curvature.empty() ? FT(h) : FT(h * m_curvature.factor(as_array(p), h));
   }
+  /// The smallest size the concave curvature of a free-form face may ask for at `p`, 0 for
+  /// none (then only the tenfold bound below `curvature_spacing(p)` holds): the floor of
+  /// `set_minimum_curvature_spacing()`, brought down by the zones that bound the curvature. An
+  /// automatic size, which follows the curvature down to its Lmin, gives Lmin: below it a groove
+  /// narrower than the size next to it can only be followed by slivers.
+  FT minimum_curvature_spacing(const Point_3& p) const {
+    return FT(m_curvature_floor > 0 ? m_curvature_floor * curvature_factor(as_array(p)) : 0.0);
+  }
+  void set_minimum_curvature_spacing(double h) { m_curvature_floor = h; }
   FT min_spacing() const { return FT(CGAL::to_double(m_base->min_spacing()) * m_all.min_factor()); }
   FT min_spacing(const CGAL::Bbox_3& b) const {
     return FT(CGAL::to_double(internal::min_spacing_in(*m_base, b)) * m_all.min_factor(b));
@@ -205,6 +214,7 @@ private:
   internal::Zone_set m_all;       // every zone
   internal::Zone_set m_curvature; // the zones that bound the curvature's refinement
   double m_curvature_aspect = 2;
+  double m_curvature_floor = 0;
 };
 
 } // namespace Advancing_front_surface_mesher

@@ -21,6 +21,7 @@
 #include <algorithm>
 #include <cmath>
 #include <optional>
+#include <string>
 
 namespace CGAL {
 namespace Advancing_front_surface_mesher {
@@ -35,7 +36,8 @@ public:
 
   Face_geometry(const Traits& t, Face_index f, const Sizing& s)
       : m_t(t), m_f(f), m_s(s), m_box(t.parameter_bounds(f)), m_reversed(t.is_reversed(f)),
-        m_follow_curvature(!has_pole(t, f) && curved_beyond_size()) {}
+        m_follow_curvature(!has_pole(t, f) && curved_beyond_size()),
+        m_floors_concave(is_free_form(t.surface_type(f)) && concave_only_in_bands()) {}
 
   const Traits& traits() const { return m_t; }
   Face_index face() const { return m_f; }
@@ -43,6 +45,29 @@ public:
   double tolerance() const { return CGAL::to_double(m_t.tolerance(m_f)); }
   /// Whether the face's curvature may ask for a finer size than the specification somewhere.
   bool follows_curvature() const { return m_follow_curvature; }
+  /// Whether the face's concave curvature stops at the size's floor (narrow grooves of a
+  /// free-form face, stepped over).
+  bool floors_concave_curvature() const { return m_floors_concave; }
+  /// Whether the surface at `uv` is concave (turning towards the outside) more sharply than the
+  /// size's floor for the curvature can follow.
+  bool concave_beyond_floor(const Vec2& uv) const {
+    if constexpr (Has_minimum_curvature_spacing<Sizing, Point_3>::value) {
+      const Surface_derivatives e = evaluate(uv, 2);
+      Eigen::Matrix2d g;
+      g << e.du.dot(e.du), e.du.dot(e.dv), e.du.dot(e.dv), e.dv.dot(e.dv);
+      const Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::Matrix2d> es(second_fundamental_form(e),
+                                                                         g);
+      if (es.info() != Eigen::Success)
+        return false;
+      const double concave =
+          m_reversed ? -es.eigenvalues().minCoeff() : es.eigenvalues().maxCoeff();
+      const double floor = CGAL::to_double(
+          m_s.minimum_curvature_spacing(Point_3(e.point.x(), e.point.y(), e.point.z())));
+      return floor > 0 && concave * floor > max_surface_angle;
+    } else {
+      return false;
+    }
+  }
 
   Surface_derivatives evaluate(const Vec2& uv, int order) const {
     const auto e = m_t.evaluate(m_f, Point_2(uv.x(), uv.y()), order);
@@ -122,6 +147,26 @@ public:
   }
 
 private:
+  static bool is_free_form(const std::string& type) {
+    for (const char* analytic : {"plane", "cylinder", "cone", "sphere", "torus"})
+      if (type == analytic)
+        return false;
+    return true;
+  }
+
+  // Whether the concave curvature too sharp for the size's floor covers at most a quarter of
+  // the face's parameter box (on a grid of samples): narrow bands, such as the groove a fitted
+  // surface leaves along its border, and not the face's own shape (a fillet, a channel).
+  bool concave_only_in_bands() const {
+    constexpr int n = 8;
+    int sharp = 0;
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j)
+        sharp += concave_beyond_floor(Vec2(m_box.u.min + m_box.u.length() * (i + 0.5) / n,
+                                           m_box.v.min + m_box.v.length() * (j + 0.5) / n));
+    return 4 * sharp <= n * n;
+  }
+
   // Towards a pole (a cone's apex, a sphere's pole) the curvature grows without bound while
   // the pole's fan closes the face anyway: such faces keep the specified size.
   static bool has_pole(const Traits& t, Face_index f) {
@@ -179,8 +224,7 @@ private:
       double k = 0;
       if (m_follow_curvature && curvature_bound(e, g) / std::sqrt(lmax) > curvature_trigger) {
         const Eigen::Matrix2d c =
-            curvature_metric(e, g, max_surface_angle,
-                             max_surface_angle * max_curvature_stretch * std::sqrt(lmax), k);
+            followed_curvature(e, g, max_curvature_stretch * std::sqrt(lmax), k);
         const Eigen::Matrix2d both = metric_intersection(m, c);
         return {both, lift_metric(both, g, e.du, e.dv), true};
       }
@@ -198,9 +242,8 @@ private:
     const Eigen::Matrix2d m = g / (h * h);
     if (m_follow_curvature && curvature_bound(e, g) * h > curvature_trigger) {
       double k = 0;
-      const Eigen::Matrix2d c = curvature_metric(
-          e, g, max_surface_angle,
-          max_surface_angle * max_curvature_stretch / curvature_reference(e.point, h), k);
+      const Eigen::Matrix2d c =
+          followed_curvature(e, g, max_curvature_stretch / curvature_reference(e.point, h), k);
       if (k * h > curvature_trigger) {
         const Eigen::Matrix2d both =
             limit_stretch(metric_intersection(m, c), g, curvature_aspect());
@@ -208,6 +251,38 @@ private:
       }
     }
     return {m, Eigen::Matrix3d::Identity() / (h * h), false};
+  }
+
+  // The curvature metric (its largest curvature in `k`), the target length at least
+  // 1 / `inverse_length`; concave is towards the outward normal, the natural one unless the
+  // face is reversed.
+  Eigen::Matrix2d followed_curvature(const Surface_derivatives& e, const Eigen::Matrix2d& g,
+                                     double inverse_length, double& k) const {
+    const double plain = max_surface_angle * inverse_length;
+    const double concave = concave_limit(e.point, inverse_length);
+    return m_reversed ? curvature_metric(e, g, max_surface_angle, concave, k, plain)
+                      : curvature_metric(e, g, max_surface_angle, plain, k, concave);
+  }
+
+  // The largest concave curvature followed: max_surface_angle per target length, the length
+  // at least 1 / `inverse_length`. On a free-form face, where the
+  // surface is concave (it turns towards the outside), the length is also at least the size's
+  // floor for the curvature, unless that curvature covers much of the face: a groove narrower
+  // than the floor is stepped over by triangles that lie in the air. A convex tube is followed
+  // whatever its radius (a triangle over it would cut the material), and an analytic face's
+  // curvature is its design (a bore whose circles are divided finely), as is a free-form face
+  // curved all over (a fillet whose arcs are divided finely).
+  double concave_limit(const Vec3& p, double inverse_length) const {
+    double l = inverse_length;
+    if constexpr (Has_minimum_curvature_spacing<Sizing, Point_3>::value) {
+      if (m_floors_concave) {
+        const double floor =
+            CGAL::to_double(m_s.minimum_curvature_spacing(Point_3(p.x(), p.y(), p.z())));
+        if (floor > 0)
+          l = std::min(l, 1 / floor);
+      }
+    }
+    return max_surface_angle * l;
   }
 
   double curvature_reference(const Vec3& p, double h) const {
@@ -230,6 +305,7 @@ private:
   Parameter_box m_box;
   bool m_reversed;
   bool m_follow_curvature;
+  bool m_floors_concave; // the concave curvature stops at the size's floor
 };
 
 } // namespace internal

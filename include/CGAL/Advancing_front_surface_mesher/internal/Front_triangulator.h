@@ -501,6 +501,49 @@ private:
     return false;
   }
 
+  // Where the surface wrinkles at a scale below the size (a groove narrower than the size's
+  // floor), the corners' normals say little of the triangle over it: the triangle passes when
+  // the surface under it faces its way as a whole (the vector area of the patch's border,
+  // sampled at the corners and the sides' middles in the parameter plane, against its normal)
+  // and it cuts into no material (neither its new sides' middles nor its centroid lie behind
+  // the surface by more than a twentieth of its longest side). Over a convex tube thinner than
+  // the triangle, it lies behind the surface; over a groove or a bore, in front, in the air.
+  bool steps_over_wrinkle(std::uint32_t a, std::uint32_t b, std::uint32_t c, const Vec3& nt,
+                          const Level& lv) const {
+    // Only over a groove the size does not follow: elsewhere a disagreeing normal is a fold of
+    // the surface (one that passes through itself).
+    if (!m_g.floors_concave_curvature())
+      return false;
+    const Vec2 &ua = node(a).uv, &ub = node(b).uv, &uc = node(c).uv;
+    if (!m_g.concave_beyond_floor(0.5 * (ua + uc)) && !m_g.concave_beyond_floor(0.5 * (uc + ub)) &&
+        !m_g.concave_beyond_floor((ua + ub + uc) / 3))
+      return false;
+    const std::array<std::uint32_t, 3> t{a, b, c};
+    std::array<Vec3, 6> ring;
+    double longest = 0;
+    for (int k = 0; k < 3; ++k)
+      longest = std::max(longest, (node(t[(k + 1) % 3]).point - node(t[k]).point).norm());
+    auto in_front = [&](const Vec2& uv, const Vec3& p, Vec3& on_surface) {
+      on_surface = m_g.point(uv);
+      return (p - on_surface).dot(m_g.natural_normal(uv)) >= -0.05 * longest;
+    };
+    for (int k = 0; k < 3; ++k) {
+      const Face_node &p = node(t[k]), &q = node(t[(k + 1) % 3]);
+      ring[2 * k] = p.point;
+      // Side (a, b) is the front's, already meshed on its other side.
+      if (!in_front(0.5 * (p.uv + q.uv), 0.5 * (p.point + q.point), ring[2 * k + 1]) && k > 0)
+        return false;
+    }
+    Vec3 area = Vec3::Zero();
+    for (int k = 1; k + 1 < 6; ++k)
+      area += (ring[k] - ring[0]).cross(ring[k + 1] - ring[0]);
+    if (area.dot(nt) < lv.cos_normal * area.norm() * nt.norm())
+      return false;
+    Vec3 s;
+    return in_front((node(a).uv + node(b).uv + node(c).uv) / 3,
+                    (node(a).point + node(b).point + node(c).point) / 3, s);
+  }
+
   bool same_vertex(std::uint32_t i, std::uint32_t j) const {
     return node(i).vertex != no_vertex && node(i).vertex == node(j).vertex;
   }
@@ -522,14 +565,21 @@ private:
       if (!(ntn > 0))
         return false;
       const Vec3 ns = node(a).normal + node(b).normal + node(c).normal;
-      if (nt.dot(ns) < lv.cos_normal * ntn * ns.norm())
+      // Whether the triangle steps over a wrinkle, decided when a normal disagrees.
+      int over = -1;
+      auto steps_over = [&] {
+        if (over < 0)
+          over = steps_over_wrinkle(a, b, c, nt, lv) ? 1 : 0;
+        return over == 1;
+      };
+      if (nt.dot(ns) < lv.cos_normal * ntn * ns.norm() && !steps_over())
         return false;
       // And at each corner: a triangle across a thin cylinder has corners whose normals cancel
       // out while it cuts through the inside (spanning 140 degrees of a tube, 70 at each
       // corner, it is fat in 3D). A corner without a normal (a pole) does not count.
       for (std::uint32_t i : {a, b, c}) {
         const Vec3& n = node(i).normal;
-        if (n.squaredNorm() > 0.25 && nt.dot(n) < lv.corner_cos_normal * ntn)
+        if (n.squaredNorm() > 0.25 && nt.dot(n) < lv.corner_cos_normal * ntn && !steps_over())
           return false;
       }
       // A front corner sharper than the bar allows is closed by nothing better than its

@@ -45,6 +45,15 @@ struct Has_curvature_spacing<
     S, P,
     std::void_t<decltype(std::declval<const S&>().curvature_spacing(std::declval<const P&>()))>>
     : std::true_type {};
+/// The smallest size the curvature may ask for (`minimum_curvature_spacing(p)`), where the size
+/// has one: an automatic size already follows the curvature down to its own floor.
+template <class S, class P, class = void>
+struct Has_minimum_curvature_spacing : std::false_type {};
+template <class S, class P>
+struct Has_minimum_curvature_spacing<
+    S, P,
+    std::void_t<decltype(std::declval<const S&>().minimum_curvature_spacing(
+        std::declval<const P&>()))>> : std::true_type {};
 template <class S>
 struct Has_box_min_spacing<S, std::void_t<decltype(std::declval<const S&>().min_spacing(
                                   std::declval<const CGAL::Bbox_3&>()))>> : std::true_type {};

@@ -71,10 +71,11 @@ inline Eigen::Matrix2d second_fundamental_form(const Surface_derivatives& e) {
 
 /// The curvature metric in parameter space: along each principal direction, one target length
 /// per `angle` of turning (zero where the surface is flat). Curvatures are clamped to
-/// `max_curvature` (a cone's grows without bound towards its apex) and the largest one seen
-/// is returned in `curvature`.
+/// `max_curvature` (a cone's grows without bound towards its apex), those turning towards the
+/// normal Su x Sv to `max_toward_normal`, and the largest one seen is returned in `curvature`.
 inline Eigen::Matrix2d curvature_metric(const Surface_derivatives& e, const Eigen::Matrix2d& g,
-                                        double angle, double max_curvature, double& curvature) {
+                                        double angle, double max_curvature, double& curvature,
+                                        double max_toward_normal) {
   const Eigen::Matrix2d second = second_fundamental_form(e);
   const Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::Matrix2d> es(second, g);
   curvature = 0;
@@ -84,7 +85,8 @@ inline Eigen::Matrix2d curvature_metric(const Surface_derivatives& e, const Eige
   for (int i = 0; i < 2; ++i) {
     // x^T G x = 1: the covector of a unit principal direction is G x.
     const Eigen::Vector2d w = g * es.eigenvectors().col(i);
-    const double k = std::min(std::abs(es.eigenvalues()(i)), max_curvature);
+    const double signed_k = es.eigenvalues()(i);
+    const double k = std::min(std::abs(signed_k), signed_k > 0 ? max_toward_normal : max_curvature);
     curvature = std::max(curvature, k);
     m += (k / angle) * (k / angle) * w * w.transpose();
   }
