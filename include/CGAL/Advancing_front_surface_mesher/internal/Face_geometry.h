@@ -35,9 +35,9 @@ public:
   using Point_3 = typename Traits::Point_3;
 
   Face_geometry(const Traits& t, Face_index f, const Sizing& s)
-      : m_t(t), m_f(f), m_s(s), m_box(t.parameter_bounds(f)), m_reversed(t.is_reversed(f)),
-        m_follow_curvature(!has_pole(t, f) && curved_beyond_size()),
-        m_floors_concave(is_free_form(t.surface_type(f)) && concave_only_in_bands()) {}
+      : m_t(t), m_f(f), m_s(s), m_box(t.parameter_bounds(f)), m_reversed(t.is_reversed(f)) {
+    survey_curvature(!has_pole(t, f), is_free_form(t.surface_type(f)));
+  }
 
   const Traits& traits() const { return m_t; }
   Face_index face() const { return m_f; }
@@ -50,24 +50,7 @@ public:
   bool floors_concave_curvature() const { return m_floors_concave; }
   /// Whether the surface at `uv` is concave (turning towards the outside) more sharply than the
   /// size's floor for the curvature can follow.
-  bool concave_beyond_floor(const Vec2& uv) const {
-    if constexpr (Has_minimum_curvature_spacing<Sizing, Point_3>::value) {
-      const Surface_derivatives e = evaluate(uv, 2);
-      Eigen::Matrix2d g;
-      g << e.du.dot(e.du), e.du.dot(e.dv), e.du.dot(e.dv), e.dv.dot(e.dv);
-      const Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::Matrix2d> es(second_fundamental_form(e),
-                                                                         g);
-      if (es.info() != Eigen::Success)
-        return false;
-      const double concave =
-          m_reversed ? -es.eigenvalues().minCoeff() : es.eigenvalues().maxCoeff();
-      const double floor = CGAL::to_double(
-          m_s.minimum_curvature_spacing(Point_3(e.point.x(), e.point.y(), e.point.z())));
-      return floor > 0 && concave * floor > max_surface_angle;
-    } else {
-      return false;
-    }
-  }
+  bool concave_beyond_floor(const Vec2& uv) const { return concave_beyond_floor(evaluate(uv, 2)); }
 
   Surface_derivatives evaluate(const Vec2& uv, int order) const {
     const auto e = m_t.evaluate(m_f, Point_2(uv.x(), uv.y()), order);
@@ -113,8 +96,7 @@ public:
       dir.normalize();
     for (int k = 0; k < 6; ++k) {
       const Surface_derivatives e = evaluate(q, m_follow_curvature ? 2 : 1);
-      Eigen::Matrix2d g;
-      g << e.du.dot(e.du), e.du.dot(e.dv), e.du.dot(e.dv), e.dv.dot(e.dv);
+      const Eigen::Matrix2d g = first_fundamental_form(e);
       const double tr = g.trace();
       if (g.determinant() > 1e-10 * tr * tr && tr > 0)
         return regular_metric(e, g);
@@ -154,19 +136,6 @@ private:
     return true;
   }
 
-  // Whether the concave curvature too sharp for the size's floor covers at most a quarter of
-  // the face's parameter box (on a grid of samples): narrow bands, such as the groove a fitted
-  // surface leaves along its border, and not the face's own shape (a fillet, a channel).
-  bool concave_only_in_bands() const {
-    constexpr int n = 8;
-    int sharp = 0;
-    for (int i = 0; i < n; ++i)
-      for (int j = 0; j < n; ++j)
-        sharp += concave_beyond_floor(Vec2(m_box.u.min + m_box.u.length() * (i + 0.5) / n,
-                                           m_box.v.min + m_box.v.length() * (j + 0.5) / n));
-    return 4 * sharp <= n * n;
-  }
-
   // Towards a pole (a cone's apex, a sphere's pole) the curvature grows without bound while
   // the pole's fan closes the face anyway: such faces keep the specified size.
   static bool has_pole(const Traits& t, Face_index f) {
@@ -189,25 +158,51 @@ private:
     }
   }
 
-  // Whether the curvature may ask for a finer size anywhere on the face, from a grid of samples
-  // (with a margin of two for what lies between them); the other faces skip the second
-  // derivatives.
-  bool curved_beyond_size() const {
+  // One grid of samples (second derivatives) decides both face flags. Whether the curvature
+  // may ask for a finer size anywhere on the face (with a margin of two for what lies between
+  // the samples; the other faces skip the second derivatives), when `curvature` (no pole); and
+  // on a free-form face, whether the concave curvature too sharp for the size's floor covers at
+  // most a quarter of the samples: narrow bands, such as the groove a fitted surface leaves
+  // along its border, and not the face's own shape (a fillet, a channel).
+  void survey_curvature(bool curvature, bool free_form) {
     constexpr int n = 8;
-    for (int i = 0; i < n; ++i)
-      for (int j = 0; j < n; ++j) {
+    bool beyond_size = false;
+    int sharp = 0;
+    auto more = [&] { return free_form || (curvature && !beyond_size); };
+    for (int i = 0; i < n && more(); ++i)
+      for (int j = 0; j < n && more(); ++j) {
         const Vec2 uv(m_box.u.min + m_box.u.length() * (i + 0.5) / n,
                       m_box.v.min + m_box.v.length() * (j + 0.5) / n);
         const Surface_derivatives e = evaluate(uv, 2);
-        Eigen::Matrix2d g;
-        g << e.du.dot(e.du), e.du.dot(e.dv), e.du.dot(e.dv), e.dv.dot(e.dv);
-        const double tr = g.trace();
-        if (!(g.determinant() > 1e-10 * tr * tr && tr > 0))
+        if (free_form)
+          sharp += concave_beyond_floor(e);
+        if (!curvature || beyond_size)
           continue;
-        if (2 * curvature_bound(e, g) * coarsest_length(e.point) > curvature_trigger)
-          return true;
+        const Eigen::Matrix2d g = first_fundamental_form(e);
+        const double tr = g.trace();
+        if (g.determinant() > 1e-10 * tr * tr && tr > 0)
+          beyond_size = 2 * curvature_bound(e, g) * coarsest_length(e.point) > curvature_trigger;
       }
-    return false;
+    m_follow_curvature = beyond_size;
+    m_floors_concave = free_form && 4 * sharp <= n * n;
+  }
+
+  bool concave_beyond_floor(const Surface_derivatives& e) const {
+    if constexpr (Has_minimum_curvature_spacing<Sizing, Point_3>::value) {
+      const double floor = CGAL::to_double(
+          m_s.minimum_curvature_spacing(Point_3(e.point.x(), e.point.y(), e.point.z())));
+      if (!(floor > 0))
+        return false;
+      const Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::Matrix2d> es(second_fundamental_form(e),
+                                                                         first_fundamental_form(e));
+      if (es.info() != Eigen::Success)
+        return false;
+      const double concave =
+          m_reversed ? -es.eigenvalues().minCoeff() : es.eigenvalues().maxCoeff();
+      return concave * floor > max_surface_angle;
+    } else {
+      return false;
+    }
   }
 
   Local_metric regular_metric(const Surface_derivatives& e, const Eigen::Matrix2d& g) const {
@@ -304,8 +299,8 @@ private:
   const Sizing& m_s;
   Parameter_box m_box;
   bool m_reversed;
-  bool m_follow_curvature;
-  bool m_floors_concave; // the concave curvature stops at the size's floor
+  bool m_follow_curvature = false;
+  bool m_floors_concave = false; // the concave curvature stops at the size's floor
 };
 
 } // namespace internal

@@ -61,6 +61,13 @@ Eigen::Matrix<double, N, N> metric_intersection(const Eigen::Matrix<double, N, N
   return vi.transpose() * l.asDiagonal() * vi;
 }
 
+/// The first fundamental form G.
+inline Eigen::Matrix2d first_fundamental_form(const Surface_derivatives& e) {
+  Eigen::Matrix2d g;
+  g << e.du.dot(e.du), e.du.dot(e.dv), e.du.dot(e.dv), e.dv.dot(e.dv);
+  return g;
+}
+
 /// The second fundamental form, against the unit normal Su x Sv.
 inline Eigen::Matrix2d second_fundamental_form(const Surface_derivatives& e) {
   const Vec3 n = e.du.cross(e.dv).normalized();
