@@ -8,6 +8,7 @@
 #include "thin_shapes.h"
 
 #include <CGAL/Advancing_front_surface_mesher.h>
+#include <CGAL/Advancing_front_surface_mesher/Sizing/Source_mesh_size_3.h>
 #include <CGAL/Advancing_front_surface_mesher/IO/read_triangle_soup.h>
 #include <CGAL/Advancing_front_surface_mesher/Mesh_quality.h>
 #include <CGAL/Advancing_front_surface_mesher/IO/write_mesh.h>
@@ -1205,6 +1206,26 @@ TEST_CASE("a thin annulus has no sliver", "[mesher][quality]") {
   mesh_into(t, 1.0, o, NP::refine_thin_faces(false));
   REQUIRE(o.result.is_success());
   CHECK(poor_triangles(o.mesh, 0.3).first > 0);
+}
+
+TEST_CASE("a strip across which the size grades down has no needle", "[mesher][quality]") {
+  // A plane strip 10 long, the size 1 but 0.6 along its top edge, doubling every 1.83 away
+  // from it. Taken first, the bottom's sides reach the top's nodes in one row, and the top's
+  // finer sides fan to the bottom's nodes, up to three times as tall as wide (gamma 0.52);
+  // two rows share the width.
+  for (double w : {1.2, 1.35, 1.5, 1.8}) {
+    INFO("strip of width " << w);
+    const AFSM::Brep_3 strip = make_rectangle(10, w);
+    const Traits t(strip);
+    AFSM::Source_mesh_size_3<K> size(1.0);
+    size.insert_line_source(K::Point_3(0, w, 0), K::Point_3(10, w, 0), 0.6, 0.0, 1.83);
+    Mesh m;
+    const auto r = CGAL::advancing_front_surface_mesh(t, size, m);
+    REQUIRE(r.is_success());
+    const auto [poor, worst] = poor_triangles(m, 0.7);
+    INFO(m.number_of_faces() << " triangles, worst gamma " << worst);
+    CHECK(poor == 0);
+  }
 }
 
 TEST_CASE("a fillet of radius h / 10 between two planes has no sliver", "[mesher][quality]") {

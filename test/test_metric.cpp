@@ -140,13 +140,23 @@ TEST_CASE("a tube far thinner than the size is meshed closed, along its axis", "
   CHECK(PMP::is_outward_oriented(m));
   CHECK_FALSE(PMP::does_self_intersect(m));
   CHECK(r.faces[0].anisotropic_sides > 0);
-  // No triangle cuts through the inside: every centroid stays near the wall.
+  // No triangle cuts through the inside: on the wall, none spans more than 120 degrees around
+  // the axis (each corner within 60 degrees of its normal, the first level's rule).
   for (auto f : m.faces()) {
-    Vec3 c = Vec3::Zero();
-    for (auto v : CGAL::vertices_around_face(m.halfedge(f), m))
-      c += Vec3(m.point(v).x(), m.point(v).y(), m.point(v).z()) / 3;
-    if (c.z() > 1e-9 && c.z() < 2 - 1e-9)
-      CHECK(std::hypot(c.x(), c.y()) > 0.05 * 0.7); // a triangle over 120 degrees is below
+    std::vector<double> angle;
+    double z = 0;
+    for (auto v : CGAL::vertices_around_face(m.halfedge(f), m)) {
+      angle.push_back(std::atan2(m.point(v).y(), m.point(v).x()));
+      z += m.point(v).z() / 3;
+    }
+    if (!(z > 1e-9 && z < 2 - 1e-9))
+      continue;
+    std::sort(angle.begin(), angle.end());
+    const double two_pi = 2 * 3.14159265358979323846;
+    double gap = angle.front() + two_pi - angle.back();
+    for (std::size_t i = 1; i < angle.size(); ++i)
+      gap = std::max(gap, angle[i] - angle[i - 1]);
+    CHECK((two_pi - gap) * 180 / 3.14159265358979323846 <= 120);
   }
   // Ten around, and along the axis no shorter than a tenth of the size would make them.
   CHECK(m.number_of_faces() < 2 * 10 * (2 / 0.05) + 200);

@@ -91,6 +91,12 @@ inline double best_quality_with_angle(double theta) {
   return h > 0 ? s * s / ((1 + h) * h) : 0.0;
 }
 
+/// The gamma of an isosceles triangle whose height is `rho` times its base.
+inline double isosceles_quality(double rho) {
+  const double leg = std::sqrt(0.25 + rho * rho);
+  return 4 * rho * rho / ((1 + 2 * leg) * leg * leg);
+}
+
 /// The angle at a of the triangle (a, b, c), in radians.
 inline double corner_angle(const Vec3& a, const Vec3& b, const Vec3& c) {
   const Vec3 u = b - a, v = c - a;
@@ -270,6 +276,8 @@ private:
     double search, quality, cos_normal, corner_cos_normal, clearance, node_clearance;
   };
   static constexpr std::size_t max_candidates = 128;
+  // Two rows replace one across a strip when their shape is better by this (gamma).
+  static constexpr double two_rows_margin = 0.2;
   // The largest loop closed from its own nodes: always, and in force_holes().
   static constexpr std::size_t small_hole = 6, forced_hole = 256;
   std::size_t m_hole_limit = small_hole;
@@ -459,6 +467,8 @@ private:
       if (dist > reach && i != prev && i != next)
         continue;
       if (valid(a, b, i, lv, lm, r, false)) {
+        if (i != prev && i != next && split_strip(sid, i, lm, lv))
+          return true;
         commit(sid, i);
         return true;
       }
@@ -477,6 +487,46 @@ private:
       }
     }
     return false;
+  }
+
+  // A node c across a strip, chosen for side sid, makes one row as tall as the strip over this
+  // side and over the sides through c: where the size grades down across the strip, the finer
+  // sides there are left with fans of needles to this side's ends. Two rows, with a new node
+  // between at the height that gives both the same shape, are taken when that shape is better
+  // by two_rows_margin. Only towards finer sides: this side's ideal point then lies near c,
+  // while a side facing coarser ones has its own new node ranked first, and overriding the
+  // choice there puts nodes in the taper of sharp wedges.
+  bool split_strip(std::uint32_t sid, std::uint32_t c, const Local_metric& lm, const Level& lv) {
+    const Face_node &na = node(m_sides[sid].a), &nb = node(m_sides[sid].b);
+    const Eigen::Matrix3d u = Eigen::LLT<Eigen::Matrix3d>(lm.xyz).matrixU();
+    const Vec3 ab = u * (nb.point - na.point), ac = u * (node(c).point - na.point);
+    const double c1 = ab.norm(), c2 = mean_side_length(c, u);
+    if (!(c2 > 0) || !(c2 < c1))
+      return false;
+    const double height = ab.cross(ac).norm() / c1;
+    const double one = std::min(isosceles_quality(height / c1), isosceles_quality(height / c2));
+    if (isosceles_quality(height / (c1 + c2)) < one + two_rows_margin)
+      return false;
+    const double h1 = height * c1 / (c1 + c2);
+    const double r1 = std::sqrt(0.25 * c1 * c1 + h1 * h1);
+    const Ideal_point ip = m_ideal({na.uv, nb.uv, na.point, nb.point, r1, lm.xyz}, lm.uv);
+    if (!ip.converged)
+      return false;
+    // The clearances around the new node are those of the smaller row.
+    const double r2 = std::sqrt(0.25 * c2 * c2 + (height - h1) * (height - h1));
+    return try_new(sid, ip, lm, std::min(r1, r2), lv);
+  }
+
+  // The mean length of the front sides at node c, mapped by u.
+  double mean_side_length(std::uint32_t c, const Eigen::Matrix3d& u) const {
+    double sum = 0;
+    int n = 0;
+    for (std::uint32_t s : {m_in[c], m_out[c]})
+      if (s != no_id) {
+        sum += (u * (node(m_sides[s].b).point - node(m_sides[s].a).point)).norm();
+        ++n;
+      }
+    return n > 0 ? sum / n : 0.0;
   }
 
   bool try_new(std::uint32_t sid, const Ideal_point& ip, const Local_metric& lm, double r,
