@@ -93,8 +93,7 @@ inline double best_quality_with_angle(double theta) {
 
 /// The gamma of an isosceles triangle whose height is `rho` times its base.
 inline double isosceles_quality(double rho) {
-  const double leg = std::sqrt(0.25 + rho * rho);
-  return 4 * rho * rho / ((1 + 2 * leg) * leg * leg);
+  return best_quality_with_angle(2 * std::atan(0.5 / rho));
 }
 
 /// The angle at a of the triangle (a, b, c), in radians.
