@@ -130,7 +130,7 @@ TEST_CASE("a size with stretching directions gives triangles of that ratio and d
 
 TEST_CASE("a tube far thinner than the size is meshed closed, along its axis", "[metric][mesher]") {
   // Circumference 0.31 at size 0.5: the elements across follow the curvature (36 degrees
-  // each), the ones along it stay longer, within a stretch of 2.
+  // each), the ones along it stay longer, within a stretch of 1.5.
   const AFSM::Brep_3 b = AFSM::make_cylinder(0.05, 2);
   const Traits t(b);
   Mesh m;
@@ -158,6 +158,6 @@ TEST_CASE("a tube far thinner than the size is meshed closed, along its axis", "
       gap = std::max(gap, angle[i] - angle[i - 1]);
     CHECK((two_pi - gap) * 180 / 3.14159265358979323846 <= 120);
   }
-  // Ten around, and along the axis no shorter than a tenth of the size would make them.
+  // Ten around, and along the axis about 1.5 times as long (0.047) as across.
   CHECK(m.number_of_faces() < 2 * 10 * (2 / 0.05) + 200);
 }

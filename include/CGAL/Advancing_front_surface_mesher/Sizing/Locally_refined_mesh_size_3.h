@@ -135,8 +135,8 @@ public:
   const Base& base() const { return *m_base; }
 
   /// How much longer than wide a triangle may be where only the surface's curvature asks for
-  /// a smaller size (2 by default, for gamma above 0.7 there; 10 gives slivers of gamma 0.12 on
-  /// every small fillet).
+  /// a smaller size (1.5 by default, for gamma above 0.9 there; 10 gives slivers of gamma 0.12
+  /// on every small fillet).
   double curvature_aspect() const { return m_curvature_aspect; }
   void set_curvature_aspect(double a) { m_curvature_aspect = a; }
   const std::vector<Refinement_zone>& zones() const { return m_all.zones(); }
@@ -213,7 +213,7 @@ private:
   const Base* m_base;
   internal::Zone_set m_all;       // every zone
   internal::Zone_set m_curvature; // the zones that bound the curvature's refinement
-  double m_curvature_aspect = 2;
+  double m_curvature_aspect = 1.5;
   double m_curvature_floor = 0;
 };
 

@@ -30,13 +30,17 @@ constexpr double max_surface_angle = 2 * 3.14159265358979323846 / 10;
 /// a size that varies about the trigger, cut through the other wall (a chord turning by 90
 /// degrees sinks 0.29 radii below the surface).
 constexpr double curvature_trigger = 1.0;
-/// How much smaller than the specified size the curvature may make it.
-constexpr double max_curvature_stretch = 10;
+/// How much smaller than the specified size the curvature may make it. At 10 a rod or bore of
+/// radius a fifteenth of the size has four sides around: a square prism whose fronts stall and
+/// whose triangles cut the walls next to it (a 1012-face assembly at its 20 k size: 53 faces
+/// closed by the fallback and 85 s of intersection repair; at 16, six sides, 6 s of repair).
+constexpr double max_curvature_stretch = 16;
 /// How much longer than across the curvature an element may be along it, when the size
-/// specification is isotropic and only the curvature asks for a smaller size: at 2 a stretched
-/// equilateral triangle keeps gamma 0.74; at 10 it is a sliver of gamma 0.12 on every small
-/// fillet (4.6 % of a B-spline model's triangles below 0.3, 0.27 % at 2).
-constexpr double default_curvature_aspect = 2;
+/// specification is isotropic and only the curvature asks for a smaller size: at 1.5 a stretched
+/// equilateral triangle keeps gamma 0.90 (0.74 at 2, whose strips of bores and holes at a
+/// uniform size were the worst percent of the models' triangles); at 10 it is a sliver of gamma
+/// 0.12 on every small fillet (4.6 % of a B-spline model's triangles below 0.3).
+constexpr double default_curvature_aspect = 1.5;
 
 /// A metric at one point of a face: in parameter space (2 x 2) and in 3D space (3 x 3, exact on
 /// the tangent plane, the finest tangent size along the normal).
