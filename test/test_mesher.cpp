@@ -1087,14 +1087,19 @@ TEST_CASE("faces that cross or coincide in the CAD are named, not refined",
 namespace {
 
 // The triangles of a mesh with gamma below `g`, and the smallest gamma.
+std::array<Vec3, 3> triangle_points(const Mesh& m, Mesh::Face_index f) {
+  std::array<Vec3, 3> p;
+  int k = 0;
+  for (auto v : CGAL::vertices_around_face(m.halfedge(f), m))
+    p[k++] = Vec3(m.point(v).x(), m.point(v).y(), m.point(v).z());
+  return p;
+}
+
 std::pair<std::size_t, double> poor_triangles(const Mesh& m, double g) {
   std::size_t n = 0;
   double worst = 1;
   for (auto f : m.faces()) {
-    std::array<Vec3, 3> p;
-    int k = 0;
-    for (auto v : CGAL::vertices_around_face(m.halfedge(f), m))
-      p[k++] = Vec3(m.point(v).x(), m.point(v).y(), m.point(v).z());
+    const std::array<Vec3, 3> p = triangle_points(m, f);
     const double q = AFSM::internal::gamma_quality(p[0], p[1], p[2]);
     n += q < g;
     worst = std::min(worst, q);
@@ -1146,6 +1151,34 @@ TEST_CASE("a sharp corner has the one triangle its angle allows and no other sli
   require_no_sliver(make_polygon({AFSM::Vec2(0, 0), AFSM::Vec2(10, -0.5), AFSM::Vec2(20, 0),
                                   AFSM::Vec2(10, 0.5)}),
                     1.0, true, 2);
+}
+
+TEST_CASE("a thin band that tapers only at its ends is meshed across its width",
+          "[mesher][quality]") {
+  // A lens 20 long and 0.2 wide at size 1: its two arcs form a wedge of 2.3 degrees at both
+  // tips, graded towards them, but in its middle the band stays a fifth of the size wide. Left
+  // to the wedges' grading, the segments there had the size: one row of triangles five widths
+  // long (gamma 0.45). More than two sizes from the tips (the wedges' own grading) none is
+  // below 0.5.
+  const double length = 20;
+  const AFSM::Brep_3 lens = make_lens(length, 0.2);
+  const Traits t(lens);
+  Output o;
+  mesh_into(t, 1.0, o);
+  REQUIRE(o.result.is_success());
+  CHECK_FALSE(PMP::does_self_intersect(o.mesh));
+  std::size_t poor = 0, middle = 0;
+  for (auto f : o.mesh.faces()) {
+    const std::array<Vec3, 3> p = triangle_points(o.mesh, f);
+    const double x = (p[0].x() + p[1].x() + p[2].x()) / 3;
+    if (x < 2 || x > length - 2)
+      continue;
+    ++middle;
+    poor += AFSM::internal::gamma_quality(p[0], p[1], p[2]) < 0.5;
+  }
+  INFO(o.mesh.number_of_faces() << " triangles, " << middle << " in the middle");
+  CHECK(middle > 0);
+  CHECK(poor == 0);
 }
 
 TEST_CASE("a groove narrower than the curvature's floor is stepped over without slivers",
@@ -1251,10 +1284,7 @@ TEST_CASE("a tube thinner than the size has no sliver along its seam", "[mesher]
   REQUIRE(o.result.is_success());
   std::size_t poor = 0, side = 0;
   for (auto f : o.mesh.faces()) {
-    std::array<Vec3, 3> p;
-    int k = 0;
-    for (auto v : CGAL::vertices_around_face(o.mesh.halfedge(f), o.mesh))
-      p[k++] = Vec3(o.mesh.point(v).x(), o.mesh.point(v).y(), o.mesh.point(v).z());
+    const std::array<Vec3, 3> p = triangle_points(o.mesh, f);
     const double z = (p[0].z() + p[1].z() + p[2].z()) / 3;
     if (z > 1e-9 && z < 10 - 1e-9) {
       ++side;

@@ -15,6 +15,7 @@
 #include <CGAL/Advancing_front_surface_mesher/Geometry/Plane.h>
 
 #include <array>
+#include <cmath>
 #include <vector>
 
 namespace afsm_test {
@@ -58,6 +59,37 @@ inline AFSM::Brep_3 make_polygon(const std::vector<AFSM::Vec2>& corners) {
     loop.push_back({e, false, AFSM::Line_segment<2>(p, q)});
   }
   r.add_loop(f, loop);
+  return r;
+}
+
+/// A lens `length` long and `width` wide in the plane z = 0: two circular arcs from (0, 0) to
+/// (length, 0), one bulging down, one up, meeting at two sharp tips. Each side is one edge from
+/// tip to tip, so the two sides form a wedge at both ends.
+inline AFSM::Brep_3 make_lens(double length, double width) {
+  using AFSM::Vec2;
+  using AFSM::Vec3;
+  constexpr double quarter = AFSM::internal::two_pi / 4;
+  const double s = width / 2, half = length / 2;
+  const double radius = (half * half + s * s) / (2 * s), phi = std::asin(half / radius);
+  AFSM::Brep_3 r;
+  const auto a = r.add_vertex(Vec3(0, 0, 0)), b = r.add_vertex(Vec3(length, 0, 0));
+  const auto f = r.add_face(AFSM::Plane(AFSM::Frame(Vec3::Zero(), Vec3::UnitZ(), Vec3::UnitX())));
+  // The lower arc runs from (0, 0) to (length, 0) around a centre above it, the upper one back.
+  const Vec2 below(half, radius - s), above(half, s - radius);
+  const auto lower =
+      r.add_edge(AFSM::Circle_arc<3>(Vec3(below.x(), below.y(), 0), Vec3::UnitX(), Vec3::UnitY(),
+                                     radius, -quarter - phi, -quarter + phi),
+                 a, b);
+  const auto upper =
+      r.add_edge(AFSM::Circle_arc<3>(Vec3(above.x(), above.y(), 0), Vec3::UnitX(), Vec3::UnitY(),
+                                     radius, quarter - phi, quarter + phi),
+                 b, a);
+  r.add_loop(
+      f,
+      {{lower, false,
+        AFSM::Circle_arc<2>(below, Vec2(1, 0), Vec2(0, 1), radius, -quarter - phi, -quarter + phi)},
+       {upper, false,
+        AFSM::Circle_arc<2>(above, Vec2(1, 0), Vec2(0, 1), radius, quarter - phi, quarter + phi)}});
   return r;
 }
 

@@ -36,8 +36,9 @@ namespace internal {
 /// The constants of the thin-strip rule.
 struct Thin_strip_rule {
   /// Across a strip of width w the size is at most `across` w: a triangle of that base over the
-  /// width has gamma 0.56 at worst (0.7 at two widths, at the cost of half again as many
-  /// triangles across thin strips).
+  /// width has gamma 0.56 at worst. At two widths (gamma 0.7) the development models' worst
+  /// percent rises by up to 0.18 for 6 % more triangles, but on trj4_s1-ai-214.stp at its 20 k
+  /// size two cones' finer meshes cut their neighbours and the repair cannot separate them.
   double across = Wedge_corners::across;
   /// Along a boundary the size is brought down to the face's metric there where that is
   /// shorter than this times the size: a boundary twice as long as the triangles across it
@@ -62,8 +63,8 @@ public:
   using Face_index = typename Traits::Face_index;
   using Point_3 = typename Refined::Point_3;
 
-  /// The two edges of a wedge in `wedges` do not count as a strip: the discretization grades
-  /// them towards their corner.
+  /// The two edges of a wedge in `wedges` count as a strip only where it is narrower than
+  /// their grading towards the corner assumes (beyond_wedge()).
   Thin_strip_finder(const Traits& t, const Refined& sizing, const Boundary_numbering& num,
                     const Wedge_corners& wedges, const Thin_strip_rule& rule = Thin_strip_rule())
       : m_t(t), m_sizing(sizing), m_num(num), m_wedges(wedges), m_rule(rule) {}
@@ -180,7 +181,8 @@ private:
       if (v.dot(sides[k].inward) < -0.2 * dist || -v.dot(s.inward) < -0.2 * dist)
         return;
       if (s.loop == sides[k].loop) {
-        if (m_wedges.is_pair(f.id(), s.edge, sides[k].edge))
+        if (m_wedges.is_pair(f.id(), s.edge, sides[k].edge) &&
+            !beyond_wedge(sides[k].edge, p, dist))
           return;
         const double L = loops[s.loop];
         double along = std::abs(s.arc + t * d.norm() - arc);
@@ -192,6 +194,19 @@ private:
       best = v;
     });
     return best;
+  }
+
+  // Whether the strip between a wedge's two edges is narrower at p than the wedge's grading
+  // assumes: the grading follows a width in proportion to the distance to the corner, but a band
+  // that tapers only at its ends (a thread's run-out) stays narrow along its length. Near the
+  // corner (within two sizes, of the size before any zone: the second round must not creep
+  // closer) the grading is left alone: zones there would grade the corner's own segment and
+  // leave slivers at every scale.
+  bool beyond_wedge(std::size_t edge, const Vec3& p, double width) const {
+    const double density = m_wedges.density(edge, p);
+    const double size = CGAL::to_double(m_sizing.base().spacing(Point_3(p.x(), p.y(), p.z())));
+    return density > 0 && 1 / density > m_rule.across * width &&
+           m_wedges.apex_distance(edge, p) > 2 * size;
   }
 
   // What side k wants at p (parameters uv): the factor of the base size across the face there

@@ -22,6 +22,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <limits>
 #include <optional>
 #include <vector>
 
@@ -62,6 +63,15 @@ struct Wedge_corners {
       for (const auto& w : ends[e])
         if (w)
           d = std::max(d, w->density(x));
+    return d;
+  }
+  /// The distance from x to the nearest corner towards which `e` is graded (infinite: none).
+  double apex_distance(std::size_t e, const Vec3& x) const {
+    double d = std::numeric_limits<double>::infinity();
+    if (e < ends.size())
+      for (const auto& w : ends[e])
+        if (w)
+          d = std::min(d, (x - w->apex).norm());
     return d;
   }
   /// The finest spacing the grading of `e` asks for (0: none).
