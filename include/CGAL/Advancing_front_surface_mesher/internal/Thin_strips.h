@@ -204,9 +204,10 @@ private:
   // leave slivers at every scale.
   bool beyond_wedge(std::size_t edge, const Vec3& p, double width) const {
     const double density = m_wedges.density(edge, p);
+    if (!(density > 0) || !(1 / density > m_rule.across * width))
+      return false;
     const double size = CGAL::to_double(m_sizing.base().spacing(Point_3(p.x(), p.y(), p.z())));
-    return density > 0 && 1 / density > m_rule.across * width &&
-           m_wedges.apex_distance(edge, p) > 2 * size;
+    return m_wedges.apex_distance(edge, p) > 2 * size;
   }
 
   // What side k wants at p (parameters uv): the factor of the base size across the face there
