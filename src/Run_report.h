@@ -432,7 +432,7 @@ inline void print_summary(std::ostream& os, const Run_report& r) {
        << "across in " << r.result.thin_strip_zones << " places\n";
   if (r.result.boundary_splits > 0)
     os << "  boundary: " << r.result.boundary_splits << " edge segments halved where a face's "
-       << "boundary polygon crossed itself\n";
+       << "boundary polygon crossed itself or strayed from its edges\n";
   if (fallback_sides > 0)
     os << "  fallback: " << r.result.fallback_faces()
        << " faces closed by constrained Delaunay where the front "

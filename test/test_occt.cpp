@@ -186,6 +186,32 @@ TEST_CASE("a tube whose wall is thinner than its chords sag is refined along the
   }
 }
 
+TEST_CASE("a sphere cut by a plane just beside its poles is meshed on its side of the plane",
+          "[occt]") {
+  // The cut circle passes 0.025 from both poles and misses the seam (left on the kept side): in
+  // parameter space the one closed edge turns through half a period near each pole, and a
+  // boundary chord across that turn took in a cap beyond the plane (at size 3 nodes 0.46 past it).
+  const double r = 10, offset = 0.025;
+  const TopoDS_Shape sphere =
+      BRepPrimAPI_MakeSphere(gp_Ax2(gp_Pnt(0, 0, 0), gp_Dir(0, 0, 1), gp_Dir(-1, 0, 0)), r).Shape();
+  const TopoDS_Shape beyond =
+      BRepPrimAPI_MakeBox(gp_Pnt(offset, -2 * r, -2 * r), 2 * r, 4 * r, 4 * r).Shape();
+  const Traits t(BRepAlgoAPI_Cut(sphere, beyond).Shape());
+  REQUIRE(t.number_of_faces() == 2);
+  for (double size : {2.0, 3.0, 7.0}) {
+    Mesh m;
+    const auto res = CGAL::advancing_front_surface_mesh(t, size, m);
+    double farthest = -r;
+    for (auto v : m.vertices())
+      farthest = std::max(farthest, m.point(v).x());
+    INFO("size " << size << ", farthest vertex at x = " << farthest);
+    CHECK(res.is_success());
+    CHECK(CGAL::is_closed(m));
+    CHECK_FALSE(PMP::does_self_intersect(m));
+    CHECK(farthest <= offset + 1e-6);
+  }
+}
+
 namespace {
 std::string wing() {
   return std::string(AFSM_SOURCE_DIR) + "/examples/data/wing.step";

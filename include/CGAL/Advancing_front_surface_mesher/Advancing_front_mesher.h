@@ -118,7 +118,8 @@ public:
     discretize_curves_keeping(old, reach);
   }
 
-  /// The boundary segments halved because an initial front crossed itself there.
+  /// The boundary segments halved because an initial front crossed itself there or a chord
+  /// in a face's parameter plane strayed from its edge.
   std::size_t boundary_splits() const {
     std::size_t n = 0;
     for (const internal::Edge_discretization& d : m_num.edges)
@@ -131,7 +132,7 @@ public:
 
 private:
   // The nodes of every edge but those in `old` (same ids) whose nodes lie out of `changed`'s
-  // boxes, then the splits that part crossing fronts.
+  // boxes, then the splits that keep parameter chords on their edges and part crossing fronts.
   void discretize_curves_keeping(std::vector<internal::Edge_discretization>& old,
                                  const internal::Box_hierarchy& changed) {
     m_num = internal::Boundary_numbering();
@@ -156,9 +157,15 @@ private:
     // (in both faces of the edge) until no face's initial front crosses, a bounded number of
     // times. Then the nodes are final and shared.
     m_crossed.assign(m_brep.number_of_faces(), {});
+    // First the segments whose parameter chords stray from their edges, each round halving
+    // them: a pole's cap of radius r takes log2(size / r) rounds.
+    for (int round = 0; round < 16; ++round)
+      if (!split_segments([this](auto found) { for_each_straying_segment(found); }))
+        break;
+    number_boundary_nodes();
     bool crossing = true;
     for (int round = 0; round < 10 && crossing; ++round)
-      if ((crossing = split_crossing_segments()))
+      if ((crossing = split_segments([this](auto found) { for_each_crossing_segment(found); })))
         number_boundary_nodes();
     // Crossings that ten halvings did not separate are the curves': those faces are refused.
     if (crossing)
@@ -555,12 +562,27 @@ private:
     return out;
   }
 
-  // One round: every face's initial front checked for crossing sides, each crossing segment
-  // split at its parameter midpoint. Whether any was split.
-  bool split_crossing_segments() {
+  // Calls found(face, edge, segment) for each segment whose chord in a face's parameter space
+  // strays from the edge.
+  template <class Found>
+  void for_each_straying_segment(Found found) const {
+    for (auto e : m_brep.edges()) {
+      const internal::Edge_discretization& d = m_num.edges[e.id()];
+      if (m_brep.is_degenerate(e) || !internal::bounds_a_face(m_brep, e))
+        continue;
+      for (auto c : m_brep.coedges(e))
+        for (std::size_t k = 0; k + 1 < d.t.size(); ++k)
+          if (internal::parameter_chord_strays(m_brep, c, d, k))
+            found(m_brep.face(c), e.id(), k);
+    }
+  }
+
+  // One round: each segment `for_each` finds split at its parameter midpoint. Whether any was.
+  template <class ForEach>
+  bool split_segments(ForEach for_each) {
     std::vector<std::vector<std::size_t>> split(m_num.edges.size());
     bool any = false;
-    for_each_crossing_segment([&](Face_index, std::size_t e, std::size_t segment) {
+    for_each([&](Face_index, std::size_t e, std::size_t segment) {
       split[e].push_back(segment);
       any = true;
     });

@@ -202,7 +202,8 @@ struct Mesher_result {
   std::size_t nonmanifold_edges = 0;            ///< mesh edges with more than two triangles
   std::size_t degenerate_triangles_removed = 0; ///< collapsed at poles, by design
   /// Boundary segments halved where a face's initial front crossed itself in the parameter
-  /// plane (curves closer than the sagitta of their chords).
+  /// plane (curves closer than the sagitta of their chords) or where a chord there strayed
+  /// from its edge on the face.
   std::size_t boundary_splits = 0;
   /// Intersecting triangle pairs after the merge (-1: not checked), before and after the
   /// faces around them were meshed again finer, and how many rounds that took.

@@ -27,7 +27,8 @@ namespace internal {
 struct Edge_discretization {
   std::vector<double> t;
   std::vector<Vec3> points;
-  std::size_t splits = 0; ///< segments halved to part a face's crossing initial front
+  std::size_t splits = 0; ///< segments halved to part a face's crossing initial front or to
+                          ///< follow its parameter curve
   std::size_t segments() const { return t.empty() ? 0 : t.size() - 1; }
 };
 
@@ -52,6 +53,37 @@ std::vector<std::size_t> minimum_segments(const Traits& tr) {
           m[tr.edge(c).id()] = 2;
     }
   return m;
+}
+
+/// How far a segment's chord in a face's parameter space may map from the edge, in segment
+/// lengths, before the segment is halved.
+constexpr double max_parameter_chord_stray = 0.1;
+
+/// Whether segment k of edge `d`, as a chord in the parameter space of coedge c's face, maps
+/// farther than `max_parameter_chord_stray` of its length from both the chord and the curve
+/// that the parameter curve maps to: the face's parameter polygon then takes in or leaves out a
+/// piece of the face that its neighbour across the edge does not (a circle passing close by a
+/// sphere's pole is a short arc in space but half a period in parameter space, and its chord
+/// there cuts across a cap). Either reference is enough: the chord on a plane, the curve where
+/// the parameter curve is straight. Both are the parameter curve's images, not the edge's
+/// curve (the two may be a tolerance apart, which halving does not shrink), and distances to
+/// the chord and to the curve's two halves, not to their midpoints (across a knot where the
+/// surface's speed jumps the chord's midpoint maps to a point of the curve near one end).
+template <class Traits>
+bool parameter_chord_strays(const Traits& tr, typename Traits::Coedge_index c,
+                            const Edge_discretization& d, std::size_t k) {
+  const auto f = tr.face(c);
+  const auto a = tr.parameter_point(c, d.t[k]), b = tr.parameter_point(c, d.t[k + 1]);
+  const typename Traits::Point_2 mid((a.x() + b.x()) / 2, (a.y() + b.y()) / 2);
+  const Vec3 pa = to_vec3(tr.point(f, a)), pb = to_vec3(tr.point(f, b));
+  const Vec3 image = to_vec3(tr.point(f, mid));
+  const Vec3 curve = to_vec3(tr.point(f, tr.parameter_point(c, 0.5 * (d.t[k] + d.t[k + 1]))));
+  // Closer than the edge's tolerance is as close as the CAD says the curves are.
+  const double limit = std::max(max_parameter_chord_stray * (pb - pa).norm(),
+                                CGAL::to_double(tr.tolerance(tr.edge(c))));
+  return segment_distance(image, image, pa, pb) > limit &&
+         std::min(segment_distance(image, image, pa, curve),
+                  segment_distance(image, image, curve, pb)) > limit;
 }
 
 /// The largest angle a boundary segment may turn through: ten segments on a full circle.
