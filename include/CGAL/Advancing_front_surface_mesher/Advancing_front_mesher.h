@@ -159,8 +159,9 @@ private:
     m_crossed.assign(m_brep.number_of_faces(), {});
     // First the segments whose parameter chords stray from their edges, each round halving
     // them: a pole's cap of radius r takes log2(size / r) rounds.
+    std::vector<char> unsettled(m_brep.number_of_edges(), 1);
     for (int round = 0; round < 16; ++round)
-      if (!split_segments([this](auto found) { for_each_straying_segment(found); }))
+      if (!split_segments([&](auto found) { for_each_straying_segment(unsettled, found); }))
         break;
     number_boundary_nodes();
     bool crossing = true;
@@ -562,18 +563,25 @@ private:
     return out;
   }
 
-  // Calls found(face, edge, segment) for each segment whose chord in a face's parameter space
-  // strays from the edge.
+  // Calls found(face, edge, segment) for each segment of the `unsettled` edges whose chord in a
+  // face's parameter space strays from the edge; an edge stays unsettled if it had one (only
+  // halved segments can stray in the next round).
   template <class Found>
-  void for_each_straying_segment(Found found) const {
+  void for_each_straying_segment(std::vector<char>& unsettled, Found found) const {
     for (auto e : m_brep.edges()) {
       const internal::Edge_discretization& d = m_num.edges[e.id()];
-      if (m_brep.is_degenerate(e) || !internal::bounds_a_face(m_brep, e))
+      if (!unsettled[e.id()] || m_brep.is_degenerate(e) || !internal::bounds_a_face(m_brep, e)) {
+        unsettled[e.id()] = 0;
         continue;
+      }
+      bool strayed = false;
       for (auto c : m_brep.coedges(e))
         for (std::size_t k = 0; k + 1 < d.t.size(); ++k)
-          if (internal::parameter_chord_strays(m_brep, c, d, k))
+          if (internal::parameter_chord_strays(m_brep, c, d, k)) {
             found(m_brep.face(c), e.id(), k);
+            strayed = true;
+          }
+      unsettled[e.id()] = strayed;
     }
   }
 
