@@ -22,6 +22,7 @@
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
 #include <CGAL/AABB_triangle_primitive.h>
+#include <CGAL/Bbox_3.h>
 #include <CGAL/Simple_cartesian.h>
 
 #include <algorithm>
@@ -112,7 +113,7 @@ public:
           add_zone(pairs[k], zone_cells, out.zones);
     }
     if (with_zones && !out.close_sheets.empty())
-      near_sheet_zones(out.zones);
+      near_sheet_zones(out.close_sheets, out.zones);
     return out;
   }
 
@@ -390,12 +391,15 @@ private:
   }
 
   // Two sheets closer than their chords sag cross wherever they come that close, not only where
-  // they happened to cross: a round that found such sheets looks along the normal of every
-  // triangle for another face of its body, on the side its chord sags towards, and refines the
-  // triangles whose sag exceeds a quarter of the clearance so that they sag less (the sag goes
-  // as the square of the size). One ball per cell of twice the triangles' size, the smallest
-  // factor of the cell's triangles.
-  void near_sheet_zones(std::vector<Refinement_zone>& zones) {
+  // they happened to cross: a round that found such sheets looks along the normal of each of
+  // their triangles for another face of its body, on the side its chord sags towards, and
+  // refines the triangles whose sag exceeds a quarter of the clearance so that they sag less (the
+  // sag goes as the square of the size). One ball per cell of twice the triangles' size, the
+  // smallest factor of the cell's triangles. Only the faces found too close are looked along:
+  // on an assembly of tubes every thin wall comes that close, and refining those whose chords
+  // did not cross multiplied the triangles (inventor_11752: 32 616 balls for 16 pairs).
+  void near_sheet_zones(const std::vector<Close_sheets>& sheets,
+                        std::vector<Refinement_zone>& zones) {
     using K = CGAL::Simple_cartesian<double>;
     using Triangle_list = std::vector<K::Triangle_3>;
     using Tree = CGAL::AABB_tree<
@@ -403,14 +407,35 @@ private:
     const auto point = [&](std::uint32_t v) {
       return K::Point_3(m_p[v].x(), m_p[v].y(), m_p[v].z());
     };
+    std::unordered_set<std::uint32_t> close;
+    for (const Close_sheets& c : sheets)
+      for (std::size_t f : c.faces)
+        close.insert(std::uint32_t(f));
+    // The other sheets are looked for within reach of the close faces' triangles only.
+    CGAL::Bbox_3 reach;
+    for (std::size_t t = 0; t < m_t.size(); ++t)
+      if (close.count(m_face[t])) {
+        const double h = longest_side(t);
+        for (std::uint32_t v : m_t[t])
+          reach += CGAL::Bbox_3(m_p[v].x() - h, m_p[v].y() - h, m_p[v].z() - h, m_p[v].x() + h,
+                                m_p[v].y() + h, m_p[v].z() + h);
+      }
     Triangle_list list;
-    list.reserve(m_t.size());
-    for (const auto& q : m_t)
-      list.emplace_back(point(q[0]), point(q[1]), point(q[2]));
+    std::vector<std::size_t> listed; // the triangle of each entry of the list
+    for (std::size_t t = 0; t < m_t.size(); ++t) {
+      const auto& q = m_t[t];
+      K::Triangle_3 tri(point(q[0]), point(q[1]), point(q[2]));
+      if (CGAL::do_overlap(tri.bbox(), reach)) {
+        list.push_back(tri);
+        listed.push_back(t);
+      }
+    }
     const Tree tree(list.begin(), list.end());
     std::map<std::array<std::int64_t, 4>, double> cells; // (exponent, cell) -> factor
     std::vector<Triangle_list::const_iterator> hits;
     for (std::size_t t = 0; t < m_t.size(); ++t) {
+      if (!close.count(m_face[t]))
+        continue;
       const auto& q = m_t[t];
       const Vec3 c = centroid(t);
       const Vec3 n = (m_p[q[1]] - m_p[q[0]]).cross(m_p[q[2]] - m_p[q[0]]).normalized();
@@ -424,7 +449,7 @@ private:
           std::back_inserter(hits));
       double below = HUGE_VAL, above = HUGE_VAL; // the nearest other sheet along -n and +n
       for (const auto& it : hits) {
-        const std::size_t u = std::size_t(it - list.cbegin());
+        const std::size_t u = listed[std::size_t(it - list.cbegin())];
         if (m_face[u] == m_face[t] || m_group[m_face[u]] != m_group[m_face[t]] ||
             std::any_of(q.begin(), q.end(), [&](std::uint32_t v) {
               return std::count(m_t[u].begin(), m_t[u].end(), v) > 0;
