@@ -199,7 +199,7 @@ inline po::options_description mesh_option_descriptions(Mesh_options& o, std::st
       "ideal-point", po::value(&o.ideal_point)->default_value(o.ideal_point),
       "ideal-point method: improved or standard")("no-enhance", "skip edge swaps and smoothing")(
       "no-thin-refinement", "keep the size across faces narrower than it (by default it is "
-                            "brought down to at most three times their width: fewer slivers, more "
+                            "brought down to at most twice their width: fewer slivers, more "
                             "triangles)")("thin-refinement", "the default (kept for scripts)")(
       "check-3d", "check every new triangle against its face's mesh in 3D (by default only "
                   "where the parametrization is distorted)")(

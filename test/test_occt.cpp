@@ -165,7 +165,8 @@ TEST_CASE("a tube whose wall is thinner than its chords sag is refined along the
   // At a size twenty times the radius the curvature sets the triangles across; the outer
   // wall's chords sink into the bore wherever they span too wide an arc, not only where the
   // first mesh happened to cross (refining only around the crossings left 57 pairs, 22 with
-  // the thin-face rule).
+  // the thin-face rule). The bore, of a thirtieth of the size, had three sides around at the
+  // curvature's floor (a sixteenth of the size) and its front stalled; six at least now.
   const double length = 300;
   const TopoDS_Shape outer = BRepPrimAPI_MakeCylinder(1.5875, length).Shape();
   const TopoDS_Shape bore =
@@ -183,6 +184,17 @@ TEST_CASE("a tube whose wall is thinner than its chords sag is refined along the
     CHECK(CGAL::is_closed(m));
     CHECK_FALSE(PMP::does_self_intersect(m));
     CHECK(r.intersecting_pairs_left == 0);
+    CHECK(r.fallback_faces() == 0);
+    double worst = 1;
+    for (auto f : m.faces()) {
+      std::array<AFSM::Vec3, 3> p;
+      int k = 0;
+      for (auto v : m.vertices_around_face(m.halfedge(f)))
+        p[k++] = AFSM::Vec3(m.point(v).x(), m.point(v).y(), m.point(v).z());
+      worst = std::min(worst, AFSM::internal::gamma_quality(p[0], p[1], p[2]));
+    }
+    INFO("worst gamma " << worst);
+    CHECK(worst > 0.3);
   }
 }
 

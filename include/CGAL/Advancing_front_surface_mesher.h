@@ -275,7 +275,7 @@ void check_sizing(const Sizing& sizing) {
 ///   \cgalParamNBegin{repair_intersections} `false`: no intersection check nor repair after
 ///     the merge (default `true`). \cgalParamNEnd
 ///   \cgalParamNBegin{refine_thin_faces} across faces narrower than the size, the size follows
-///     their width (at most three times the width across, in the size's metric), and the size along
+///     their width (at most twice the width across, in the size's metric), and the size along
 ///     a face's boundary follows the face's own metric there (default `true`; `false` keeps the
 ///     size, and slivers, across thin strips). \cgalParamNEnd
 ///   \cgalParamNBegin{minimum_curvature_size} the smallest size the concave curvature of a

@@ -70,7 +70,7 @@ CGAL_AFSM_NAMED_PARAMETER(face_groups)
 /// (exact predicates); by default only where the parametrization is measured to be distorted.
 CGAL_AFSM_NAMED_PARAMETER(check_3d_everywhere)
 /// `true`: the size is brought down across faces narrower than it (the thin-strip rule: at most
-/// three times the width across a strip, in the size's metric) and along boundaries to the faces'
+/// twice the width across a strip, in the size's metric) and along boundaries to the faces'
 /// curvature; on by default.
 CGAL_AFSM_NAMED_PARAMETER(refine_thin_faces)
 /// The smallest size the concave curvature of a free-form face may ask for (`double`; default

@@ -35,7 +35,8 @@ public:
   using Point_3 = typename Traits::Point_3;
 
   Face_geometry(const Traits& t, Face_index f, const Sizing& s)
-      : m_t(t), m_f(f), m_s(s), m_box(t.parameter_bounds(f)), m_reversed(t.is_reversed(f)) {
+      : m_t(t), m_f(f), m_s(s), m_box(t.parameter_bounds(f)), m_reversed(t.is_reversed(f)),
+        m_closed_around(closes_around(t, f, m_box)) {
     survey_curvature(!has_pole(t, f), is_free_form(t.surface_type(f)));
   }
 
@@ -144,6 +145,15 @@ private:
         if (t.is_degenerate(t.edge(c)))
           return true;
     return false;
+  }
+
+  // Whether the face's parameter range spans a whole period of its surface (a tube, a bore).
+  static bool closes_around(const Traits& t, Face_index f, const Parameter_box& box) {
+    const auto whole = [](bool periodic, double period, double length) {
+      return periodic && period > 0 && length >= (1 - 1e-6) * period;
+    };
+    return whole(t.is_u_periodic(f), CGAL::to_double(t.u_period(f)), box.u.length()) ||
+           whole(t.is_v_periodic(f), CGAL::to_double(t.v_period(f)), box.v.length());
   }
 
   // The largest target length at p, whatever the direction.
@@ -255,8 +265,13 @@ private:
                                      double inverse_length, double& k) const {
     const double plain = max_surface_angle * inverse_length;
     const double concave = concave_limit(e.point, inverse_length);
-    return m_reversed ? curvature_metric(e, g, max_surface_angle, concave, k, plain)
-                      : curvature_metric(e, g, max_surface_angle, plain, k, concave);
+    // Around a closed face no side turns by more than max_closed_side_angle, but a concave
+    // groove the size's floor steps over stays stepped over.
+    const double kept = m_closed_around ? max_surface_angle / max_closed_side_angle : 0;
+    const double kept_concave = m_floors_concave ? 0 : kept;
+    return m_reversed
+               ? curvature_metric(e, g, max_surface_angle, concave, k, plain, kept_concave, kept)
+               : curvature_metric(e, g, max_surface_angle, plain, k, concave, kept, kept_concave);
   }
 
   // The largest concave curvature followed: max_surface_angle per target length, the length
@@ -299,6 +314,7 @@ private:
   const Sizing& m_s;
   Parameter_box m_box;
   bool m_reversed;
+  bool m_closed_around;
   bool m_follow_curvature = false;
   bool m_floors_concave = false; // the concave curvature stops at the size's floor
 };

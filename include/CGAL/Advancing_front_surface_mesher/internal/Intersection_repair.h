@@ -141,9 +141,10 @@ private:
   // The signed distances from surface g of the vertices of triangle t that are not g's own,
   // found near triangle `near` of g (a foot far from it is another part of the surface); 0 for
   // those within `eps` of it. When t is a triangle of g too, the distances are to the sheet of
-  // g that `near` lies on: the feet are sought from the parameters of one of its corners, and
-  // only t's corners inside the face count (those on its edges lie off the surface by up to the
-  // edges' tolerances, far more than the face's).
+  // g that `near` lies on: the feet are sought from the parameters of one of its corners, inside
+  // the face where it has one, and only t's corners inside the face count (those on its edges
+  // lie off the surface by up to the edges' tolerances, far more than the face's: on two sheets
+  // closer than that, a corner on an edge finds the other sheet as often as its own).
   std::vector<double> sides(std::size_t t, std::uint32_t g, std::size_t near, double eps) const {
     std::vector<double> s;
     const auto& q = m_t[near];
@@ -153,7 +154,9 @@ private:
     const bool same_face = m_face[t] == g;
     std::optional<typename BRepTraits::Point_2> sheet;
     if (same_face) {
-      const auto& p = m_p[q[0]];
+      const auto inside =
+          std::find_if(q.begin(), q.end(), [&](std::uint32_t v) { return m_interior[v]; });
+      const auto& p = m_p[inside != q.end() ? *inside : q[0]];
       const auto r = m_brep.project(face, Point_3(p.x(), p.y(), p.z()));
       if (!r.success)
         return s;
@@ -198,7 +201,8 @@ private:
              const std::vector<std::size_t>& ks) const {
     const double eps = 100 * std::max(CGAL::to_double(m_brep.tolerance(face(f))),
                                       CGAL::to_double(m_brep.tolerance(face(g))));
-    const std::size_t samples = std::min<std::size_t>(ks.size(), 12);
+    // Within one face more samples: a stalled front's folds lie among the sheets' pairs.
+    const std::size_t samples = std::min<std::size_t>(ks.size(), f == g ? 48 : 12);
     std::size_t crossing = 0, lying = 0;
     double depth = 0;
     for (std::size_t s = 0; s < samples; ++s) {
@@ -227,7 +231,9 @@ private:
     d.faces = {f, g};
     d.triangle_pairs = ks.size();
     if (f == g) {
-      if (3 * crossing < samples || crossing == 0)
+      // A third of the pairs that tell one way or the other, and a sixth of all: the others'
+      // corners lie on edges, whose tolerance may exceed the sheets' distance.
+      if (crossing < 3 || 3 * crossing < crossing + lying || 6 * crossing < samples)
         return std::nullopt;
       d.kind = Cad_defect::self_crossing_face;
       d.measure = depth;

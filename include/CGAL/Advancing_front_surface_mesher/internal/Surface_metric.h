@@ -35,6 +35,10 @@ constexpr double curvature_trigger = 1.0;
 /// whose triangles cut the walls next to it (a 1012-face assembly at its 20 k size: 53 faces
 /// closed by the fallback and 85 s of intersection repair; at 16, six sides, 6 s of repair).
 constexpr double max_curvature_stretch = 16;
+/// On a face that closes around (a tube, a bore: periodic, its parameter range the whole
+/// period), the most a side may turn through whatever max_curvature_stretch allows: six sides
+/// around. A bore of a thirtieth of the size had three, a prism of slivers whose front stalled.
+constexpr double max_closed_side_angle = 3.14159265358979323846 / 3;
 /// How much longer than across the curvature an element may be along it, when the size
 /// specification is isotropic and only the curvature asks for a smaller size: at 1.5 a stretched
 /// equilateral triangle keeps gamma 0.90 (0.74 at 2, whose strips of bores and holes at a
@@ -83,10 +87,12 @@ inline Eigen::Matrix2d second_fundamental_form(const Surface_derivatives& e) {
 /// The curvature metric in parameter space: along each principal direction, one target length
 /// per `angle` of turning (zero where the surface is flat). Curvatures are clamped to
 /// `max_curvature` (a cone's grows without bound towards its apex), those turning towards the
-/// normal Su x Sv to `max_toward_normal`, and the largest one seen is returned in `curvature`.
+/// normal Su x Sv to `max_toward_normal`, but never below the fractions `kept` and
+/// `kept_toward_normal` of themselves; the largest one followed is returned in `curvature`.
 inline Eigen::Matrix2d curvature_metric(const Surface_derivatives& e, const Eigen::Matrix2d& g,
                                         double angle, double max_curvature, double& curvature,
-                                        double max_toward_normal) {
+                                        double max_toward_normal, double kept = 0,
+                                        double kept_toward_normal = 0) {
   const Eigen::Matrix2d second = second_fundamental_form(e);
   const Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::Matrix2d> es(second, g);
   curvature = 0;
@@ -97,7 +103,10 @@ inline Eigen::Matrix2d curvature_metric(const Surface_derivatives& e, const Eige
     // x^T G x = 1: the covector of a unit principal direction is G x.
     const Eigen::Vector2d w = g * es.eigenvectors().col(i);
     const double signed_k = es.eigenvalues()(i);
-    const double k = std::min(std::abs(signed_k), signed_k > 0 ? max_toward_normal : max_curvature);
+    // Followed up to the limit, and at least the fraction `kept` of it beyond.
+    const double k =
+        std::max(std::min(std::abs(signed_k), signed_k > 0 ? max_toward_normal : max_curvature),
+                 std::abs(signed_k) * (signed_k > 0 ? kept_toward_normal : kept));
     curvature = std::max(curvature, k);
     m += (k / angle) * (k / angle) * w * w.transpose();
   }

@@ -36,10 +36,9 @@ namespace internal {
 /// The constants of the thin-strip rule.
 struct Thin_strip_rule {
   /// Across a strip of width w the size is at most `across` w: a triangle of that base over the
-  /// width has gamma 0.56 at worst. At two widths (gamma 0.7) the development models' worst
-  /// percent rises by up to 0.18 for 6 % more triangles, but on trj4_s1-ai-214.stp at its 20 k
-  /// size two cones' finer meshes cut their neighbours and the repair cannot separate them.
-  double across = Wedge_corners::across;
+  /// width has gamma 0.7 at worst (0.56 at three widths, where the development models' worst
+  /// percent was up to 0.18 lower, for 6 % fewer triangles).
+  double across = 2;
   /// Along a boundary the size is brought down to the face's metric there where that is
   /// shorter than this times the size: a boundary twice as long as the triangles across it
   /// makes slivers on the first row, one a little longer only makes them longer (and the zones
@@ -198,13 +197,16 @@ private:
 
   // Whether the strip between a wedge's two edges is narrower at p than the wedge's grading
   // assumes: the grading follows a width in proportion to the distance to the corner, but a band
-  // that tapers only at its ends (a thread's run-out) stays narrow along its length. Near the
-  // corner (within two sizes, of the size before any zone: the second round must not creep
-  // closer) the grading is left alone: zones there would grade the corner's own segment and
-  // leave slivers at every scale.
+  // that tapers only at its ends (a thread's run-out) stays narrow along its length. The
+  // grading's spacing is compared with its own widths per segment (Wedge_corners::across), not
+  // the rule's: where those differ the two gradings fought all along a straight wedge (at two
+  // widths for the rule, three slivers in a corner of 2 degrees); and by 5 %, since in a
+  // straight wedge the two are equal and rounding decided. Near the corner (within two sizes, of
+  // the size before any zone: the second round must not creep closer) the grading is left alone:
+  // zones there would grade the corner's own segment and leave slivers at every scale.
   bool beyond_wedge(std::size_t edge, const Vec3& p, double width) const {
     const double density = m_wedges.density(edge, p);
-    if (!(density > 0) || !(1 / density > m_rule.across * width))
+    if (!(density > 0) || !(1 / density > 1.05 * Wedge_corners::across * width))
       return false;
     const double size = CGAL::to_double(m_sizing.base().spacing(Point_3(p.x(), p.y(), p.z())));
     return m_wedges.apex_distance(edge, p) > 2 * size;
