@@ -4,6 +4,7 @@
 // self-intersections, nodes on the geometry, sizes and shapes as asked; policies, ideal-point
 // methods, determinism, output maps and writers, and refusals of bad input.
 
+#include "test_mesh_quality.h"
 #include "test_support.h"
 #include "thin_shapes.h"
 
@@ -1086,26 +1087,8 @@ TEST_CASE("faces that cross or coincide in the CAD are named, not refined",
 
 namespace {
 
-// The triangles of a mesh with gamma below `g`, and the smallest gamma.
-std::array<Vec3, 3> triangle_points(const Mesh& m, Mesh::Face_index f) {
-  std::array<Vec3, 3> p;
-  int k = 0;
-  for (auto v : CGAL::vertices_around_face(m.halfedge(f), m))
-    p[k++] = Vec3(m.point(v).x(), m.point(v).y(), m.point(v).z());
-  return p;
-}
-
-std::pair<std::size_t, double> poor_triangles(const Mesh& m, double g) {
-  std::size_t n = 0;
-  double worst = 1;
-  for (auto f : m.faces()) {
-    const std::array<Vec3, 3> p = triangle_points(m, f);
-    const double q = AFSM::internal::gamma_quality(p[0], p[1], p[2]);
-    n += q < g;
-    worst = std::min(worst, q);
-  }
-  return {n, worst};
-}
+using afsm_test::poor_triangles;
+using afsm_test::triangle_points;
 
 // At most `allowed` triangles below gamma 0.3 (a corner sharper than about 12 degrees is one).
 void require_no_sliver(const AFSM::Brep_3& shape, double h, bool thin_rule = true,

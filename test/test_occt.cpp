@@ -64,6 +64,8 @@
 #include <string>
 #include <vector>
 
+#include "test_mesh_quality.h"
+
 namespace AFSM = CGAL::Advancing_front_surface_mesher;
 namespace PMP = CGAL::Polygon_mesh_processing;
 using K = CGAL::Exact_predicates_inexact_constructions_kernel;
@@ -185,14 +187,7 @@ TEST_CASE("a tube whose wall is thinner than its chords sag is refined along the
     CHECK_FALSE(PMP::does_self_intersect(m));
     CHECK(r.intersecting_pairs_left == 0);
     CHECK(r.fallback_faces() == 0);
-    double worst = 1;
-    for (auto f : m.faces()) {
-      std::array<AFSM::Vec3, 3> p;
-      int k = 0;
-      for (auto v : m.vertices_around_face(m.halfedge(f)))
-        p[k++] = AFSM::Vec3(m.point(v).x(), m.point(v).y(), m.point(v).z());
-      worst = std::min(worst, AFSM::internal::gamma_quality(p[0], p[1], p[2]));
-    }
+    const double worst = afsm_test::poor_triangles(m, 0.3).second;
     INFO("worst gamma " << worst);
     CHECK(worst > 0.3);
   }

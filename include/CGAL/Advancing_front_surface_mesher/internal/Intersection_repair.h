@@ -413,14 +413,14 @@ private:
     const auto point = [&](std::uint32_t v) {
       return K::Point_3(m_p[v].x(), m_p[v].y(), m_p[v].z());
     };
-    std::unordered_set<std::uint32_t> close;
+    std::vector<char> close(m_group.size(), 0); // by face
     for (const Close_sheets& c : sheets)
       for (std::size_t f : c.faces)
-        close.insert(std::uint32_t(f));
+        close[f] = 1;
     // The other sheets are looked for within reach of the close faces' triangles only.
     CGAL::Bbox_3 reach;
     for (std::size_t t = 0; t < m_t.size(); ++t)
-      if (close.count(m_face[t])) {
+      if (close[m_face[t]]) {
         const double h = longest_side(t);
         for (std::uint32_t v : m_t[t])
           reach += CGAL::Bbox_3(m_p[v].x() - h, m_p[v].y() - h, m_p[v].z() - h, m_p[v].x() + h,
@@ -440,7 +440,7 @@ private:
     std::map<std::array<std::int64_t, 4>, double> cells; // (exponent, cell) -> factor
     std::vector<Triangle_list::const_iterator> hits;
     for (std::size_t t = 0; t < m_t.size(); ++t) {
-      if (!close.count(m_face[t]))
+      if (!close[m_face[t]])
         continue;
       const auto& q = m_t[t];
       const Vec3 c = centroid(t);
