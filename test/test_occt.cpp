@@ -34,6 +34,7 @@
 #include <gp_Ax3.hxx>
 #include <BRepAlgoAPI_Cut.hxx>
 #include <BRepPrimAPI_MakeBox.hxx>
+#include <BRepPrimAPI_MakeCone.hxx>
 #include <BRepPrimAPI_MakeCylinder.hxx>
 #include <BRepPrimAPI_MakeSphere.hxx>
 #include <BRep_Builder.hxx>
@@ -216,6 +217,33 @@ TEST_CASE("a sphere cut by a plane just beside its poles is meshed on its side o
     CHECK(CGAL::is_closed(m));
     CHECK_FALSE(PMP::does_self_intersect(m));
     CHECK(farthest <= offset + 1e-6);
+  }
+}
+
+TEST_CASE("a cone's apex keeps the size of the triangles around it", "[occt][thin]") {
+  // At the apex the seam's two sides meet on the degenerate edge: the metric there, sought along
+  // the pole's line in the parameter plane, was a guess from the face's centre (a fiftieth of the
+  // size), and the thin-strip pass graded the seam down to it: 50 nodes within one size of the
+  // apex and a fan of slivers (gamma 0.19) around it.
+  const double size = 12;
+  // Apex first along the seam (the surface's reference radius 0) and apex last.
+  for (const TopoDS_Shape& cone :
+       {BRepPrimAPI_MakeCone(gp_Ax2(gp_Pnt(0, 0, 300), gp_Dir(0, 0, -1)), 0, 100, 300).Shape(),
+        BRepPrimAPI_MakeCone(100, 0, 300).Shape()}) {
+    const Traits t(cone);
+    REQUIRE(t.number_of_faces() == 2);
+    Mesh m;
+    const auto r = CGAL::advancing_front_surface_mesh(t, size, m);
+    CHECK(r.is_success());
+    CHECK(CGAL::is_closed(m));
+    double shortest = size;
+    for (auto e : m.edges())
+      shortest = std::min(shortest, PMP::edge_length(e, m));
+    const double worst = afsm_test::poor_triangles(m, 0.3).second;
+    INFO("shortest edge " << shortest << ", worst gamma " << worst << ", thin-strip zones "
+                          << r.thin_strip_zones);
+    CHECK(shortest > size / 8);
+    CHECK(worst > 0.3);
   }
 }
 

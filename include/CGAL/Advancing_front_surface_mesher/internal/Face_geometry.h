@@ -88,20 +88,23 @@ public:
   /// The metric at uv: the size specification's (its anisotropic metric where it has one,
   /// G / h^2 otherwise), refined where the surface turns faster than max_surface_angle per
   /// target length. Where the first fundamental form is singular (a pole, an apex) it is taken
-  /// at a point moved towards `inward`, which stands for the nearby interior.
+  /// at a point moved towards `inward`, which stands for the nearby interior, or else towards
+  /// the face's centre: moving along a pole's line in the parameter plane stays on the pole.
   Local_metric local_metric(const Vec2& uv, const Vec2& inward = Vec2::Zero()) const {
-    Vec2 q = uv;
     const double scale = std::max(m_box.u.length(), m_box.v.length());
-    Vec2 dir = inward.norm() > 0 ? Vec2(inward.normalized()) : Vec2(center() - uv);
-    if (dir.norm() > 0)
-      dir.normalize();
-    for (int k = 0; k < 6; ++k) {
-      const Surface_derivatives e = evaluate(q, m_follow_curvature ? 2 : 1);
-      const Eigen::Matrix2d g = first_fundamental_form(e);
-      const double tr = g.trace();
-      if (g.determinant() > 1e-10 * tr * tr && tr > 0)
-        return regular_metric(e, g);
-      q = uv + dir * scale * std::pow(10.0, -6 + k);
+    const Vec2 towards_centre = center() - uv;
+    for (Vec2 dir : {inward.norm() > 0 ? inward : towards_centre, towards_centre}) {
+      if (dir.norm() > 0)
+        dir.normalize();
+      Vec2 q = uv;
+      for (int k = 0; k < 6; ++k) {
+        const Surface_derivatives e = evaluate(q, m_follow_curvature ? 2 : 1);
+        const Eigen::Matrix2d g = first_fundamental_form(e);
+        const double tr = g.trace();
+        if (g.determinant() > 1e-10 * tr * tr && tr > 0)
+          return regular_metric(e, g);
+        q = uv + dir * scale * std::pow(10.0, -6 + k);
+      }
     }
     // A whole neighbourhood is singular: an isotropic guess keeps the front moving.
     const double h = spacing(point(uv));
