@@ -235,7 +235,9 @@ inline nlohmann::ordered_json to_json(const Run_report& r) {
                               {"rounds", r.result.repair_rounds},
                               {"refinement_zones", r.result.refinement_zones},
                               {"fold_guarded_faces", r.result.fold_guarded_faces}};
-  j["thin_strips"] = {{"faces", r.result.thin_faces}, {"zones", r.result.thin_strip_zones}};
+  j["thin_strips"] = {{"faces", r.result.thin_faces},
+                      {"zones", r.result.thin_strip_zones},
+                      {"staggered_edges", r.result.staggered_edges}};
   nlohmann::ordered_json defects = nlohmann::ordered_json::array();
   for (const AFSM::Cad_defect& d : r.result.cad_defects)
     defects.push_back({{"kind", d.kind_name()},
@@ -430,6 +432,9 @@ inline void print_summary(std::ostream& os, const Run_report& r) {
   if (r.result.thin_faces > 0)
     os << "  thin faces: " << r.result.thin_faces << " faces narrower than the size, refined "
        << "across in " << r.result.thin_strip_zones << " places\n";
+  if (r.result.staggered_edges > 0)
+    os << "  thin strips: nodes of " << r.result.staggered_edges
+       << " edges moved to alternate with those facing them one row across\n";
   if (r.result.boundary_splits > 0)
     os << "  boundary: " << r.result.boundary_splits << " edge segments halved where a face's "
        << "boundary polygon crossed itself or strayed from its edges\n";

@@ -1224,6 +1224,23 @@ TEST_CASE("a thin annulus has no sliver", "[mesher][quality]") {
   CHECK(poor_triangles(o.mesh, 0.3).first > 0);
 }
 
+TEST_CASE("across a ring one row wide the nodes of its two circles alternate",
+          "[mesher][quality]") {
+  // Two concentric circles divided alike face node to node: one row of right triangles (gamma
+  // 0.71 at two widths per segment). The outer circle's nodes move to face the inner one's
+  // segments: isosceles triangles (0.83), but where the two counts differ.
+  const AFSM::Brep_3 ring = make_annulus(10, 10.3);
+  const Traits t(ring);
+  Output o;
+  mesh_into(t, 1.0, o);
+  REQUIRE(o.result.is_success());
+  CHECK(CGAL::is_valid_polygon_mesh(o.mesh));
+  CHECK(o.result.staggered_edges == 1);
+  const std::size_t poor = poor_triangles(o.mesh, 0.75).first;
+  INFO(o.mesh.number_of_faces() << " triangles, " << poor << " below 0.75");
+  CHECK(poor <= o.mesh.number_of_faces() / 20);
+}
+
 TEST_CASE("a strip across which the size grades down has no needle", "[mesher][quality]") {
   // A plane strip 10 long, the size 1 but 0.6 along its top edge, doubling every 1.83 away
   // from it. Taken first, the bottom's sides reach the top's nodes in one row, and the top's

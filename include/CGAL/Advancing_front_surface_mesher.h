@@ -207,19 +207,20 @@ void repair_intersections(const BRepTraits& brep, Mesher& mesher, Refined& refin
 }
 
 // The thin-strip rule, in two rounds: the second measures the widths again on the finer
-// boundary the first gave, and refines where the first one's samples were too sparse.
+// boundary the first gave, and refines where the first one's samples were too sparse. Then the
+// nodes across strips one row wide are made to alternate.
 template <class BRepTraits, class Mesher, class Refined, class FaceIndex>
 void refine_thin_faces(const BRepTraits& brep, Mesher& mesher, Refined& refined,
                        const std::vector<FaceIndex>& faces, Mesher_result& result) {
+  using Finder = Thin_strip_finder<BRepTraits, Refined>;
   std::vector<bool> thin(brep.number_of_faces(), false);
   for (int round = 0; round < 2; ++round) {
     std::vector<FaceIndex> reached;
     const std::vector<Refinement_zone> zones =
-        Thin_strip_finder<BRepTraits, Refined>(brep, refined, mesher.boundary_numbering(),
-                                               mesher.wedge_corners())
+        Finder(brep, refined, mesher.boundary_numbering(), mesher.wedge_corners())
             .zones(faces, &reached);
     if (zones.empty())
-      return;
+      break;
     for (FaceIndex f : reached)
       thin[f.id()] = true;
     refined.refine(zones);
@@ -227,6 +228,10 @@ void refine_thin_faces(const BRepTraits& brep, Mesher& mesher, Refined& refined,
     result.thin_faces = std::size_t(std::count(thin.begin(), thin.end(), true));
     mesher.discretize_curves(zones);
   }
+  const auto moved =
+      Finder(brep, refined, mesher.boundary_numbering(), mesher.wedge_corners()).staggered(faces);
+  result.staggered_edges = moved.size();
+  mesher.move_edge_nodes(moved);
 }
 
 template <class Sizing>

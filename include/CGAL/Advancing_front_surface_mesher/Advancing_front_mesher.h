@@ -127,6 +127,25 @@ public:
     return n;
   }
   const internal::Boundary_numbering& boundary_numbering() const { return m_num; }
+  /// Step 1 amended: the edges in `moved` get these interior nodes (parameters, in order along
+  /// the edge), then the boundary is settled again as after discretize_curves().
+  void move_edge_nodes(const std::vector<std::pair<std::size_t, std::vector<double>>>& moved) {
+    if (moved.empty())
+      return;
+    for (const auto& [e, inner] : moved) {
+      internal::Edge_discretization& d = m_num.edges[e];
+      std::vector<double> t{d.t.front()};
+      t.insert(t.end(), inner.begin(), inner.end());
+      t.push_back(d.t.back());
+      std::vector<Vec3> points{d.points.front()};
+      for (std::size_t k = 1; k + 1 < t.size(); ++k)
+        points.push_back(internal::to_vec3(m_brep.point(typename BRepTraits::Edge_index(e), t[k])));
+      points.push_back(d.points.back());
+      d.t = std::move(t);
+      d.points = std::move(points);
+    }
+    settle_boundary();
+  }
   /// The faces' sharp corners, towards which their edges were graded.
   const internal::Wedge_corners& wedge_corners() const { return m_wedges; }
 
@@ -151,6 +170,12 @@ private:
                                             density_along_faces(e, faces), m_wedges.finest(e.id()))
                 : unused_edge(e));
     }
+    settle_boundary();
+  }
+
+  // The edges' nodes numbered, then the splits that keep parameter chords on their edges and
+  // part crossing fronts.
+  void settle_boundary() {
     number_boundary_nodes();
     m_discretized = true;
     // A front whose polygon crosses itself cannot be meshed: the crossing segments are halved

@@ -216,6 +216,9 @@ struct Mesher_result {
   /// Capsules along the boundaries of faces narrower than the size, where it was brought down
   /// to follow their width (the thin-strip rule), and the faces they lie on.
   std::size_t thin_strip_zones = 0, thin_faces = 0;
+  /// Edges whose nodes were moved to alternate with those of an edge facing them across a strip
+  /// one row of triangles wide.
+  std::size_t staggered_edges = 0;
   /// Every zone the size was brought down in (thin faces, crossings): refining the size given
   /// by them (`Locally_refined_mesh_size_3::refine`) gives the size the mesh was made for.
   std::vector<Refinement_zone> size_zones;

@@ -26,6 +26,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <map>
 #include <optional>
 #include <vector>
 
@@ -83,6 +84,33 @@ public:
     return out;
   }
 
+  /// Across a strip one row of triangles wide, nodes facing each other make right triangles
+  /// (gamma 0.77 at one and a half widths per segment, 0.71 at two) where alternating nodes make
+  /// isosceles ones (0.96, 0.83); and concentric circles or offset curves over one parameter
+  /// range are divided alike, node facing node. So each interior node of an edge that faces,
+  /// across one of the `faces`, a segment of an edge with a smaller id within `one_row` of its
+  /// own segments moves to its curve's point nearest that segment's midpoint; an edge that moves
+  /// keeps the nodes its smaller edges face. The edges to move, by increasing id, with their new
+  /// interior parameters in order along them.
+  std::vector<std::pair<std::size_t, std::vector<double>>>
+  staggered(const std::vector<Face_index>& faces) const {
+    std::vector<std::map<std::size_t, Facing>> wish(m_num.edges.size());
+    for (Face_index f : faces)
+      facing_segments(f, wish);
+    std::vector<std::pair<std::size_t, std::vector<double>>> out;
+    std::vector<char> moved(m_num.edges.size(), 0);
+    for (std::size_t e = 0; e < wish.size(); ++e) {
+      if (wish[e].empty())
+        continue;
+      std::vector<double> inner;
+      if (restaggered(e, wish[e], moved, inner)) {
+        moved[e] = 1;
+        out.push_back({e, std::move(inner)});
+      }
+    }
+    return out;
+  }
+
 private:
   using Geometry = Face_geometry<Traits, Refined>;
 
@@ -93,8 +121,9 @@ private:
     double tolerance = 0; // the CAD's: the larger of the face's and the edge's
     std::size_t loop = 0;
     std::size_t edge = Segment_source::none;
-    bool on_edge = false;  // on a curve of the face's boundary: not a pole
-    bool obstacle = false; // a real boundary: on an edge that is not a seam
+    std::size_t segment = Segment_source::none; // of the edge's discretization
+    bool on_edge = false;                       // on a curve of the face's boundary: not a pole
+    bool obstacle = false;                      // a real boundary: on an edge that is not a seam
   };
   struct Want {
     double factor = 1, width = 0, size = 0;
@@ -128,6 +157,7 @@ private:
       s.arc = arc;
       s.loop = loop;
       s.edge = src[k].edge;
+      s.segment = src[k].segment;
       s.on_edge = src[k].edge != Segment_source::none && len > 0;
       s.obstacle = s.on_edge && !m_t.is_seam(typename Traits::Edge_index(src[k].edge), f);
       s.tolerance = CGAL::to_double(m_t.tolerance(f));
@@ -147,6 +177,165 @@ private:
     return sides;
   }
 
+  // What an edge's node faces: the midpoint of a segment of a smaller edge.
+  struct Facing {
+    Vec3 midpoint;
+    std::size_t edge;
+    double width; // the strip's, at the node
+  };
+  // Nodes closer to their new neighbours than this fraction of their segments merge.
+  static constexpr double merge_fraction = 0.3;
+  // A strip narrower than this times the segments along it is one row of triangles wide.
+  static constexpr double one_row = 0.8;
+  // A segment between two moved nodes longer than this times the segments before faces two.
+  static constexpr double gap_ratio = 1.6;
+  // Fewer consecutive nodes along a strip are left where they are.
+  static constexpr std::size_t min_run = 6;
+  // A strip whose width changes by more than this fraction from node to node is a taper.
+  static constexpr double max_taper = 0.25;
+  // A foot this close (a fraction of the segment) to a node faces the node.
+  static constexpr double node_share = 0.15;
+
+  // The nodes of f's edges facing a smaller edge's segment across f (the first face to find
+  // one decides).
+  void facing_segments(Face_index f, std::vector<std::map<std::size_t, Facing>>& wish) const {
+    std::vector<double> loops;
+    const Geometry g(m_t, f, m_sizing);
+    const std::vector<Side> sides = sides_of(g, loops);
+    const Box_hierarchy index = obstacle_index(sides);
+    for (std::size_t k = 0; k < sides.size(); ++k) {
+      const Side& s = sides[k];
+      if (!s.obstacle)
+        continue;
+      const Edge_discretization& d = m_num.edges[s.edge];
+      const std::size_t seg = s.segment;
+      if (seg + 1 >= d.points.size())
+        continue;
+      const std::size_t i =
+          (s.a - d.points[seg]).norm() <= (s.a - d.points[seg + 1]).norm() ? seg : seg + 1;
+      if (i == 0 || i + 1 >= d.points.size() || wish[s.edge].count(i))
+        continue;
+      const double along =
+          std::min((d.points[i] - d.points[i - 1]).norm(), (d.points[i + 1] - d.points[i]).norm());
+      std::size_t j = 0;
+      const std::optional<Vec3> v =
+          across(f, sides, loops, index, k, s.a, s.arc, one_row * along, &j);
+      if (!v || sides[j].edge >= s.edge)
+        continue;
+      wish[s.edge][i] = {facing_midpoint(sides, j, s.a + *v, d, i), sides[j].edge, v->norm()};
+    }
+  }
+
+  // The midpoint of side j, which `foot` lies on, or of its neighbour on the same edge where
+  // the foot is at their common node (nodes facing nodes): then the one towards the middle of
+  // the edge whose node i it is, so that the nodes of its first half move on, those of its second
+  // half back, and the two meet in one node instead of leaving a short segment.
+  static Vec3 facing_midpoint(const std::vector<Side>& sides, std::size_t j, const Vec3& foot,
+                              const Edge_discretization& d, std::size_t i) {
+    const Side& o = sides[j];
+    const Vec3 mid = 0.5 * (o.a + o.b);
+    const Vec3 ab = o.b - o.a;
+    const double t = (foot - o.a).dot(ab) / ab.squaredNorm();
+    std::optional<std::size_t> other;
+    if (t < node_share && j > 0 && sides[j - 1].edge == o.edge && sides[j - 1].b == o.a)
+      other = j - 1;
+    else if (t > 1 - node_share && j + 1 < sides.size() && sides[j + 1].edge == o.edge &&
+             sides[j + 1].a == o.b)
+      other = j + 1;
+    if (!other)
+      return mid;
+    const Vec3 mid2 = 0.5 * (sides[*other].a + sides[*other].b);
+    const std::size_t last = d.points.size() - 1;
+    const Vec3 inwards =
+        2 * i < last ? Vec3(d.points[i + 1] - d.points[i]) : Vec3(d.points[i - 1] - d.points[i]);
+    return (mid2 - mid).dot(inwards) > 0 ? mid2 : mid;
+  }
+
+  // Whether the strip at node i is about as wide at its neighbours, one of them at least an
+  // interior node: in a taper the nodes follow the taper's own grading, segments that alternate
+  // do not; and a neck between a hole and a side is no strip.
+  static bool parallel(const std::map<std::size_t, Facing>& wish, std::size_t i, std::size_t n) {
+    const double w = wish.at(i).width;
+    bool along = false;
+    for (std::size_t j : {i - 1, i + 1}) {
+      if (j == 0 || j + 1 == n)
+        continue;
+      const auto o = wish.find(j);
+      if (o == wish.end() || std::abs(o->second.width - w) > max_taper * w)
+        return false;
+      along = true;
+    }
+    return along;
+  }
+
+  // The nodes that may move: in runs of at least min_run consecutive nodes along a parallel
+  // strip, between segments of about one length, facing edges that keep their nodes. Over a
+  // shorter or graded strip (a plate's side a few segments long) the ends, a segment and a half
+  // long, would cost the faces beside more than the strip gains.
+  static std::vector<char> in_long_runs(const std::map<std::size_t, Facing>& wish,
+                                        const std::vector<char>& moved,
+                                        const Edge_discretization& d) {
+    const std::size_t n = d.points.size();
+    std::vector<char> ok(n, 0);
+    for (const auto& [i, w] : wish) {
+      const double before = (d.points[i] - d.points[i - 1]).norm(),
+                   after = (d.points[i + 1] - d.points[i]).norm();
+      ok[i] = !moved[w.edge] && parallel(wish, i, n) &&
+              std::max(before, after) <= (1 + max_taper) * std::min(before, after);
+    }
+    for (std::size_t i = 1; i + 1 < n;) {
+      std::size_t j = i;
+      while (j + 1 < n && ok[j])
+        ++j;
+      if (j - i < min_run)
+        std::fill(ok.begin() + i, ok.begin() + j, 0);
+      i = j + 1;
+    }
+    return ok;
+  }
+
+  // The new interior parameters of edge e, its nodes moved as `wish` says where the edges they
+  // face did not move; false when none moves.
+  bool restaggered(std::size_t e, const std::map<std::size_t, Facing>& wish,
+                   const std::vector<char>& moved, std::vector<double>& inner) const {
+    const Edge_discretization& d = m_num.edges[e];
+    const typename Traits::Edge_index edge(e);
+    const std::vector<char> movable = in_long_runs(wish, moved, d);
+    bool any = false, last_moved = false;
+    inner.clear();
+    for (std::size_t i = 1; i + 1 < d.t.size(); ++i) {
+      double t = d.t[i];
+      bool here = false;
+      const auto w = wish.find(i);
+      if (movable[i]) {
+        const Vec3& m = w->second.midpoint;
+        const auto r = m_t.project(edge, Point_3(m.x(), m.y(), m.z()), d.t[i]);
+        const double u = CGAL::to_double(r.parameter);
+        // Within its two segments: the node moves along, never past a neighbour.
+        const double lo = d.t[i - 1] + merge_fraction * (d.t[i] - d.t[i - 1]);
+        const double hi = d.t[i + 1] - merge_fraction * (d.t[i + 1] - d.t[i]);
+        if (r.success && lo < u && u < hi) {
+          t = u;
+          here = any = true;
+        }
+      }
+      // Two nodes moved towards each other (an edge finer than the one it faces) merge; two
+      // moved apart (an edge coarser than the one it faces) leave a segment that faces two:
+      // it is halved. The parameters increase along the edge.
+      const double prev = inner.empty() ? d.t.front() : inner.back();
+      const double segment = d.t[i] - d.t[i - 1];
+      if (t - prev < merge_fraction * segment) {
+        any = true;
+        continue;
+      }
+      if (here && last_moved && t - prev > gap_ratio * segment)
+        inner.push_back(0.5 * (prev + t));
+      inner.push_back(t);
+      last_moved = here;
+    }
+    return any;
+  }
+
   // The base size's length of v at p: in its metric when it has one.
   double base_length(const Vec3& p, const Vec3& v) const {
     const Point_3 q(p.x(), p.y(), p.z());
@@ -161,7 +350,8 @@ private:
   // The width at p (arc length `arc` on `loop`) of side k's face, facing `inward`.
   std::optional<Vec3> across(Face_index f, const std::vector<Side>& sides,
                              const std::vector<double>& loops, const Box_hierarchy& index,
-                             std::size_t k, const Vec3& p, double arc, double reach) const {
+                             std::size_t k, const Vec3& p, double arc, double reach,
+                             std::size_t* facing = nullptr) const {
     std::optional<Vec3> best;
     double best_d = reach;
     const CGAL::Bbox_3 box(p.x() - reach, p.y() - reach, p.z() - reach, p.x() + reach,
@@ -191,6 +381,8 @@ private:
       }
       best_d = dist;
       best = v;
+      if (facing)
+        *facing = j;
     });
     return best;
   }
@@ -258,10 +450,8 @@ private:
     return w;
   }
 
-  void face_zones(Face_index f, std::vector<Refinement_zone>& out) const {
-    std::vector<double> loops;
-    const Geometry g(m_t, f, m_sizing);
-    const std::vector<Side> sides = sides_of(g, loops);
+  // The obstacle sides' boxes.
+  static Box_hierarchy obstacle_index(const std::vector<Side>& sides) {
     std::vector<std::pair<CGAL::Bbox_3, std::size_t>> boxes;
     for (std::size_t k = 0; k < sides.size(); ++k)
       if (sides[k].obstacle) {
@@ -273,6 +463,14 @@ private:
       }
     Box_hierarchy index;
     index.build(std::move(boxes));
+    return index;
+  }
+
+  void face_zones(Face_index f, std::vector<Refinement_zone>& out) const {
+    std::vector<double> loops;
+    const Geometry g(m_t, f, m_sizing);
+    const std::vector<Side> sides = sides_of(g, loops);
+    const Box_hierarchy index = obstacle_index(sides);
     Chain chain;
     for (std::size_t k = 0; k < sides.size(); ++k) {
       const Side& s = sides[k];
