@@ -200,7 +200,8 @@ inline po::options_description mesh_option_descriptions(Mesh_options& o, std::st
       "ideal-point method: improved or standard")("no-enhance", "skip edge swaps and smoothing")(
       "no-thin-refinement", "keep the size across faces narrower than it (by default it is "
                             "brought down to at most twice their width: fewer slivers, more "
-                            "triangles)")("thin-refinement", "the default (kept for scripts)")(
+                            "triangles) and the nodes across strips one row wide (by default "
+                            "they alternate)")("thin-refinement", "the default (kept for scripts)")(
       "check-3d", "check every new triangle against its face's mesh in 3D (by default only "
                   "where the parametrization is distorted)")(
       "report", po::value(&o.report), "write a JSON report (per face, stages, quality, checks)")(
