@@ -33,6 +33,7 @@
 #include <limits>
 #include <map>
 #include <string>
+#include <tuple>
 #include <vector>
 
 using namespace afsm_test;
@@ -1319,4 +1320,35 @@ TEST_CASE("a strip whose parametrization shears along it keeps its triangles' sh
       REQUIRE(o.result.is_success());
       CHECK(poor_triangles(o.mesh, 0.75).first == 0);
     }
+}
+
+TEST_CASE("the nodes inside a face have close to six neighbours", "[mesher][quality]") {
+  // A node of eight neighbours or four keeps poor triangles around it however it is placed;
+  // the enhancer swaps edges towards six inside, and on the boundary towards what the corner
+  // angle asks for.
+  for (const auto& [name, brep, h] :
+       {std::tuple<const char*, AFSM::Brep_3, double>{"torus", AFSM::make_torus(3, 1), 0.3},
+        {"sphere", AFSM::make_sphere(1), 0.1},
+        {"cylinder", AFSM::make_cylinder(1, 2), 0.15}}) {
+    INFO(name);
+    const Traits t(brep);
+    Output o;
+    mesh_into(t, h, o);
+    REQUIRE(o.result.is_success());
+    std::size_t irregular = 0;
+    for (auto v : o.mesh.vertices())
+      irregular +=
+          !o.mesh.is_border(v) && (CGAL::degree(v, o.mesh) >= 8 || CGAL::degree(v, o.mesh) <= 4);
+    std::vector<double> g;
+    for (auto f : o.mesh.faces()) {
+      const auto p = triangle_points(o.mesh, f);
+      g.push_back(AFSM::internal::gamma_quality(p[0], p[1], p[2]));
+    }
+    std::sort(g.begin(), g.end());
+    INFO(o.mesh.number_of_vertices()
+         << " vertices, " << irregular << " of 8 neighbours or more or 4 or fewer; gamma 1 % "
+         << g[g.size() / 100]);
+    CHECK(irregular * 400 <= o.mesh.number_of_vertices());
+    CHECK(g[g.size() / 100] > 0.85);
+  }
 }

@@ -6,7 +6,8 @@
 #define CGAL_ADVANCING_FRONT_SURFACE_MESHER_INTERNAL_ENHANCER_H
 
 // The mesh enhancer of one face (paper section 2): diagonal swaps that raise the worse 3D
-// quality of the two triangles, then smoothing of the interior nodes — each moved to the mean
+// quality of the two triangles, swaps that bring the nodes' valences to what their position
+// asks for, then smoothing of the interior nodes — each moved to the mean
 // of its neighbours in 3D and projected back on the surface — kept only where every incident
 // triangle stays valid in parameter space and no worse in 3D. Boundary nodes (on B-rep edges and
 // vertices) never move, and B-rep edges are never swapped: they have one triangle in the face.
@@ -18,6 +19,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <optional>
 #include <unordered_set>
@@ -45,10 +47,20 @@ public:
 
   /// Below this quality a triangle's corners get the worst-first pass.
   static constexpr double poor = 0.5;
+  /// A swap towards the valences' targets may leave its pair no worse than this, where the
+  /// smoothing can move a corner of each new triangle: the smoothing after it reshapes them.
+  static constexpr double valence_floor = 0.3;
 
-  void run(int swap_passes = 3, int smoothing_passes = 3, int worst_passes = 2) {
+  void run(int swap_passes = 3, int valence_passes = 2, int smoothing_passes = 3,
+           int worst_passes = 2) {
     for (int i = 0; i < swap_passes; ++i)
       if (swap_pass() == 0)
+        break;
+    // A node with eight neighbours or four keeps poor triangles around it however it is
+    // placed: the torus at its automatic size had 25 nodes of eight and 36 of the worst
+    // percent's corners were among them.
+    for (int i = 0; i < valence_passes; ++i)
+      if (swap_pass(true) == 0)
         break;
     for (int i = 0; i < smoothing_passes; ++i)
       smooth_pass();
@@ -135,8 +147,53 @@ private:
     return std::binary_search(m_joined.begin(), m_joined.end(), k) || m_added.count(k) > 0;
   }
 
-  std::size_t swap_pass() {
+  // Each node's valence (its neighbours in the face) and the valence its position asks for:
+  // six inside; on the boundary, one more than the triangles its corner angle is best split
+  // into (one below 81.5 degrees, where a right angle's one triangle, gamma 0.83 at best,
+  // loses to two of 45 degrees, 0.94; two below 145 degrees, and so on).
+  void index_valences() {
+    const std::size_t n = m_m.nodes.size();
+    m_valence.assign(n, 0);
+    m_angle.assign(n, 0.0);
+    for (const Triangle& t : m_m.triangles)
+      for (int k = 0; k < 3; ++k) {
+        ++m_valence[t[k]];
+        m_angle[t[k]] += corner_angle(m_m.nodes[t[k]].point, m_m.nodes[t[(k + 1) % 3]].point,
+                                      m_m.nodes[t[(k + 2) % 3]].point);
+      }
+    m_target.assign(n, 6);
+    for (std::size_t v = 0; v < std::min(n, m_m.boundary_nodes); ++v) {
+      ++m_valence[v];
+      m_target[v] = std::max(1, int(std::floor(m_angle[v] * 3 / M_PI + 0.64))) + 1;
+    }
+  }
+  bool on_boundary(std::uint32_t v) const { return v < m_m.boundary_nodes; }
+  // Whether swapping (a, b) to (c, d) lowers the squared distance of the four valences to
+  // their targets. A boundary node's valence only moves towards its target: its corner angle
+  // is fixed, so a wrong count there cannot be smoothed away.
+  bool valences_improve(std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t d) const {
+    auto dev = [&](std::uint32_t v) { return m_valence[v] - m_target[v]; };
+    for (std::uint32_t v : {a, b})
+      if (on_boundary(v) && dev(v) <= 0)
+        return false;
+    for (std::uint32_t v : {c, d})
+      if (on_boundary(v) && dev(v) >= 0)
+        return false;
+    return (1 - 2 * dev(a)) + (1 - 2 * dev(b)) + (1 + 2 * dev(c)) + (1 + 2 * dev(d)) < 0;
+  }
+  // Whether a valence swap leaving (c, a, d) and (d, b, c) may be worse than the pair it
+  // replaces: only where each has a corner the smoothing moves.
+  bool may_reshape(std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t d) const {
+    const bool cd = !on_boundary(c) || !on_boundary(d);
+    return cd || (!on_boundary(a) && !on_boundary(b));
+  }
+
+  // One pass of swaps over the interior edges: by the pair's worst quality or, `by_valence`,
+  // towards the valences' targets.
+  std::size_t swap_pass(bool by_valence = false) {
     std::vector<Triangle>& tris = m_m.triangles;
+    if (by_valence)
+      index_valences();
     // Interior edges in a fixed order, with the triangles on both sides: (edge, triangle) pairs
     // sorted, so that an interior edge is two consecutive entries.
     m_edges.clear();
@@ -188,7 +245,14 @@ private:
         continue;
       const double before = std::min(quality(a, b, c), quality(b, a, d));
       const double after = std::min(quality(c, a, d), quality(d, b, c));
-      if (after > before + 1e-6) {
+      const bool take =
+          by_valence
+              ? valences_improve(a, b, c, d) &&
+                    after >= (may_reshape(a, b, c, d) ? std::min(before, valence_floor) : before)
+              : after > before + 1e-6;
+      if (take) {
+        if (by_valence)
+          --m_valence[a], --m_valence[b], ++m_valence[c], ++m_valence[d];
         t1 = {c, a, d};
         t2 = {d, b, c};
         touched[e[0]] = touched[e[1]] = 1;
@@ -374,6 +438,8 @@ private:
   std::unordered_set<std::uint64_t> m_added; // edges made by this pass's swaps
   std::vector<std::size_t> m_start, m_fill;
   std::vector<std::uint32_t> m_around;
+  std::vector<int> m_valence, m_target; // by node, for the valence swaps
+  std::vector<double> m_angle;          // each node's corner angle in the face
 };
 
 } // namespace internal
