@@ -50,23 +50,33 @@ public:
   /// A swap towards the valences' targets may leave its pair no worse than this, where the
   /// smoothing can move a corner of each new triangle: the smoothing after it reshapes them.
   static constexpr double valence_floor = 0.3;
+  /// The second round leaves alone the stars whose worst triangle is at least this good.
+  static constexpr double settled = 0.9;
 
-  void run(int swap_passes = 3, int valence_passes = 2, int smoothing_passes = 3,
+  void run(int swap_passes = 3, int rounds = 2, int valence_passes = 2, int smoothing_passes = 3,
            int worst_passes = 2) {
     for (int i = 0; i < swap_passes; ++i)
       if (swap_pass() == 0)
         break;
     // A node with eight neighbours or four keeps poor triangles around it however it is
     // placed: the torus at its automatic size had 25 nodes of eight and 36 of the worst
-    // percent's corners were among them.
-    for (int i = 0; i < valence_passes; ++i)
-      if (swap_pass(true) == 0)
-        break;
-    for (int i = 0; i < smoothing_passes; ++i)
-      smooth_pass();
-    for (int i = 0; i < swap_passes; ++i)
-      if (swap_pass() == 0)
-        break;
+    // percent's corners were among them. The smoothing moves nodes, which opens swaps
+    // towards the valences' targets that were too poor in shape before it: a second round.
+    // The second round smooths only around its swaps and the stars still poor: a pass over every
+    // node costs as much as the front on a NURBS face (onera_m6 at 500 k: 4 s; this round 1.4 s).
+    for (int r = 0; r < rounds; ++r) {
+      m_swapped.assign(r > 0 ? m_m.nodes.size() : 0, 0);
+      for (int i = 0; i < valence_passes; ++i)
+        if (swap_pass(true) == 0)
+          break;
+      if (r > 0)
+        grow_swapped();
+      for (int i = 0; i < smoothing_passes; ++i)
+        smooth_pass(r > 0);
+      for (int i = 0; i < swap_passes; ++i)
+        if (swap_pass() == 0)
+          break;
+    }
     // Then the worst triangles' corners, a bounded number of times, each followed by swaps.
     for (int i = 0; i < worst_passes; ++i) {
       if (worst_first_pass(poor) == 0)
@@ -257,6 +267,8 @@ private:
         t2 = {d, b, c};
         touched[e[0]] = touched[e[1]] = 1;
         m_added.insert(vertex_key(c, d));
+        if (!m_swapped.empty())
+          m_swapped[a] = m_swapped[b] = m_swapped[c] = m_swapped[d] = 1;
         ++swaps;
       }
     }
@@ -338,12 +350,25 @@ private:
     return mean / double(2 * (star_end(v) - star_begin(v)));
   }
 
-  void smooth_pass() {
+  // The nodes of the swapped pairs and their neighbours.
+  void grow_swapped() {
+    std::vector<char> grown = m_swapped;
+    for (const Triangle& t : m_m.triangles)
+      if (m_swapped[t[0]] || m_swapped[t[1]] || m_swapped[t[2]])
+        grown[t[0]] = grown[t[1]] = grown[t[2]] = 1;
+    m_swapped.swap(grown);
+  }
+
+  // Every interior node or, `around_swaps`, those of grow_swapped() and those whose star's worst
+  // triangle is below `settled`.
+  void smooth_pass(bool around_swaps = false) {
     index_stars();
     for (std::uint32_t v = std::uint32_t(m_m.boundary_nodes); v < m_m.nodes.size(); ++v) {
       if (star_begin(v) == star_end(v))
         continue;
       const Star old = star(v);
+      if (around_swaps && !m_swapped[v] && old.worst >= settled)
+        continue;
       const Saved_node saved = save(v);
       if (!move(v, neighbour_mean(v)))
         continue;
@@ -440,6 +465,7 @@ private:
   std::vector<std::uint32_t> m_around;
   std::vector<int> m_valence, m_target; // by node, for the valence swaps
   std::vector<double> m_angle;          // each node's corner angle in the face
+  std::vector<char> m_swapped;          // by node: in a pair swapped this round (second round)
 };
 
 } // namespace internal
