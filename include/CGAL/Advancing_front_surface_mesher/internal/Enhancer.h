@@ -164,12 +164,14 @@ private:
   void index_valences() {
     const std::size_t n = m_m.nodes.size();
     m_valence.assign(n, 0);
-    m_angle.assign(n, 0.0);
+    m_angle.assign(std::min(n, m_m.boundary_nodes), 0.0);
+    // Only the boundary's corner angles are needed: the interior's target is six.
     for (const Triangle& t : m_m.triangles)
       for (int k = 0; k < 3; ++k) {
         ++m_valence[t[k]];
-        m_angle[t[k]] += corner_angle(m_m.nodes[t[k]].point, m_m.nodes[t[(k + 1) % 3]].point,
-                                      m_m.nodes[t[(k + 2) % 3]].point);
+        if (on_boundary(t[k]))
+          m_angle[t[k]] += corner_angle(m_m.nodes[t[k]].point, m_m.nodes[t[(k + 1) % 3]].point,
+                                        m_m.nodes[t[(k + 2) % 3]].point);
       }
     m_target.assign(n, 6);
     for (std::size_t v = 0; v < std::min(n, m_m.boundary_nodes); ++v) {
@@ -464,7 +466,7 @@ private:
   std::vector<std::size_t> m_start, m_fill;
   std::vector<std::uint32_t> m_around;
   std::vector<int> m_valence, m_target; // by node, for the valence swaps
-  std::vector<double> m_angle;          // each node's corner angle in the face
+  std::vector<double> m_angle;          // each boundary node's corner angle in the face
   std::vector<char> m_swapped;          // by node: in a pair swapped this round (second round)
 };
 
