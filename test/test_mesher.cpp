@@ -1322,6 +1322,19 @@ TEST_CASE("a strip whose parametrization shears along it keeps its triangles' sh
     }
 }
 
+namespace {
+// Every triangle's gamma = 2 r_in / R_circ, in increasing order.
+std::vector<double> sorted_gammas(const Mesh& m) {
+  std::vector<double> g;
+  for (auto f : m.faces()) {
+    const auto p = triangle_points(m, f);
+    g.push_back(AFSM::internal::gamma_quality(p[0], p[1], p[2]));
+  }
+  std::sort(g.begin(), g.end());
+  return g;
+}
+} // namespace
+
 TEST_CASE("the nodes inside a face have close to six neighbours", "[mesher][quality]") {
   // A node of eight neighbours or four keeps poor triangles around it however it is placed;
   // the enhancer swaps edges towards six inside, and on the boundary towards what the corner
@@ -1339,16 +1352,31 @@ TEST_CASE("the nodes inside a face have close to six neighbours", "[mesher][qual
     for (auto v : o.mesh.vertices())
       irregular +=
           !o.mesh.is_border(v) && (CGAL::degree(v, o.mesh) >= 8 || CGAL::degree(v, o.mesh) <= 4);
-    std::vector<double> g;
-    for (auto f : o.mesh.faces()) {
-      const auto p = triangle_points(o.mesh, f);
-      g.push_back(AFSM::internal::gamma_quality(p[0], p[1], p[2]));
-    }
-    std::sort(g.begin(), g.end());
+    const std::vector<double> g = sorted_gammas(o.mesh);
     INFO(o.mesh.number_of_vertices()
          << " vertices, " << irregular << " of 8 neighbours or more or 4 or fewer; gamma 1 % "
          << g[g.size() / 100]);
     CHECK(irregular * 400 <= o.mesh.number_of_vertices());
     CHECK(g[g.size() / 100] > 0.85);
+  }
+}
+
+TEST_CASE("the worst percent is lifted past the node lattice's defects", "[mesher][quality]") {
+  // A good mesh's worst percent is the triangles around its pairs of nodes of five and seven
+  // neighbours, which no swap removes; the Laplacian smoothing leaves them at 0.926 on these
+  // two. The worst-first passes aim at each face's own worst triangles, whatever their quality.
+  for (const auto& [name, brep, h] :
+       {std::tuple<const char*, AFSM::Brep_3, double>{"torus", AFSM::make_torus(3, 1), 0.1},
+        {"cylinder", AFSM::make_cylinder(1, 2), 0.05}}) {
+    INFO(name);
+    const Traits t(brep);
+    Output o;
+    mesh_into(t, h, o);
+    REQUIRE(o.result.is_success());
+    const std::vector<double> g = sorted_gammas(o.mesh);
+    INFO(g.size() << " triangles, gamma 1 % " << g[g.size() / 100] << ", median "
+                  << g[g.size() / 2]);
+    CHECK(g[g.size() / 100] > 0.932);
+    CHECK(g[g.size() / 2] > 0.99);
   }
 }

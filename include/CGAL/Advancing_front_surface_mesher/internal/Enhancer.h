@@ -20,6 +20,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <unordered_set>
@@ -45,8 +46,15 @@ public:
     }
   }
 
-  /// Below this quality a triangle's corners get the worst-first pass.
+  /// Below this quality a triangle's corners get the worst-first pass, whatever the face's tail.
   static constexpr double poor = 0.5;
+  /// The worst-first passes aim at this share of the face's triangles, the worst...
+  static constexpr double tail_share = 0.02;
+  /// ...but none better than this: around an equilateral star there is nothing to gain.
+  static constexpr double tail_cap = 0.97;
+  /// The smoothing may lower a star's worst triangle down to this: a valence swap's pair is
+  /// reshaped by it.
+  static constexpr double smoothing_floor = 0.7;
   /// A swap towards the valences' targets may leave its pair no worse than this, where the
   /// smoothing can move a corner of each new triangle: the smoothing after it reshapes them.
   static constexpr double valence_floor = 0.3;
@@ -54,7 +62,7 @@ public:
   static constexpr double settled = 0.9;
 
   void run(int swap_passes = 3, int rounds = 2, int valence_passes = 2, int smoothing_passes = 3,
-           int worst_passes = 2) {
+           int worst_passes = 4, int final_smoothing_passes = 1) {
     for (int i = 0; i < swap_passes; ++i)
       if (swap_pass() == 0)
         break;
@@ -72,17 +80,30 @@ public:
       if (r > 0)
         grow_swapped();
       for (int i = 0; i < smoothing_passes; ++i)
-        smooth_pass(r > 0);
+        smooth_pass(r > 0, smoothing_floor, settled);
       for (int i = 0; i < swap_passes; ++i)
         if (swap_pass() == 0)
           break;
     }
     // Then the worst triangles' corners, a bounded number of times, each followed by swaps.
+    // A fixed bound (`poor`) leaves the tail of a good mesh alone: the 1 % quantile is made of
+    // the defects of the node lattice (pairs of valences five and seven), 0.93 on the cone at
+    // 500 k where the Laplacian smoothing leaves them, so the bound is the face's own tail.
+    const double tail = tail_bound();
+    m_version.assign(m_m.nodes.size(), 0);
+    m_failed_at.assign(m_m.nodes.size(), 0);
     for (int i = 0; i < worst_passes; ++i) {
-      if (worst_first_pass(poor) == 0)
+      if (worst_first_pass(tail) == 0)
         break;
       swap_pass();
     }
+    // Moving nodes for the worst triangle bends the good ones around it (median gamma 0.9909 ->
+    // 0.9903 over the development runs): the Laplacian smoothing again, its stars kept above the
+    // tail as it now stands. Over every node (0.9906; only around the moved ones, 0.9904); a
+    // second pass gives 0.9909 but costs as much as the worst-first passes on NURBS faces.
+    const double keep = tail_bound();
+    for (int i = 0; i < final_smoothing_passes; ++i)
+      smooth_pass(false, keep, 0);
   }
 
 private:
@@ -361,15 +382,29 @@ private:
     m_swapped.swap(grown);
   }
 
+  // The quality bounding the face's worst `tail_share` of triangles, within [poor, tail_cap].
+  double tail_bound() const {
+    if (m_m.triangles.empty())
+      return poor;
+    std::vector<double> q;
+    q.reserve(m_m.triangles.size());
+    for (const Triangle& t : m_m.triangles)
+      q.push_back(quality(t[0], t[1], t[2]));
+    const auto k = q.begin() + std::ptrdiff_t(tail_share * double(q.size() - 1));
+    std::nth_element(q.begin(), k, q.end());
+    return std::clamp(*k + 1e-3, poor, tail_cap);
+  }
+
   // Every interior node or, `around_swaps`, those of grow_swapped() and those whose star's worst
-  // triangle is below `settled`.
-  void smooth_pass(bool around_swaps = false) {
+  // triangle is below `unmarked_below`. A move may lower the star's worst triangle down to
+  // `floor`.
+  void smooth_pass(bool around_swaps, double floor, double unmarked_below) {
     index_stars();
     for (std::uint32_t v = std::uint32_t(m_m.boundary_nodes); v < m_m.nodes.size(); ++v) {
       if (star_begin(v) == star_end(v))
         continue;
       const Star old = star(v);
-      if (around_swaps && !m_swapped[v] && old.worst >= settled)
+      if (around_swaps && !m_swapped[v] && old.worst >= unmarked_below)
         continue;
       const Saved_node saved = save(v);
       if (!move(v, neighbour_mean(v)))
@@ -377,7 +412,7 @@ private:
       const Star now = star(v, std::min(0.5, old.tilt));
       // Better on average without making the worst triangle bad: a good star may trade a little
       // of its best shape for its mean.
-      if (!now.valid || now.worst < std::min(old.worst, 0.7) || now.sum <= old.sum)
+      if (!now.valid || now.worst < std::min(old.worst, floor) || now.sum <= old.sum)
         restore(v, saved);
     }
   }
@@ -406,6 +441,16 @@ private:
     return side;
   }
 
+  // What identifies v's star for the worst-first pass: its corners and how often each moved
+  // (never 0).
+  std::uint64_t star_signature(std::uint32_t v) const {
+    std::uint64_t h = 1;
+    for (const std::uint32_t* t = star_begin(v); t != star_end(v); ++t)
+      for (std::uint32_t w : m_m.triangles[*t])
+        h += (std::uint64_t(w) * 0x9E3779B97F4A7C15ull) ^ (std::uint64_t(m_version[w]) << 40);
+    return h | 1;
+  }
+
   // The interior corners of the triangles poorer than `poor`, worst first, each moved to
   // whichever of a few positions raises the worst triangle around it most: the mean of the
   // neighbours serves the average, not the worst. Returns how many nodes moved.
@@ -428,6 +473,11 @@ private:
       if (done[v])
         continue;
       done[v] = 1;
+      // A node that found no better place keeps none until its star changes: each try
+      // projects eight positions onto the surface.
+      const std::uint64_t signature = star_signature(v);
+      if (m_failed_at[v] == signature)
+        continue;
       const std::array<std::uint32_t, 2> side = worst_side(v);
       if (side[0] == no_id)
         continue;
@@ -435,11 +485,29 @@ private:
       const Vec3 here = m_m.nodes[v].point, apex = apex_over(side[0], side[1], v),
                  mean = neighbour_mean(v);
       const Saved_node saved = save(v);
+      // Steps of a quarter towards the apex: at the tail of a good mesh the best position is
+      // near the node, and a whole step bends the star's other triangles.
+      const std::array<Vec3, 8> targets{apex,
+                                        mean,
+                                        Vec3(0.5 * (here + apex)),
+                                        Vec3(0.5 * (here + mean)),
+                                        Vec3(0.5 * (apex + mean)),
+                                        Vec3(0.75 * here + 0.25 * apex),
+                                        Vec3(0.25 * here + 0.75 * apex),
+                                        Vec3(0.75 * here + 0.25 * mean)};
+      // Ranked off the surface first: a projection costs more than the star, and the best
+      // two of eight hold the position taken nearly always.
+      std::array<std::pair<double, int>, 8> rank;
+      for (int k = 0; k < 8; ++k) {
+        m_m.nodes[v].point = targets[k];
+        rank[k] = {-star(v).worst, k};
+      }
+      restore(v, saved);
+      std::sort(rank.begin(), rank.end());
       std::optional<Saved_node> best;
       double best_worst = old.worst + 1e-3;
-      for (const Vec3& target : {apex, mean, Vec3(0.5 * (here + apex)), Vec3(0.5 * (here + mean)),
-                                 Vec3(0.5 * (apex + mean))}) {
-        if (move(v, target)) {
+      for (int k = 0; k < 2 && -rank[k].first > best_worst; ++k) {
+        if (move(v, targets[rank[k].second])) {
           const Star now = star(v, std::min(0.5, old.tilt));
           if (now.valid && now.worst > best_worst) {
             best_worst = now.worst;
@@ -450,7 +518,10 @@ private:
       }
       if (best) {
         restore(v, *best);
+        ++m_version[v];
         ++moved;
+      } else {
+        m_failed_at[v] = signature;
       }
     }
     return moved;
@@ -465,9 +536,11 @@ private:
   std::unordered_set<std::uint64_t> m_added; // edges made by this pass's swaps
   std::vector<std::size_t> m_start, m_fill;
   std::vector<std::uint32_t> m_around;
-  std::vector<int> m_valence, m_target; // by node, for the valence swaps
-  std::vector<double> m_angle;          // each boundary node's corner angle in the face
-  std::vector<char> m_swapped;          // by node: in a pair swapped this round (second round)
+  std::vector<int> m_valence, m_target;   // by node, for the valence swaps
+  std::vector<double> m_angle;            // each boundary node's corner angle in the face
+  std::vector<char> m_swapped;            // by node: in a pair swapped this round (second round)
+  std::vector<std::uint32_t> m_version;   // by node: worst-first moves so far
+  std::vector<std::uint64_t> m_failed_at; // by node: star_signature when no move was found
 };
 
 } // namespace internal
