@@ -474,7 +474,7 @@ private:
         continue;
       done[v] = 1;
       // A node that found no better place keeps none until its star changes: each try
-      // projects eight positions onto the surface.
+      // weighs eight positions and projects two onto the surface.
       const std::uint64_t signature = star_signature(v);
       if (m_failed_at[v] == signature)
         continue;
