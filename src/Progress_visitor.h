@@ -8,6 +8,8 @@
 // The mesher visitor of the `afsm` tool: a progress bar redrawn in place on a terminal, plain
 // lines (one per tenth of the faces) otherwise; an interrupt (Ctrl-C) asks the mesher to stop.
 
+#include "Interrupt.h"
+
 #include <CGAL/Advancing_front_surface_mesher/Mesher_visitor.h>
 
 #include <chrono>
@@ -19,12 +21,6 @@
 #include <unistd.h>
 
 namespace afsm_tool {
-
-inline volatile std::sig_atomic_t interrupted = 0;
-
-inline void on_interrupt(int) {
-  interrupted = 1;
-}
 
 class Progress_visitor : public CGAL::Advancing_front_surface_mesher::Default_mesher_visitor {
 public:

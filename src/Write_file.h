@@ -8,6 +8,8 @@
 // The tool's files are written under a temporary name and renamed, so that a failed or
 // interrupted run never leaves a half-written one.
 
+#include "Interrupt.h"
+
 #include <cstdio>
 #include <fstream>
 #include <functional>
@@ -22,6 +24,7 @@ namespace afsm_tool {
 inline void write_atomically(const std::string& path, const std::string& what,
                              const std::function<void(std::ostream&)>& write) {
   const std::string tmp = path + ".part";
+  const Partial_file guard(tmp);
   {
     std::ofstream os(tmp);
     if (os)

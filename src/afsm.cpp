@@ -381,8 +381,7 @@ int run_mesh(const Mesh_options& o) {
   if (o.time_limit > 0)
     progress.set_deadline(started + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                                         std::chrono::duration<double>(o.time_limit)));
-  std::signal(SIGINT, on_interrupt);
-  std::signal(SIGTERM, on_interrupt);
+  install_interrupt_handlers();
   Mesh mesh;
   auto fp = mesh.add_property_map<Mesh::Face_index, std::size_t>("f:brep_face", 0).first;
   clock.lap();
@@ -451,6 +450,9 @@ int run_mesh(const Mesh_options& o) {
       r.result.failed_faces() == 0 && r.checks_passed() && r.triangles_below_min_quality() == 0;
   if (r.success || o.allow_partial) {
     try {
+      // The writer's temporaries (see write_mesh), removed if the process is ended while in it.
+      const Partial_file part(o.output + ".part"),
+          part_ext(o.output + ".part." + AFSM::internal::extension_of(o.output));
       AFSM::write_mesh(o.output, mesh, fp);
       r.written = true;
     } catch (const std::exception& e) {

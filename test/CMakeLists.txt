@@ -258,6 +258,12 @@ if(AFSM_WITH_OCCT)
                         CMAKE_ARGS -DCMAKE_BUILD_TYPE=Release INSTALL_COMMAND "")
     set(meshstat_binary ${CMAKE_CURRENT_BINARY_DIR}/meshstat/meshstat)
   endif()
+  # SIGTERM mid-run: exit 130 within the grace time, no mesh and no temporary file left.
+  add_test(NAME afsm_interrupt_ends_promptly
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_interrupt.sh $<TARGET_FILE:afsm> ${wing}
+                   ${case_dir}/interrupt)
+  set_tests_properties(afsm_interrupt_ends_promptly PROPERTIES PASS_REGULAR_EXPRESSION "PASSED"
+                       TIMEOUT 60)
   find_program(AFSM_GMSH gmsh)
   add_test(NAME afsm_grade_agrees_with_meshstat
            COMMAND ${CMAKE_COMMAND} -DAFSM=$<TARGET_FILE:afsm> -DMESHSTAT=${meshstat_binary}

@@ -852,6 +852,41 @@ TEST_CASE("a boundary whose curves cross is refused at once, naming its edges",
   CHECK(f.triangles == 0);
 }
 
+TEST_CASE("curves that halving does not part are not halved again by a repair round",
+          "[mesher][robustness]") {
+  // A spike whose way back runs along its way out: every halved chord there crosses again, so
+  // ten halvings gave 2^10 times the nodes, and a repair round, dividing the curves anew,
+  // 2^10 times more (a file that never finished).
+  const AFSM::Brep_3 b =
+      make_polygon_face({{0, 0}, {3, 0}, {3, 3}, {0, 3}, {0, 2}, {2, 2}, {1, 2}});
+  const Traits t(b);
+  const AFSM::Uniform_mesh_size_3<K> size(0.5);
+  AFSM::Default_mesher_visitor v;
+  AFSM::Advancing_front_mesher<Traits, AFSM::Uniform_mesh_size_3<K>> m(
+      t, size, AFSM::Old_sides_first(), v, {});
+  m.discretize_curves();
+  const std::size_t first = m.boundary_splits();
+  // The overlap's segments nearly doubled six times (ten rounds gave 28 191 splits).
+  CHECK(first > 100);
+  CHECK(first < 4000);
+  AFSM::Refinement_zone far;
+  far.centre = {100, 100, 100};
+  far.radius = 1;
+  far.factor = 0.5;
+  m.discretize_curves({far}); // the edges keep their nodes (out of the zone's reach)
+  CHECK(m.boundary_splits() == first);
+  AFSM::Refinement_zone all;
+  all.centre = {1.5, 1.5, 0};
+  all.radius = 10;
+  all.factor = 0.5;
+  m.discretize_curves({all}); // divided anew: the overlap is not halved again
+  CHECK(m.boundary_splits() < first);
+  AFSM::internal::Face_mesh mesh;
+  const AFSM::Face_report f = m.mesh_face(Traits::Face_index(0), mesh);
+  CHECK(f.status == AFSM::Face_status::invalid_brep);
+  CHECK_THAT(f.reason, Catch::Contains("crosses itself") && Catch::Contains("4 5"));
+}
+
 TEST_CASE("the 3D check can be forced on every candidate and keeps the mesh valid",
           "[mesher][robustness][3d check]") {
   const AFSM::Brep_3 b = AFSM::make_nurbs_body();

@@ -150,6 +150,10 @@ public:
   const internal::Wedge_corners& wedge_corners() const { return m_wedges; }
 
 private:
+  // Rounds in a row in which the crossing chords of an edge grew by half or more: their
+  // sagitta is then 4^6 times smaller, the curves closer than that lie on one another.
+  static constexpr int max_doubling_rounds = 6;
+
   // The nodes of every edge but those in `old` (same ids) whose nodes lie out of `changed`'s
   // boxes, then the splits that keep parameter chords on their edges and part crossing fronts.
   void discretize_curves_keeping(std::vector<internal::Edge_discretization>& old,
@@ -186,16 +190,42 @@ private:
     // them: a pole's cap of radius r takes log2(size / r) rounds.
     std::vector<char> unsettled(m_brep.number_of_edges(), 1);
     for (int round = 0; round < 16; ++round)
-      if (!split_segments([&](auto found) { for_each_straying_segment(unsettled, found); }))
+      if (!split_segments([&](auto found) { for_each_straying_segment(unsettled, found); },
+                          [](std::size_t, std::size_t) { return true; })
+               .found)
         break;
     number_boundary_nodes();
+    // Crossings that the halvings did not part are the curves': those faces are refused, and
+    // their edges are not halved again when a repair round divides the curves anew. A halving
+    // parts two close curves where their chords' sagitta falls below the gap: the chords
+    // crossing there may nearly double for a few rounds (the ends of the overlap aside), but
+    // where they do round after round the curves lie on one another, and ten rounds are 2^10
+    // times the nodes.
+    m_unparted.resize(m_num.edges.size(), 0);
+    std::vector<std::size_t> before(m_num.edges.size(), 0);
+    std::vector<int> doubled(m_num.edges.size(), 0);
+    auto allow = [&](std::size_t e, std::size_t n) {
+      doubled[e] = before[e] > 0 && 2 * n >= 3 * before[e] ? doubled[e] + 1 : 0;
+      before[e] = n;
+      if (doubled[e] >= max_doubling_rounds)
+        m_unparted[e] = 1;
+      return !m_unparted[e];
+    };
     bool crossing = true;
-    for (int round = 0; round < 10 && crossing; ++round)
-      if ((crossing = split_segments([this](auto found) { for_each_crossing_segment(found); })))
-        number_boundary_nodes();
-    // Crossings that ten halvings did not separate are the curves': those faces are refused.
-    if (crossing)
+    for (int round = 0; round < 10 && crossing; ++round) {
+      const Split_round r =
+          split_segments([this](auto found) { for_each_crossing_segment(found); }, allow);
+      crossing = r.found;
+      if (!r.split)
+        break;
+      number_boundary_nodes();
+    }
+    if (crossing) {
       m_crossed = crossing_edges();
+      for (const std::vector<std::size_t>& edges : m_crossed)
+        for (std::size_t e : edges)
+          m_unparted[e] = 1;
+    }
     for (auto e : m_brep.edges())
       m_visitor.on_edge_discretized(e, m_num.edges[e.id()].t.size());
   }
@@ -245,7 +275,7 @@ public:
       rep.reason = "its boundary crosses itself in the parameter plane (edges";
       for (std::size_t e : m_crossed[f.id()])
         rep.reason += " " + std::to_string(e);
-      rep.reason += ": their curves cross, ten halvings of the segments did not part them)";
+      rep.reason += ": their curves cross, halving the segments did not part them)";
     } else {
       // Scoped: the front's index and queues are gone before the enhancer allocates its own.
       typename internal::Front_triangulator<Geometry, Priority, Visitor>::Options o;
@@ -610,29 +640,51 @@ private:
     }
   }
 
-  // One round: each segment `for_each` finds split at its parameter midpoint. Whether any was.
-  template <class ForEach>
-  bool split_segments(ForEach for_each) {
+  struct Split_round {
+    bool found = false, split = false;
+  };
+  // One round: the segments `for_each` finds split at their parameter midpoints, on the edges
+  // where `allow(edge id, segments found on it)` says so.
+  template <class ForEach, class Allow>
+  Split_round split_segments(ForEach for_each, Allow allow) {
     std::vector<std::vector<std::size_t>> split(m_num.edges.size());
-    bool any = false;
+    Split_round r;
     for_each([&](Face_index, std::size_t e, std::size_t segment) {
       split[e].push_back(segment);
-      any = true;
+      r.found = true;
     });
     for (auto e : m_brep.edges()) {
       std::vector<std::size_t>& k = split[e.id()];
       std::sort(k.begin(), k.end());
       k.erase(std::unique(k.begin(), k.end()), k.end());
-      internal::Edge_discretization& d = m_num.edges[e.id()];
-      for (auto it = k.rbegin(); it != k.rend(); ++it) { // from the back: indices stay valid
-        const double t = 0.5 * (d.t[*it] + d.t[*it + 1]);
-        d.t.insert(d.t.begin() + std::ptrdiff_t(*it + 1), t);
-        d.points.insert(d.points.begin() + std::ptrdiff_t(*it + 1),
-                        internal::to_vec3(m_brep.point(e, t)));
+      if (k.empty() || !allow(e.id(), k.size()))
+        continue;
+      r.split = true;
+      split_edge_segments(e, k);
+    }
+    return r;
+  }
+
+  // The edge's segments `k` (sorted) halved at their parameter midpoints, in one pass.
+  void split_edge_segments(typename BRepTraits::Edge_index e, const std::vector<std::size_t>& k) {
+    internal::Edge_discretization& d = m_num.edges[e.id()];
+    std::vector<double> t;
+    std::vector<Vec3> points;
+    t.reserve(d.t.size() + k.size());
+    points.reserve(d.t.size() + k.size());
+    auto next = k.begin();
+    for (std::size_t i = 0; i < d.t.size(); ++i) {
+      t.push_back(d.t[i]);
+      points.push_back(d.points[i]);
+      if (next != k.end() && *next == i && i + 1 < d.t.size()) {
+        t.push_back(0.5 * (d.t[i] + d.t[i + 1]));
+        points.push_back(internal::to_vec3(m_brep.point(e, t.back())));
         ++d.splits;
+        ++next;
       }
     }
-    return any;
+    d.t = std::move(t);
+    d.points = std::move(points);
   }
 
   // What the front could not close, closed by a constrained Delaunay triangulation of the
@@ -830,6 +882,7 @@ private:
   internal::Wedge_corners m_wedges;
   bool m_discretized = false;
   std::vector<std::vector<std::size_t>> m_crossed; ///< per face: edges whose curves cross
+  std::vector<char> m_unparted; ///< per edge: crossings that the halvings did not part
   double m_seconds_triangulate = 0, m_seconds_enhance = 0;
 };
 
