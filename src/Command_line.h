@@ -116,6 +116,7 @@ extension:
   .msh (Gmsh 4.1, one physical group per CAD face), .vtk, .vtu (cell data: CAD face),
   .mesh (Medit, reference = CAD face + 1), .off, .stl, .obj, .ply
 The mesh is written to OUTPUT.part and renamed: an interrupted run leaves no partial file.
+Ctrl-C or SIGTERM stops the run (exit 130, nothing written) within 5 s; a second one at once.
 
 Exit status: 0 every requested face meshed and the mesh passed its checks (each closed solid
 watertight, manifold, outward, free of self-intersections; a failed check names the faces);
