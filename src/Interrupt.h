@@ -9,7 +9,9 @@
 // steps and faces, and the tool ends with exit 130, nothing written. Some stages do not poll (a
 // curve's discretization, a repair round's re-discretization, the closing check): a process
 // that has not ended `interrupt_grace_seconds` after the signal, or that gets a second one, ends
-// at once, removing the temporary files it was writing.
+// at once, removing the temporary files it was writing. `Watchdog` does the same for
+// `--time-limit` from a thread armed at the start; a signal handler cannot wake that thread
+// (no condition variable is async-signal-safe), so the grace here is `alarm`'s.
 
 #include <csignal>
 #include <cstring>

@@ -61,7 +61,7 @@ enum Exit {
   failed = 3,
   write_error = 4,
   cad_defect = 5,
-  interrupt = 130
+  interrupt = interrupt_exit_code // src/Interrupt.h: the grace timer exits with it too
 };
 
 class Stopwatch {
