@@ -489,7 +489,8 @@ private:
       const std::array<double, 3> centre{(double(key[1]) + 0.5) * cell,
                                          (double(key[2]) + 0.5) * cell,
                                          (double(key[3]) + 0.5) * cell};
-      zones.push_back(scaled_zone(centre, 0.87 * cell, factor));
+      // The cell's triangles are at least a quarter of it long.
+      zones.push_back(scaled_zone(centre, 0.87 * cell, factor, 0.25 * cell));
     }
   }
 
@@ -520,16 +521,31 @@ private:
         (cell(c.x()) * 73856093u) ^ (cell(c.y()) * 19349663u) ^ (cell(c.z()) * 83492791u);
     if (!cells.insert(key).second)
       return;
-    zones.push_back(scaled_zone({c.x(), c.y(), c.z()}, 1.5 * h, 0.5));
+    zones.push_back(scaled_zone({c.x(), c.y(), c.z()}, 1.5 * h, 0.5, corner_spacing(pair)));
+  }
+
+  // The largest size asked for at the pair's corners: what they were meshed with, where the
+  // size at their centre may be a narrower zone's.
+  double corner_spacing(const std::pair<std::size_t, std::size_t>& pair) const {
+    double h = 0;
+    for (std::size_t t : {pair.first, pair.second})
+      for (std::uint32_t v : m_t[t])
+        h = std::max(h, CGAL::to_double(m_sizing.spacing(
+                            typename Refined::Point_3(m_p[v].x(), m_p[v].y(), m_p[v].z()))));
+    return h;
   }
 
   // A zone scaling the size there by `factor`, and the size the curvature's refinement is
   // bounded by too: where it is the curvature that sets the size across, only that bound
-  // brings the chords closer to the surface.
-  Refinement_zone scaled_zone(const std::array<double, 3>& centre, double radius,
-                              double factor) const {
+  // brings the chords closer to the surface. It asks for no less than `factor` times `length`,
+  // the refined triangles' size: the sizing's factor at the centre may be a narrow zone's
+  // (a slit 0.001 wide at size 0.5: 0.016), and the ball, as wide as the triangles, spread it
+  // over the faces around (piattello: a plane of 17 k triangles meshed again with 16 M).
+  Refinement_zone scaled_zone(const std::array<double, 3>& centre, double radius, double factor,
+                              double length) const {
     Refinement_zone z(centre, radius, factor * m_sizing.factor(centre));
     z.curvature_factor = factor * m_sizing.curvature_factor(centre);
+    z.min_size = factor * length;
     return z;
   }
 
