@@ -153,6 +153,16 @@ inline void shape_json(const Run_report& r, nlohmann::ordered_json& quality) {
   quality["worst_triangles"] = worst;
 }
 
+/// " 3 7 12 ... and 40 more": the first `shown` of `faces`.
+inline std::string face_list(const std::vector<std::size_t>& faces, std::size_t shown) {
+  std::ostringstream os;
+  for (std::size_t i = 0; i < faces.size() && i < shown; ++i)
+    os << " " << faces[i];
+  if (faces.size() > shown)
+    os << " and " << faces.size() - shown << " more";
+  return os.str();
+}
+
 /// "face 3 (plane): 12 below 0.3, min 0.041; ...": the faces holding the most triangles below
 /// the tally's threshold, at most `shown`.
 inline std::string poorest_faces(const Run_report& r, const AFSM::Quality_by_group& q,
@@ -420,10 +430,19 @@ inline void print_summary(std::ostream& os, const Run_report& r) {
   if (const std::size_t n = r.triangles_below_min_quality(); n > 0)
     os << "  QUALITY FAILED: " << n << " triangles with gamma below " << r.min_quality
        << " (--min-quality): " << poorest_faces(r, r.below_min_quality, r.min_quality, 10) << "\n";
-  for (const auto& f : r.result.faces)
-    if (f.status != AFSM::Face_status::meshed && f.status != AFSM::Face_status::not_meshed)
+  std::vector<std::size_t> stopped;
+  for (const auto& f : r.result.faces) {
+    if (f.status == AFSM::Face_status::stopped)
+      stopped.push_back(f.face);
+    else if (f.status != AFSM::Face_status::meshed && f.status != AFSM::Face_status::not_meshed)
       os << "  FAILED face " << f.face << " (" << f.surface_type
          << "): " << AFSM::to_string(f.status) << ": " << f.reason << "\n";
+  }
+  // What a stopped face has to say is the same for each: one line, not one per face.
+  if (!stopped.empty())
+    os << "  STOPPED: " << stopped.size() << " faces not meshed, the run was "
+       << (r.timed_out ? "at its time limit" : "interrupted") << " before they were done: faces"
+       << face_list(stopped, 20) << "\n";
   if (r.timed_out)
     os << "  TIME LIMIT of " << r.time_limit << " s reached: the faces not meshed by then failed\n";
   std::size_t fallback_sides = 0;

@@ -38,6 +38,39 @@ if(AFSM_WITH_OCCT)
   endif()
 endif()
 
+# The package's layers: no header includes one of a higher layer (test/check_include_layers.py
+# names them), and each header compiles alone, included twice. The headers' objects are built
+# by the test, not by every build: 70-odd translation units of CGAL and Eigen.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_FOUND)
+  add_test(NAME include_layers COMMAND ${Python3_EXECUTABLE}
+                                       ${CMAKE_CURRENT_SOURCE_DIR}/check_include_layers.py
+                                       ${PROJECT_SOURCE_DIR}/include)
+endif()
+file(GLOB_RECURSE afsm_headers RELATIVE ${PROJECT_SOURCE_DIR}/include
+     ${PROJECT_SOURCE_DIR}/include/CGAL/Advancing_front_surface_mesher/*.h)
+list(APPEND afsm_headers CGAL/Advancing_front_surface_mesher.h)
+set(header_sources)
+foreach(h ${afsm_headers})
+  if(h MATCHES "/OCCT/" AND NOT AFSM_WITH_OCCT)
+    continue()
+  endif()
+  string(MAKE_C_IDENTIFIER ${h} id)
+  set(src ${CMAKE_CURRENT_BINARY_DIR}/header_alone/${id}.cpp)
+  file(CONFIGURE OUTPUT ${src} CONTENT "#include <${h}>\n#include <${h}>\n")
+  list(APPEND header_sources ${src})
+endforeach()
+add_library(afsm_header_alone OBJECT EXCLUDE_FROM_ALL ${header_sources})
+target_link_libraries(afsm_header_alone PRIVATE CGAL::Advancing_front_surface_mesher)
+target_compile_options(afsm_header_alone PRIVATE ${AFSM_WARNING_FLAGS})
+if(AFSM_WITH_OCCT)
+  target_include_directories(afsm_header_alone SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
+endif()
+add_test(NAME headers_compile_alone
+         COMMAND ${CMAKE_COMMAND} --build ${PROJECT_BINARY_DIR} --target afsm_header_alone
+                 --config $<CONFIG> -j2)
+set_tests_properties(headers_compile_alone PROPERTIES TIMEOUT 1200 RUN_SERIAL TRUE)
+
 if(AFSM_WITH_OCCT)
   # The afsm tool end to end: bad input gives its exit code and a message naming the cause and
   # leaves no file; good input gives a checked mesh.
@@ -228,6 +261,9 @@ if(AFSM_WITH_OCCT)
   # Reading alone takes longer than 10 ms: the faces stop and fail, nothing is written.
   afsm_case(time_limit_reached ${wing} EXIT 3 ARGS --size 5 --time-limit 0.01
             MESSAGE "time limit of 0.01 s reached")
+  # Faces the limit stops are named on one line, not one failure each.
+  afsm_case(time_limit_stopped_faces ${wing} EXIT 3 ARGS --size 2 --time-limit 0.3
+            MESSAGE "STOPPED: [1-4] faces not meshed, the run was at its time limit before they were done: faces [0-3]")
   afsm_case(auto_group_no_face ${wing} EXIT 1 MESSAGE "no face 99" ARGS --auto --group faces=99)
   afsm_case(auto_group_no_name ${data}/two_parts.step EXIT 1
             MESSAGE "no solid or face is named 'Wheel[*]'" ARGS --auto --group names=Wheel*)
@@ -275,7 +311,6 @@ if(AFSM_WITH_OCCT)
   afsm_case(grade_bad_size ${wing} COMMAND grade OUTPUT unused.json EXIT 1
             MESSAGE "--size wants a positive number" ARGS --size 0)
   # The comparison driver on the bundled wing: a row for every mesher.
-  find_package(Python3 COMPONENTS Interpreter)
   if(Python3_FOUND)
     add_test(NAME compare_driver_smoke
              COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_compare.py

@@ -5,7 +5,7 @@
 #ifndef CGAL_AFSM_TEST_MESH_QUALITY_H
 #define CGAL_AFSM_TEST_MESH_QUALITY_H
 
-#include <CGAL/Advancing_front_surface_mesher/Geometry/Types.h>
+#include <CGAL/Advancing_front_surface_mesher/Types.h>
 #include <CGAL/Advancing_front_surface_mesher/internal/Front_triangulator.h>
 
 #include <CGAL/boost/graph/iterator.h>

@@ -6,7 +6,7 @@
 #include "test_support.h"
 
 #include <CGAL/Advancing_front_surface_mesher.h>
-#include <CGAL/Advancing_front_surface_mesher/internal/Surface_metric.h>
+#include <CGAL/Advancing_front_surface_mesher/Geometry/internal/Surface_metric.h>
 
 #include <CGAL/Polygon_mesh_processing/orientation.h>
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>

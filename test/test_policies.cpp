@@ -4,7 +4,7 @@
 // Includes the entry header, so that it is compiled on its own in every build.
 
 #include <CGAL/Advancing_front_surface_mesher.h>
-#include <CGAL/Advancing_front_surface_mesher/internal/Sizing_traits.h>
+#include <CGAL/Advancing_front_surface_mesher/Sizing/internal/Sizing_traits.h>
 
 #include <catch2/catch.hpp>
 

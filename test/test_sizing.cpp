@@ -11,7 +11,7 @@
 #include <CGAL/Advancing_front_surface_mesher/Sizing/Source_mesh_size_3.h>
 #include <CGAL/Advancing_front_surface_mesher/Sizing/Tetrahedral_background_mesh_size_3.h>
 #include <CGAL/Advancing_front_surface_mesher/Sizing/Uniform_mesh_size_3.h>
-#include <CGAL/Advancing_front_surface_mesher/internal/Triangle_hash_3.h>
+#include <CGAL/Advancing_front_surface_mesher/Utility/internal/Triangle_hash_3.h>
 
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
 #include <CGAL/Random.h>

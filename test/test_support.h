@@ -5,7 +5,7 @@
 #ifndef CGAL_AFSM_TEST_SUPPORT_H
 #define CGAL_AFSM_TEST_SUPPORT_H
 
-#include <CGAL/Advancing_front_surface_mesher/Geometry/Types.h>
+#include <CGAL/Advancing_front_surface_mesher/Types.h>
 
 #include <random>
 

@@ -14,7 +14,7 @@
 #include <CGAL/Advancing_front_surface_mesher/Brep_validation.h>
 #include <CGAL/Advancing_front_surface_mesher/internal/Intersection_repair.h>
 #include <CGAL/Advancing_front_surface_mesher/internal/Thin_strips.h>
-#include <CGAL/Advancing_front_surface_mesher/internal/Union_find.h>
+#include <CGAL/Advancing_front_surface_mesher/Utility/internal/Union_find.h>
 #include <CGAL/Advancing_front_surface_mesher/Front_priority.h>
 #include <CGAL/Advancing_front_surface_mesher/Geometry/Brep_3.h>
 #include <CGAL/Advancing_front_surface_mesher/Geometry/Brep_builders.h>

@@ -14,7 +14,7 @@
 #include <CGAL/Advancing_front_surface_mesher/Mesher_result.h>
 #include <CGAL/Advancing_front_surface_mesher/Mesher_visitor.h>
 #include <CGAL/Advancing_front_surface_mesher/Sizing/Refinement_zone.h>
-#include <CGAL/Advancing_front_surface_mesher/internal/Box_hierarchy.h>
+#include <CGAL/Advancing_front_surface_mesher/Utility/internal/Box_hierarchy.h>
 #include <CGAL/Advancing_front_surface_mesher/internal/Curve_discretizer.h>
 #include <CGAL/Advancing_front_surface_mesher/internal/Enhancer.h>
 #include <CGAL/Advancing_front_surface_mesher/internal/Face_geometry.h>

@@ -9,7 +9,7 @@
 // closed loops (in the topology and in each face's parameter plane), correctly oriented loops,
 // parameter curves on their edges, vertices on their curves, and at most two faces per edge.
 
-#include <CGAL/Advancing_front_surface_mesher/Geometry/Types.h>
+#include <CGAL/Advancing_front_surface_mesher/Types.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_2_algorithms.h>

@@ -10,7 +10,7 @@
 // conformity to a target size, boundary and non-manifold edges, self-intersecting pairs. The
 // definitions are those of the independent meshstat tool (gamma = 16 A^2 / (a b c (a + b + c))).
 
-#include <CGAL/Advancing_front_surface_mesher/internal/Union_find.h>
+#include <CGAL/Advancing_front_surface_mesher/Utility/internal/Union_find.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>

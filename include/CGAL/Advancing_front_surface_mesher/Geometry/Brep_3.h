@@ -5,6 +5,7 @@
 #ifndef CGAL_ADVANCING_FRONT_SURFACE_MESHER_GEOMETRY_BREP_3_H
 #define CGAL_ADVANCING_FRONT_SURFACE_MESHER_GEOMETRY_BREP_3_H
 
+#include <CGAL/Advancing_front_surface_mesher/Brep_index.h>
 #include <CGAL/Advancing_front_surface_mesher/Geometry/Curve.h>
 #include <CGAL/Advancing_front_surface_mesher/Geometry/Surface.h>
 
@@ -21,31 +22,6 @@
 namespace CGAL {
 namespace Advancing_front_surface_mesher {
 
-/// A typed index into one kind of B-rep entity: distinct types keep a face id from being
-/// passed where an edge id is expected, and let `point(v)`, `point(e, t)` and `point(f, uv)`
-/// be overloads.
-template <class Tag>
-class Brep_index {
-public:
-  constexpr Brep_index() = default;
-  constexpr explicit Brep_index(std::size_t i) : m_i(i) {}
-  constexpr std::size_t id() const { return m_i; }
-  constexpr bool is_valid() const { return m_i != std::numeric_limits<std::size_t>::max(); }
-  friend constexpr bool operator==(Brep_index a, Brep_index b) { return a.m_i == b.m_i; }
-  friend constexpr bool operator!=(Brep_index a, Brep_index b) { return a.m_i != b.m_i; }
-  friend constexpr bool operator<(Brep_index a, Brep_index b) { return a.m_i < b.m_i; }
-
-private:
-  std::size_t m_i = std::numeric_limits<std::size_t>::max();
-};
-
-namespace internal {
-struct Vertex_tag {};
-struct Edge_tag {};
-struct Coedge_tag {};
-struct Face_tag {};
-} // namespace internal
-
 /// A boundary representation built from native curves and surfaces.
 ///
 /// Conventions (the same for every model of `BRepMeshingTraits_3`):
@@ -61,10 +37,10 @@ struct Face_tag {};
 /// - a seam edge is used twice by one face, once in each direction, with two parameter curves.
 class Brep_3 {
 public:
-  using Vertex_index = Brep_index<internal::Vertex_tag>;
-  using Edge_index = Brep_index<internal::Edge_tag>;
-  using Coedge_index = Brep_index<internal::Coedge_tag>;
-  using Face_index = Brep_index<internal::Face_tag>;
+  using Vertex_index = Brep_vertex_index;
+  using Edge_index = Brep_edge_index;
+  using Coedge_index = Brep_coedge_index;
+  using Face_index = Brep_face_index;
 
   /// OpenCASCADE's Precision::Confusion(), the usual tolerance of exact CAD geometry.
   static constexpr double default_tolerance = 1e-7;

@@ -10,7 +10,7 @@
 
 #include <CGAL/Advancing_front_surface_mesher/Geometry/Composite_curve.h>
 #include <CGAL/Advancing_front_surface_mesher/Geometry/Surface.h>
-#include <CGAL/Advancing_front_surface_mesher/internal/Curve_algorithms.h>
+#include <CGAL/Advancing_front_surface_mesher/Geometry/internal/Curve_algorithms.h>
 
 #include <memory>
 #include <optional>

@@ -5,9 +5,9 @@
 #ifndef CGAL_ADVANCING_FRONT_SURFACE_MESHER_GEOMETRY_FERGUSON_PATCH_H
 #define CGAL_ADVANCING_FRONT_SURFACE_MESHER_GEOMETRY_FERGUSON_PATCH_H
 
-#include <CGAL/Advancing_front_surface_mesher/internal/Periodicity.h>
-#include <CGAL/Advancing_front_surface_mesher/Geometry/Types.h>
-#include <CGAL/Advancing_front_surface_mesher/internal/Surface_algorithms.h>
+#include <CGAL/Advancing_front_surface_mesher/Geometry/internal/Periodicity.h>
+#include <CGAL/Advancing_front_surface_mesher/Types.h>
+#include <CGAL/Advancing_front_surface_mesher/Geometry/internal/Surface_algorithms.h>
 
 #include <array>
 #include <optional>

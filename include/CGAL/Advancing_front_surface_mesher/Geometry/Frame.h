@@ -5,7 +5,7 @@
 #ifndef CGAL_ADVANCING_FRONT_SURFACE_MESHER_GEOMETRY_FRAME_H
 #define CGAL_ADVANCING_FRONT_SURFACE_MESHER_GEOMETRY_FRAME_H
 
-#include <CGAL/Advancing_front_surface_mesher/Geometry/Types.h>
+#include <CGAL/Advancing_front_surface_mesher/Types.h>
 
 #include <Eigen/Geometry>
 

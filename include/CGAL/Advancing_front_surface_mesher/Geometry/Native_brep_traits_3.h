@@ -6,8 +6,8 @@
 #define CGAL_ADVANCING_FRONT_SURFACE_MESHER_GEOMETRY_NATIVE_BREP_TRAITS_3_H
 
 #include <CGAL/Advancing_front_surface_mesher/Geometry/Brep_3.h>
-#include <CGAL/Advancing_front_surface_mesher/internal/Brep_traits_types.h>
-#include <CGAL/Advancing_front_surface_mesher/internal/Index_range.h>
+#include <CGAL/Advancing_front_surface_mesher/Geometry/internal/Brep_traits_types.h>
+#include <CGAL/Advancing_front_surface_mesher/Utility/internal/Index_range.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 

@@ -5,9 +5,9 @@
 #ifndef CGAL_ADVANCING_FRONT_SURFACE_MESHER_GEOMETRY_NURBS_CURVE_H
 #define CGAL_ADVANCING_FRONT_SURFACE_MESHER_GEOMETRY_NURBS_CURVE_H
 
-#include <CGAL/Advancing_front_surface_mesher/Geometry/Types.h>
-#include <CGAL/Advancing_front_surface_mesher/internal/Bspline_basis.h>
-#include <CGAL/Advancing_front_surface_mesher/internal/Curve_algorithms.h>
+#include <CGAL/Advancing_front_surface_mesher/Types.h>
+#include <CGAL/Advancing_front_surface_mesher/Geometry/internal/Bspline_basis.h>
+#include <CGAL/Advancing_front_surface_mesher/Geometry/internal/Curve_algorithms.h>
 
 #include <optional>
 #include <stdexcept>

@@ -5,10 +5,10 @@
 #ifndef CGAL_ADVANCING_FRONT_SURFACE_MESHER_GEOMETRY_NURBS_SURFACE_H
 #define CGAL_ADVANCING_FRONT_SURFACE_MESHER_GEOMETRY_NURBS_SURFACE_H
 
-#include <CGAL/Advancing_front_surface_mesher/internal/Periodicity.h>
-#include <CGAL/Advancing_front_surface_mesher/Geometry/Types.h>
-#include <CGAL/Advancing_front_surface_mesher/internal/Bspline_basis.h>
-#include <CGAL/Advancing_front_surface_mesher/internal/Surface_algorithms.h>
+#include <CGAL/Advancing_front_surface_mesher/Geometry/internal/Periodicity.h>
+#include <CGAL/Advancing_front_surface_mesher/Types.h>
+#include <CGAL/Advancing_front_surface_mesher/Geometry/internal/Bspline_basis.h>
+#include <CGAL/Advancing_front_surface_mesher/Geometry/internal/Surface_algorithms.h>
 
 #include <optional>
 #include <stdexcept>

@@ -5,7 +5,7 @@
 #ifndef CGAL_ADVANCING_FRONT_SURFACE_MESHER_GEOMETRY_SPHERE_H
 #define CGAL_ADVANCING_FRONT_SURFACE_MESHER_GEOMETRY_SPHERE_H
 
-#include <CGAL/Advancing_front_surface_mesher/internal/Periodicity.h>
+#include <CGAL/Advancing_front_surface_mesher/Geometry/internal/Periodicity.h>
 #include <CGAL/Advancing_front_surface_mesher/Geometry/Frame.h>
 
 #include <algorithm>

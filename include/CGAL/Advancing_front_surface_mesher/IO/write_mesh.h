@@ -11,7 +11,7 @@
 // file is written beside its target under a temporary name and renamed, so that a failed or
 // interrupted write never leaves a partial mesh behind.
 
-#include <CGAL/Advancing_front_surface_mesher/internal/File_extension.h>
+#include <CGAL/Advancing_front_surface_mesher/Utility/internal/File_extension.h>
 
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 #include <CGAL/boost/graph/helpers.h>

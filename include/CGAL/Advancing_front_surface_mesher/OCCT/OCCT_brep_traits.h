@@ -11,11 +11,10 @@
 // orientation kept as `is_reversed(f)`. Evaluations go to the Geom curves and surfaces;
 // projection, arc length and its inverse reuse the package's generic algorithms.
 
-#include <CGAL/Advancing_front_surface_mesher/Geometry/Brep_3.h>
-#include <CGAL/Advancing_front_surface_mesher/internal/Brep_traits_types.h>
-#include <CGAL/Advancing_front_surface_mesher/internal/Curve_algorithms.h>
-#include <CGAL/Advancing_front_surface_mesher/internal/Index_range.h>
-#include <CGAL/Advancing_front_surface_mesher/internal/Surface_algorithms.h>
+#include <CGAL/Advancing_front_surface_mesher/Geometry/internal/Brep_traits_types.h>
+#include <CGAL/Advancing_front_surface_mesher/Geometry/internal/Curve_algorithms.h>
+#include <CGAL/Advancing_front_surface_mesher/Utility/internal/Index_range.h>
+#include <CGAL/Advancing_front_surface_mesher/Geometry/internal/Surface_algorithms.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 

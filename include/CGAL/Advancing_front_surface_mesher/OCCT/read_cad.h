@@ -11,7 +11,7 @@
 
 #include <CGAL/Advancing_front_surface_mesher/OCCT/Finite_geometry.h>
 #include <CGAL/Advancing_front_surface_mesher/OCCT/Stray_cavities.h>
-#include <CGAL/Advancing_front_surface_mesher/internal/File_extension.h>
+#include <CGAL/Advancing_front_surface_mesher/Utility/internal/File_extension.h>
 
 #include <BRepBndLib.hxx>
 #include <BRepGProp.hxx>

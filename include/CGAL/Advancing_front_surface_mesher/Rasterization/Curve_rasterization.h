@@ -9,7 +9,7 @@
 // Lmin and shorter than Lmax, whose end tangents turn by at most alpha_max when they are longer
 // than Lmin; each segment, taken as a straight line, gives a raster box holding its length.
 
-#include <CGAL/Advancing_front_surface_mesher/Geometry/Types.h>
+#include <CGAL/Advancing_front_surface_mesher/Types.h>
 #include <CGAL/Advancing_front_surface_mesher/internal/Curve_discretizer.h>
 
 #include <CGAL/Bbox_3.h>

@@ -5,7 +5,7 @@
 #ifndef CGAL_ADVANCING_FRONT_SURFACE_MESHER_SIZING_CARTESIAN_BACKGROUND_MESH_SIZE_3_H
 #define CGAL_ADVANCING_FRONT_SURFACE_MESHER_SIZING_CARTESIAN_BACKGROUND_MESH_SIZE_3_H
 
-#include <CGAL/Advancing_front_surface_mesher/internal/Change_log.h>
+#include <CGAL/Advancing_front_surface_mesher/Utility/internal/Change_log.h>
 
 #include <CGAL/Bbox_3.h>
 #include <CGAL/number_utils.h>

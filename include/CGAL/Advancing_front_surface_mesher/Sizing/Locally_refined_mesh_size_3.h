@@ -6,8 +6,8 @@
 #define CGAL_ADVANCING_FRONT_SURFACE_MESHER_SIZING_LOCALLY_REFINED_MESH_SIZE_3_H
 
 #include <CGAL/Advancing_front_surface_mesher/Sizing/Refinement_zone.h>
-#include <CGAL/Advancing_front_surface_mesher/internal/Box_hierarchy.h>
-#include <CGAL/Advancing_front_surface_mesher/internal/Sizing_traits.h>
+#include <CGAL/Advancing_front_surface_mesher/Utility/internal/Box_hierarchy.h>
+#include <CGAL/Advancing_front_surface_mesher/Sizing/internal/Sizing_traits.h>
 
 #include <CGAL/Bbox_3.h>
 #include <CGAL/number_utils.h>

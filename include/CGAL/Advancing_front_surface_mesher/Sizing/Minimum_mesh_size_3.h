@@ -5,8 +5,8 @@
 #ifndef CGAL_ADVANCING_FRONT_SURFACE_MESHER_SIZING_MINIMUM_MESH_SIZE_3_H
 #define CGAL_ADVANCING_FRONT_SURFACE_MESHER_SIZING_MINIMUM_MESH_SIZE_3_H
 
-#include <CGAL/Advancing_front_surface_mesher/internal/Sizing_traits.h>
-#include <CGAL/Advancing_front_surface_mesher/internal/Surface_metric.h>
+#include <CGAL/Advancing_front_surface_mesher/Sizing/internal/Sizing_traits.h>
+#include <CGAL/Advancing_front_surface_mesher/Geometry/internal/Surface_metric.h>
 
 #include <CGAL/Bbox_3.h>
 #include <CGAL/number_utils.h>

@@ -7,6 +7,7 @@
 
 #include <CGAL/Bbox_3.h>
 #include <CGAL/number_utils.h>
+#include <CGAL/squared_distance_3.h>
 
 #include <algorithm>
 #include <cmath>

@@ -5,9 +5,9 @@
 #ifndef CGAL_ADVANCING_FRONT_SURFACE_MESHER_SIZING_SOURCE_MESH_SIZE_3_H
 #define CGAL_ADVANCING_FRONT_SURFACE_MESHER_SIZING_SOURCE_MESH_SIZE_3_H
 
-#include <CGAL/Advancing_front_surface_mesher/internal/Box_grid.h>
+#include <CGAL/Advancing_front_surface_mesher/Utility/internal/Box_grid.h>
 
-#include <CGAL/Advancing_front_surface_mesher/internal/Change_log.h>
+#include <CGAL/Advancing_front_surface_mesher/Utility/internal/Change_log.h>
 
 #include <CGAL/Bbox_3.h>
 #include <CGAL/number_utils.h>

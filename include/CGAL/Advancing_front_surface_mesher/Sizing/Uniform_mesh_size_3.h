@@ -6,6 +6,7 @@
 #define CGAL_ADVANCING_FRONT_SURFACE_MESHER_SIZING_UNIFORM_MESH_SIZE_3_H
 
 #include <CGAL/Bbox_3.h>
+#include <CGAL/number_utils.h>
 
 #include <Eigen/Core>
 

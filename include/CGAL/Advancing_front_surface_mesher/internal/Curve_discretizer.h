@@ -9,8 +9,8 @@
 // the arc length, so that the number of segments is the integral of ds / h(s), rounded, and
 // the nodes divide that integral evenly (smooth spacing, no tiny last segment).
 
-#include <CGAL/Advancing_front_surface_mesher/Geometry/Types.h>
-#include <CGAL/Advancing_front_surface_mesher/internal/Sizing_traits.h>
+#include <CGAL/Advancing_front_surface_mesher/Types.h>
+#include <CGAL/Advancing_front_surface_mesher/Sizing/internal/Sizing_traits.h>
 
 #include <CGAL/number_utils.h>
 

@@ -9,10 +9,10 @@
 // specification, and the local metric M = G / h^2 (G the first fundamental form), in which a
 // parameter-space vector of the target length has unit length.
 
-#include <CGAL/Advancing_front_surface_mesher/Geometry/Types.h>
+#include <CGAL/Advancing_front_surface_mesher/Types.h>
 #include <CGAL/Advancing_front_surface_mesher/internal/Curve_discretizer.h>
-#include <CGAL/Advancing_front_surface_mesher/internal/Sizing_traits.h>
-#include <CGAL/Advancing_front_surface_mesher/internal/Surface_metric.h>
+#include <CGAL/Advancing_front_surface_mesher/Sizing/internal/Sizing_traits.h>
+#include <CGAL/Advancing_front_surface_mesher/Geometry/internal/Surface_metric.h>
 
 #include <Eigen/Dense>
 

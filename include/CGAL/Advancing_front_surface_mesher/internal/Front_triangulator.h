@@ -18,7 +18,7 @@
 #include <CGAL/Advancing_front_surface_mesher/Front_priority.h>
 #include <CGAL/Advancing_front_surface_mesher/Mesher_result.h>
 #include <CGAL/Advancing_front_surface_mesher/internal/Ideal_point.h>
-#include <CGAL/Advancing_front_surface_mesher/internal/Triangle_hash_3.h>
+#include <CGAL/Advancing_front_surface_mesher/Utility/internal/Triangle_hash_3.h>
 #include <CGAL/Advancing_front_surface_mesher/internal/Uv_grid.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>

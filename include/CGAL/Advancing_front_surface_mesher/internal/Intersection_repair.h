@@ -17,6 +17,7 @@
 #include <CGAL/Advancing_front_surface_mesher/Mesh_quality.h>
 #include <CGAL/Advancing_front_surface_mesher/Mesher_result.h>
 #include <CGAL/Advancing_front_surface_mesher/Sizing/Locally_refined_mesh_size_3.h>
+#include <CGAL/Advancing_front_surface_mesher/Types.h>
 #include <CGAL/Advancing_front_surface_mesher/internal/Coincident_edges.h>
 
 #include <CGAL/AABB_traits.h>

@@ -15,7 +15,7 @@
 // makes slivers on the first row.
 
 #include <CGAL/Advancing_front_surface_mesher/Sizing/Locally_refined_mesh_size_3.h>
-#include <CGAL/Advancing_front_surface_mesher/internal/Box_hierarchy.h>
+#include <CGAL/Advancing_front_surface_mesher/Utility/internal/Box_hierarchy.h>
 #include <CGAL/Advancing_front_surface_mesher/internal/Initial_front.h>
 #include <CGAL/Advancing_front_surface_mesher/internal/Wedge_corners.h>
 

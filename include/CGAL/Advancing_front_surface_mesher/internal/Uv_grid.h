@@ -11,7 +11,7 @@
 // A grid was chosen over the paper's alternating digital tree: insertion and removal are O(1),
 // a box query touches a handful of cells, and dead entries are dropped lazily during queries.
 
-#include <CGAL/Advancing_front_surface_mesher/Geometry/Types.h>
+#include <CGAL/Advancing_front_surface_mesher/Types.h>
 
 #include <algorithm>
 #include <cmath>

@@ -13,7 +13,7 @@
 // width through refinement zones instead would grade the corner's own segment too and leave
 // slivers at every scale.
 
-#include <CGAL/Advancing_front_surface_mesher/Geometry/Types.h>
+#include <CGAL/Advancing_front_surface_mesher/Types.h>
 #include <CGAL/Advancing_front_surface_mesher/internal/Curve_discretizer.h>
 
 #include <CGAL/number_utils.h>

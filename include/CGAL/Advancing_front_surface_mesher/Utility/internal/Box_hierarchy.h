@@ -2,8 +2,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Author(s): The Advancing_front_surface_mesher authors
 
-#ifndef CGAL_ADVANCING_FRONT_SURFACE_MESHER_INTERNAL_BOX_HIERARCHY_H
-#define CGAL_ADVANCING_FRONT_SURFACE_MESHER_INTERNAL_BOX_HIERARCHY_H
+#ifndef CGAL_ADVANCING_FRONT_SURFACE_MESHER_UTILITY_INTERNAL_BOX_HIERARCHY_H
+#define CGAL_ADVANCING_FRONT_SURFACE_MESHER_UTILITY_INTERNAL_BOX_HIERARCHY_H
 
 // A static bounding-box hierarchy over boxes with ids, in contiguous arrays: which boxes hold a
 // point, which meet a box, and a branch-and-bound search for the smallest value the items give

@@ -2,8 +2,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Author(s): The Advancing_front_surface_mesher authors
 
-#ifndef CGAL_ADVANCING_FRONT_SURFACE_MESHER_INTERNAL_CHANGE_LOG_H
-#define CGAL_ADVANCING_FRONT_SURFACE_MESHER_INTERNAL_CHANGE_LOG_H
+#ifndef CGAL_ADVANCING_FRONT_SURFACE_MESHER_UTILITY_INTERNAL_CHANGE_LOG_H
+#define CGAL_ADVANCING_FRONT_SURFACE_MESHER_UTILITY_INTERNAL_CHANGE_LOG_H
 
 // The regions a changeable size specification changed, by version: remeshing asks which part
 // of space changed since the version its mesh was made with.

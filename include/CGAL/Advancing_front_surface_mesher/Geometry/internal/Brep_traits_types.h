@@ -2,14 +2,15 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Author(s): The Advancing_front_surface_mesher authors
 
-#ifndef CGAL_ADVANCING_FRONT_SURFACE_MESHER_INTERNAL_BREP_TRAITS_TYPES_H
-#define CGAL_ADVANCING_FRONT_SURFACE_MESHER_INTERNAL_BREP_TRAITS_TYPES_H
+#ifndef CGAL_ADVANCING_FRONT_SURFACE_MESHER_GEOMETRY_INTERNAL_BREP_TRAITS_TYPES_H
+#define CGAL_ADVANCING_FRONT_SURFACE_MESHER_GEOMETRY_INTERNAL_BREP_TRAITS_TYPES_H
 
 // The types every model of BRepMeshingTraits_3 in this package shares: the kernel's points and
 // vectors, the typed entity indices, their ranges, and the evaluation and projection results.
 
-#include <CGAL/Advancing_front_surface_mesher/Geometry/Brep_3.h>
-#include <CGAL/Advancing_front_surface_mesher/internal/Index_range.h>
+#include <CGAL/Advancing_front_surface_mesher/Brep_index.h>
+#include <CGAL/Advancing_front_surface_mesher/Types.h>
+#include <CGAL/Advancing_front_surface_mesher/Utility/internal/Index_range.h>
 
 #include <CGAL/number_utils.h>
 
@@ -28,10 +29,10 @@ struct Brep_traits_types {
   using Point_2 = typename Kernel::Point_2;
   using Vector_2 = typename Kernel::Vector_2;
 
-  using Vertex_index = Brep_3::Vertex_index;
-  using Edge_index = Brep_3::Edge_index;
-  using Coedge_index = Brep_3::Coedge_index;
-  using Face_index = Brep_3::Face_index;
+  using Vertex_index = Brep_vertex_index;
+  using Edge_index = Brep_edge_index;
+  using Coedge_index = Brep_coedge_index;
+  using Face_index = Brep_face_index;
   using Vertex_range = Index_range<Vertex_index>;
   using Edge_range = Index_range<Edge_index>;
   using Face_range = Index_range<Face_index>;

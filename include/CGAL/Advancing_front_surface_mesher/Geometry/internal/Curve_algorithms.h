@@ -2,14 +2,14 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Author(s): The Advancing_front_surface_mesher authors
 
-#ifndef CGAL_ADVANCING_FRONT_SURFACE_MESHER_INTERNAL_CURVE_ALGORITHMS_H
-#define CGAL_ADVANCING_FRONT_SURFACE_MESHER_INTERNAL_CURVE_ALGORITHMS_H
+#ifndef CGAL_ADVANCING_FRONT_SURFACE_MESHER_GEOMETRY_INTERNAL_CURVE_ALGORITHMS_H
+#define CGAL_ADVANCING_FRONT_SURFACE_MESHER_GEOMETRY_INTERNAL_CURVE_ALGORITHMS_H
 
 // Projection, arc length and arc-length inversion written once for every curve type. A curve
 // type provides domain(), breakpoints() (span ends, where derivatives may jump) and
 // evaluate(t, order).
 
-#include <CGAL/Advancing_front_surface_mesher/Geometry/Types.h>
+#include <CGAL/Advancing_front_surface_mesher/Types.h>
 
 #include <boost/math/quadrature/gauss_kronrod.hpp>
 

@@ -2,8 +2,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Author(s): The Advancing_front_surface_mesher authors
 
-#ifndef CGAL_ADVANCING_FRONT_SURFACE_MESHER_INTERNAL_SIZING_TRAITS_H
-#define CGAL_ADVANCING_FRONT_SURFACE_MESHER_INTERNAL_SIZING_TRAITS_H
+#ifndef CGAL_ADVANCING_FRONT_SURFACE_MESHER_SIZING_INTERNAL_SIZING_TRAITS_H
+#define CGAL_ADVANCING_FRONT_SURFACE_MESHER_SIZING_INTERNAL_SIZING_TRAITS_H
 
 // Detection of the optional members of a MeshSizeSpecification_3, so that the mesher uses a
 // model's anisotropic metric or its box query when it has one, and falls back otherwise.

@@ -2,8 +2,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Author(s): The Advancing_front_surface_mesher authors
 
-#ifndef CGAL_ADVANCING_FRONT_SURFACE_MESHER_INTERNAL_FILE_EXTENSION_H
-#define CGAL_ADVANCING_FRONT_SURFACE_MESHER_INTERNAL_FILE_EXTENSION_H
+#ifndef CGAL_ADVANCING_FRONT_SURFACE_MESHER_UTILITY_INTERNAL_FILE_EXTENSION_H
+#define CGAL_ADVANCING_FRONT_SURFACE_MESHER_UTILITY_INTERNAL_FILE_EXTENSION_H
 
 // The lower-case extension of a file name, for the readers and writers that go by it. No CGAL
 // or OpenCASCADE include: both sides use it, and their headers must come in a set order.

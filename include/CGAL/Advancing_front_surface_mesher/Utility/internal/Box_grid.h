@@ -2,15 +2,15 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Author(s): The Advancing_front_surface_mesher authors
 
-#ifndef CGAL_ADVANCING_FRONT_SURFACE_MESHER_INTERNAL_BOX_GRID_H
-#define CGAL_ADVANCING_FRONT_SURFACE_MESHER_INTERNAL_BOX_GRID_H
+#ifndef CGAL_ADVANCING_FRONT_SURFACE_MESHER_UTILITY_INTERNAL_BOX_GRID_H
+#define CGAL_ADVANCING_FRONT_SURFACE_MESHER_UTILITY_INTERNAL_BOX_GRID_H
 
 // Boxes with ids registered in the cells of a uniform grid (compressed rows), so that the boxes
 // holding a point are found with one cell lookup: a size query costs about one cache miss
 // whatever the number of boxes. The grid's cell is the median box extent; the few boxes that
 // would cover many cells go to a hierarchy instead.
 
-#include <CGAL/Advancing_front_surface_mesher/internal/Box_hierarchy.h>
+#include <CGAL/Advancing_front_surface_mesher/Utility/internal/Box_hierarchy.h>
 
 #include <CGAL/Bbox_3.h>
 

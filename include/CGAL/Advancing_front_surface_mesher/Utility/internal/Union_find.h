@@ -2,8 +2,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Author(s): The Advancing_front_surface_mesher authors
 
-#ifndef CGAL_ADVANCING_FRONT_SURFACE_MESHER_INTERNAL_UNION_FIND_H
-#define CGAL_ADVANCING_FRONT_SURFACE_MESHER_INTERNAL_UNION_FIND_H
+#ifndef CGAL_ADVANCING_FRONT_SURFACE_MESHER_UTILITY_INTERNAL_UNION_FIND_H
+#define CGAL_ADVANCING_FRONT_SURFACE_MESHER_UTILITY_INTERNAL_UNION_FIND_H
 
 // Disjoint sets over 0..n-1 with path halving, each set represented by its smallest member so
 // that the result does not depend on the order of the joins.

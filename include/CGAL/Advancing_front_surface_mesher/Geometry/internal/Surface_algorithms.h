@@ -2,14 +2,14 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Author(s): The Advancing_front_surface_mesher authors
 
-#ifndef CGAL_ADVANCING_FRONT_SURFACE_MESHER_INTERNAL_SURFACE_ALGORITHMS_H
-#define CGAL_ADVANCING_FRONT_SURFACE_MESHER_INTERNAL_SURFACE_ALGORITHMS_H
+#ifndef CGAL_ADVANCING_FRONT_SURFACE_MESHER_GEOMETRY_INTERNAL_SURFACE_ALGORITHMS_H
+#define CGAL_ADVANCING_FRONT_SURFACE_MESHER_GEOMETRY_INTERNAL_SURFACE_ALGORITHMS_H
 
 // Projection and normals written once for the free-form surfaces. A surface type provides
 // bounds(), is_u_periodic(), is_v_periodic(), u_breakpoints(), v_breakpoints() and
 // evaluate(uv, order).
 
-#include <CGAL/Advancing_front_surface_mesher/Geometry/Types.h>
+#include <CGAL/Advancing_front_surface_mesher/Types.h>
 
 #include <Eigen/Dense>
 

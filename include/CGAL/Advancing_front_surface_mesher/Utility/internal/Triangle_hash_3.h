@@ -2,8 +2,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Author(s): The Advancing_front_surface_mesher authors
 
-#ifndef CGAL_ADVANCING_FRONT_SURFACE_MESHER_INTERNAL_TRIANGLE_HASH_3_H
-#define CGAL_ADVANCING_FRONT_SURFACE_MESHER_INTERNAL_TRIANGLE_HASH_3_H
+#ifndef CGAL_ADVANCING_FRONT_SURFACE_MESHER_UTILITY_INTERNAL_TRIANGLE_HASH_3_H
+#define CGAL_ADVANCING_FRONT_SURFACE_MESHER_UTILITY_INTERNAL_TRIANGLE_HASH_3_H
 
 // The 3D index of the triangles a front has made, for the paper's 3D check (section 3): a
 // sparse uniform grid (open-addressing hash of cells, each a linked list in one array), so that
@@ -11,7 +11,7 @@
 // triangle meets a handful of cells of a target length or two; the few that would meet many
 // (a coarse boundary against a fine interior) are kept apart and always visited.
 
-#include <CGAL/Advancing_front_surface_mesher/Geometry/Types.h>
+#include <CGAL/Advancing_front_surface_mesher/Types.h>
 
 #include <algorithm>
 #include <array>

@@ -2,14 +2,14 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Author(s): The Advancing_front_surface_mesher authors
 
-#ifndef CGAL_ADVANCING_FRONT_SURFACE_MESHER_INTERNAL_SURFACE_METRIC_H
-#define CGAL_ADVANCING_FRONT_SURFACE_MESHER_INTERNAL_SURFACE_METRIC_H
+#ifndef CGAL_ADVANCING_FRONT_SURFACE_MESHER_GEOMETRY_INTERNAL_SURFACE_METRIC_H
+#define CGAL_ADVANCING_FRONT_SURFACE_MESHER_GEOMETRY_INTERNAL_SURFACE_METRIC_H
 
 // The metric of the size specification pulled back to a face's parameter space, limited by the
 // surface's curvature, and pushed forward again to 3D for the distances the triangulator
 // measures. A metric M says which vectors have the target length: those with v^T M v == 1.
 
-#include <CGAL/Advancing_front_surface_mesher/Geometry/Types.h>
+#include <CGAL/Advancing_front_surface_mesher/Types.h>
 
 #include <Eigen/Dense>
 #include <Eigen/Eigenvalues>
