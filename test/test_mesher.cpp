@@ -714,33 +714,46 @@ struct Spiking_edge {
 };
 } // namespace
 
-TEST_CASE("a face whose mesh cuts itself is meshed again guarded before its size is halved",
-          "[mesher][repair]") {
-  // Two triangles of one plane face crossing each other, no corner inside the face: nothing
-  // tells the CAD's fold from the mesh's.
+namespace {
+// Two triangles of one plane face crossing each other, no corner inside the face, meshed at 0.5:
+// nothing tells the CAD's fold from the mesh's.
+struct Crossing_pair {
+  using Sizing = AFSM::Locally_refined_mesh_size_3<AFSM::Uniform_mesh_size_3<K>>;
+  using Classifier =
+      AFSM::internal::Intersection_classifier<Traits, std::vector<Vec3>,
+                                              std::vector<std::array<std::uint32_t, 3>>, Sizing>;
   const AFSM::Brep_3 square = make_rectangle(2, 2);
-  const Traits t(square);
+  const Traits t{square};
   const std::vector<Vec3> points{Vec3(0, 0, 0),        Vec3(2, 0, 0),        Vec3(1, 1, 0),
                                  Vec3(0.8, 0.4, -0.5), Vec3(1.2, 0.4, -0.5), Vec3(1, 0.4, 0.5)};
   const std::vector<std::array<std::uint32_t, 3>> triangles{{0, 1, 2}, {3, 4, 5}};
   const std::vector<std::uint32_t> face{0, 0};
   const std::vector<std::size_t> group{0};
-  const std::vector<bool> interior(points.size(), false);
-  const AFSM::Uniform_mesh_size_3<K> base(0.5);
-  AFSM::Locally_refined_mesh_size_3<AFSM::Uniform_mesh_size_3<K>> sizing(base);
-  using Classifier = AFSM::internal::Intersection_classifier<
-      Traits, std::vector<Vec3>, std::vector<std::array<std::uint32_t, 3>>, decltype(sizing)>;
-  const auto first =
-      Classifier(t, points, triangles, face, group, interior, sizing).run(true, [](std::uint32_t) {
-        return false;
-      });
+  const std::vector<bool> interior = std::vector<bool>(6, false);
+  const AFSM::Uniform_mesh_size_3<K> base{0.5};
+  Sizing sizing{base};
+
+  AFSM::internal::Intersection_analysis classify(bool guarded) {
+    return Classifier(t, points, triangles, face, group, interior, sizing)
+        .run(true, [guarded](std::uint32_t) { return guarded; });
+  }
+  Vec3 centre() const {
+    Vec3 c = Vec3::Zero();
+    for (const Vec3& p : points)
+      c += p / 6;
+    return c;
+  }
+};
+} // namespace
+
+TEST_CASE("a face whose mesh cuts itself is meshed again guarded before its size is halved",
+          "[mesher][repair]") {
+  Crossing_pair x;
+  const auto first = x.classify(false);
   CHECK(first.pairs == 1);
   CHECK(first.folded_faces == std::vector<std::uint32_t>{0});
   CHECK(first.zones.empty()); // the same size first, without swaps and with the 3D check
-  const auto again =
-      Classifier(t, points, triangles, face, group, interior, sizing).run(true, [](std::uint32_t) {
-        return true;
-      });
+  const auto again = x.classify(true);
   CHECK(again.folded_faces.empty());
   CHECK_FALSE(again.zones.empty()); // guarded already: only a finer mesh can mend it
 }
@@ -748,32 +761,16 @@ TEST_CASE("a face whose mesh cuts itself is meshed again guarded before its size
 TEST_CASE(
     "a repair zone halves the crossing triangles' size and not a narrower zone's at its centre",
     "[mesher][repair]") {
-  // The two crossing triangles of the test above, meshed at 0.5, with a zone of size 0.01 and
-  // radius 0.01 at their centre (a slit's): the ball around the pair reaches metres around it.
-  const AFSM::Brep_3 square = make_rectangle(2, 2);
-  const Traits t(square);
-  const std::vector<Vec3> points{Vec3(0, 0, 0),        Vec3(2, 0, 0),        Vec3(1, 1, 0),
-                                 Vec3(0.8, 0.4, -0.5), Vec3(1.2, 0.4, -0.5), Vec3(1, 0.4, 0.5)};
-  const std::vector<std::array<std::uint32_t, 3>> triangles{{0, 1, 2}, {3, 4, 5}};
-  const std::vector<std::uint32_t> face{0, 0};
-  const std::vector<std::size_t> group{0};
-  const std::vector<bool> interior(points.size(), false);
-  const AFSM::Uniform_mesh_size_3<K> base(0.5);
-  AFSM::Locally_refined_mesh_size_3<AFSM::Uniform_mesh_size_3<K>> sizing(base);
-  Vec3 c = Vec3::Zero();
-  for (const Vec3& p : points)
-    c += p / 6;
-  sizing.refine({AFSM::Refinement_zone({c.x(), c.y(), c.z()}, 0.01, 0.02)});
-  using Classifier = AFSM::internal::Intersection_classifier<
-      Traits, std::vector<Vec3>, std::vector<std::array<std::uint32_t, 3>>, decltype(sizing)>;
-  const auto a =
-      Classifier(t, points, triangles, face, group, interior, sizing).run(true, [](std::uint32_t) {
-        return true;
-      });
+  // A zone of size 0.01 and radius 0.01 at the pair's centre (a slit's): the ball around the
+  // pair reaches metres around it.
+  Crossing_pair x;
+  const Vec3 c = x.centre();
+  x.sizing.refine({AFSM::Refinement_zone({c.x(), c.y(), c.z()}, 0.01, 0.02)});
+  const auto a = x.classify(true);
   REQUIRE_FALSE(a.zones.empty());
-  sizing.refine(a.zones);
+  x.sizing.refine(a.zones);
   const auto spacing = [&](const Vec3& p) {
-    return CGAL::to_double(sizing.spacing(K::Point_3(p.x(), p.y(), p.z())));
+    return CGAL::to_double(x.sizing.spacing(K::Point_3(p.x(), p.y(), p.z())));
   };
   CHECK(spacing(c) <= 0.01 + 1e-12);                   // the narrow zone stays
   CHECK(spacing(c + Vec3(0.3, 0, 0)) == Approx(0.25)); // half the triangles' size
