@@ -15,7 +15,7 @@
 #include <CGAL/Polygon_mesh_processing/orientation.h>
 #include <CGAL/Surface_mesh.h>
 
-#include <CGAL/Advancing_front_surface_mesher/OCCT/OCCT_brep_traits.h>
+#include <CGAL/Advancing_front_surface_mesher/OCCT/OCCT_brep_traits_3.h>
 #include <CGAL/Advancing_front_surface_mesher/OCCT/read_cad.h>
 
 #include "Auto_sizing.h"
@@ -52,7 +52,7 @@ namespace AFSM_np = CGAL::Advancing_front_surface_mesher::parameters;
 using namespace afsm_tool;
 using K = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Mesh = CGAL::Surface_mesh<K::Point_3>;
-using Traits = AFSM::OCCT_brep_traits<K>;
+using Traits = AFSM::OCCT_brep_traits_3<K>;
 
 enum Exit {
   ok = 0,

@@ -7,6 +7,7 @@
 #include <CGAL/Advancing_front_surface_mesher.h>
 #include <CGAL/Advancing_front_surface_mesher/OCCT/Cad_distance.h>
 #include <CGAL/Advancing_front_surface_mesher/OCCT/OCCT_brep_traits.h>
+#include <CGAL/Advancing_front_surface_mesher/OCCT/OCCT_brep_traits_3.h>
 #include <CGAL/Advancing_front_surface_mesher/OCCT/read_cad.h>
 #include <CGAL/Advancing_front_surface_mesher/Rasterization/Rasterize_brep.h>
 
@@ -63,6 +64,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "test_mesh_quality.h"
@@ -71,7 +73,13 @@ namespace AFSM = CGAL::Advancing_front_surface_mesher;
 namespace PMP = CGAL::Polygon_mesh_processing;
 using K = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Mesh = CGAL::Surface_mesh<K::Point_3>;
-using Traits = AFSM::OCCT_brep_traits<>;
+using Traits = AFSM::OCCT_brep_traits_3<>;
+
+// The name before `_3` was added stays for one release, as the same type.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wdeprecated-declarations"
+static_assert(std::is_same_v<AFSM::OCCT_brep_traits<>, Traits>);
+#pragma GCC diagnostic pop
 
 namespace {
 

@@ -36,7 +36,7 @@ never ask which kind of curve or surface they hold.
 
 \cgalHasModelsBegin
 \cgalHasModels{CGAL::Advancing_front_surface_mesher::Native_brep_traits_3}
-\cgalHasModels{CGAL::Advancing_front_surface_mesher::OCCT_brep_traits}
+\cgalHasModels{CGAL::Advancing_front_surface_mesher::OCCT_brep_traits_3}
 \cgalHasModelsEnd
 */
 class BRepMeshingTraits_3 {
