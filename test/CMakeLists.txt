@@ -261,8 +261,9 @@ if(AFSM_WITH_OCCT)
   # Reading alone takes longer than 10 ms: the faces stop and fail, nothing is written.
   afsm_case(time_limit_reached ${wing} EXIT 3 ARGS --size 5 --time-limit 0.01
             MESSAGE "time limit of 0.01 s reached")
-  # Faces the limit stops are named on one line, not one failure each.
-  afsm_case(time_limit_stopped_faces ${wing} EXIT 3 ARGS --size 2 --time-limit 0.3
+  # Faces the limit stops are named on one line, not one failure each (3 s: past the reading
+  # even in the sanitizer build, 0.3 s was not; the whole run takes two minutes).
+  afsm_case(time_limit_stopped_faces ${wing} EXIT 3 ARGS --size 2 --time-limit 3
             MESSAGE "STOPPED: [1-4] faces not meshed, the run was at its time limit before they were done: faces [0-3]")
   afsm_case(auto_group_no_face ${wing} EXIT 1 MESSAGE "no face 99" ARGS --auto --group faces=99)
   afsm_case(auto_group_no_name ${data}/two_parts.step EXIT 1
