@@ -65,6 +65,19 @@ if(AFSM_SANITIZE)
   add_link_options(-fsanitize=${AFSM_SANITIZE})
 endif()
 
+# Invariant checks in an optimized build, as a Debug build has them: ON keeps the package's (and
+# CGAL's) preconditions and assertions, EXPENSIVE adds CGAL_CHECK_EXPENSIVE (whole-structure
+# checks, such as the front's consistency at the end of each face). .ci/run's sanitizer build
+# is the checking build (ON).
+set(AFSM_CHECK_INVARIANTS OFF CACHE STRING "Keep assertions in optimized builds: OFF, ON or EXPENSIVE")
+if(AFSM_CHECK_INVARIANTS)
+  # CGAL_DEBUG: CGAL's checks whatever NDEBUG says; the standard assert and Eigen's stay off.
+  add_compile_definitions(CGAL_DEBUG)
+  if(AFSM_CHECK_INVARIANTS STREQUAL "EXPENSIVE")
+    add_compile_definitions(CGAL_CHECK_EXPENSIVE)
+  endif()
+endif()
+
 # The OpenCASCADE adapter, the CAD readers and the afsm tool are built wherever what they need
 # is installed; a status line names what is missing where it is not.
 find_package(OpenCASCADE QUIET)

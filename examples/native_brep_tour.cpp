@@ -2,7 +2,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
 // Builds the package's native test shapes, validates each B-rep and prints what it holds,
-// through the BRepMeshingTraits_3 interface only: faces with their surface type, orientation,
+// through the BrepMeshingTraits_3 interface only: faces with their surface type, orientation,
 // loops and parameter box; edges with their curve type and length; and the surface area.
 
 #include <CGAL/Advancing_front_surface_mesher.h>

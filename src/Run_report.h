@@ -317,6 +317,16 @@ inline nlohmann::ordered_json to_json(const Run_report& r) {
                                  {"peak_front_size", f.peak_front_size}};
     if (!f.reason.empty())
       jf["reason"] = f.reason;
+    if (f.stall.rule != AFSM::Face_report::Stall::none) {
+      // Where the front stopped short, as data (the reason says it in words).
+      nlohmann::ordered_json js = {{"rule", AFSM::to_string(f.stall.rule)},
+                                   {"open_sides", f.stall.open_sides}};
+      if (f.stall.located) {
+        js["uv"] = f.stall.uv;
+        js["xyz"] = f.stall.point;
+      }
+      jf["stall"] = js;
+    }
     if (f.fallback_sides > 0)
       jf["fallback"] = {{"sides", f.fallback_sides}, {"nodes", f.fallback_nodes}};
     if (f.checks_3d > 0)

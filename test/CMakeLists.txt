@@ -10,6 +10,13 @@ target_link_libraries(afsm_tests PRIVATE CGAL::Advancing_front_surface_mesher Ca
 target_compile_options(afsm_tests PRIVATE ${AFSM_WARNING_FLAGS})
 catch_discover_tests(afsm_tests)
 
+# The front's bookkeeping and the triangle measures: light, so built in the sanitizer build too,
+# where AFSM_CHECK_INVARIANTS keeps the preconditions that its tests provoke.
+add_executable(afsm_front_tests test_main.cpp test_front.cpp)
+target_link_libraries(afsm_front_tests PRIVATE CGAL::Advancing_front_surface_mesher Catch2::Catch2)
+target_compile_options(afsm_front_tests PRIVATE ${AFSM_WARNING_FLAGS})
+catch_discover_tests(afsm_front_tests PROPERTIES LABELS sanitize)
+
 # A project outside this tree finds the installed package and links it.
 add_test(NAME consumer_project
          COMMAND ${CMAKE_COMMAND} -DAFSM_BINARY_DIR=${PROJECT_BINARY_DIR}
@@ -135,7 +142,7 @@ if(AFSM_WITH_OCCT)
   # the targets named on its command line one after another, the dependencies of one in
   # parallel.
   add_custom_target(afsm_sanitize_label_targets)
-  add_dependencies(afsm_sanitize_label_targets afsm afsm_occt_tests afsm_fuzz_sizing
+  add_dependencies(afsm_sanitize_label_targets afsm afsm_occt_tests afsm_front_tests afsm_fuzz_sizing
                    afsm_fuzz_mesh)
   set(sizing_seeds ${data}/wing_sizes.yaml ${data}/wing_cartesian_sizes.yaml
                    ${data}/wing_grid_sizes.yaml ${data}/wing_grid.yaml ${data}/onera_m6_sizes.yaml

@@ -21,7 +21,7 @@ LAYERS = [
     (1, "geometry numerics", ["Geometry/internal/"]),
     (2, "native geometry", ["Geometry/"]),
     (2, "OpenCASCADE adapter", ["OCCT/"]),
-    (3, "sizes and results", ["Sizing/", "Front_priority.h", "Mesher_result.h",
+    (3, "sizes and results", ["Sizing/", "Front_priority.h", "Mesher_result.h", "Mesher_options.h",
                               "Mesher_visitor.h", "Mesh_quality.h", "Quality_by_face.h",
                               "Brep_validation.h"]),
     (4, "mesher", ["internal/"]),

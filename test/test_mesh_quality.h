@@ -6,7 +6,7 @@
 #define CGAL_AFSM_TEST_MESH_QUALITY_H
 
 #include <CGAL/Advancing_front_surface_mesher/Types.h>
-#include <CGAL/Advancing_front_surface_mesher/internal/Front_triangulator.h>
+#include <CGAL/Advancing_front_surface_mesher/internal/Triangle_quality.h>
 
 #include <CGAL/boost/graph/iterator.h>
 

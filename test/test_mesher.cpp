@@ -584,6 +584,9 @@ TEST_CASE("a front stopped by its step budget is closed by the constrained Delau
   CHECK(r.status == AFSM::Face_status::meshed);
   CHECK(r.fallback_sides > 0);
   CHECK(r.fallback_nodes > 0);
+  // Why the front stopped stays on record, as data, after the fallback closed the face.
+  CHECK(r.stall.rule == AFSM::Face_report::Stall::step_budget);
+  CHECK(r.stall.open_sides > 0);
   check_plane_face_mesh(c.mesh, c.front, c.area);
 }
 

@@ -49,11 +49,11 @@ namespace internal {
 /// The triangle count a size specification implies: the integral of 1 / (area of an
 /// equilateral triangle of side h) over the faces' parameter boxes (an upper bound for trimmed
 /// faces).
-template <class BRepTraits, class Sizing>
-double estimated_triangles(const BRepTraits& brep, const Sizing& sizing) {
+template <class BrepTraits, class Sizing>
+double estimated_triangles(const BrepTraits& brep, const Sizing& sizing) {
   double n = 0;
   for (auto f : brep.faces()) {
-    const Face_geometry<BRepTraits, Sizing> g(brep, f, sizing);
+    const Face_geometry<BrepTraits, Sizing> g(brep, f, sizing);
     const Parameter_box& b = g.box();
     const int k = 12;
     const double du = b.u.length() / k, dv = b.v.length() / k;
@@ -84,8 +84,8 @@ V& mutable_visitor(const V& v, std::optional<V>& copy) {
 // Defects of the CAD smaller than this fraction of the smallest mesh size are accepted.
 constexpr double defect_acceptance = 0.01;
 
-template <class BRepTraits, class FaceIndex, class Acceptance>
-Brep_validation_report validate_faces(const BRepTraits& brep, const std::vector<FaceIndex>& faces,
+template <class BrepTraits, class FaceIndex, class Acceptance>
+Brep_validation_report validate_faces(const BrepTraits& brep, const std::vector<FaceIndex>& faces,
                                       const Acceptance& acceptance) {
   Brep_validation_report all = validate_brep_locally(brep, acceptance), r;
   std::vector<bool> wanted(brep.number_of_faces(), false);
@@ -144,8 +144,8 @@ inline std::vector<std::size_t> connected_faces(const Merged_mesh& m, std::size_
 // mend are meshed again with the size halved there, a bounded number of rounds; the face pairs
 // at fault in the CAD are reported instead. The round that left the fewest pairs is kept, and
 // the rounds stop when the pairs multiply (refining next to a CAD defect only adds to them).
-template <class BRepTraits, class Mesher, class Refined, class FaceIndex, class Visitor>
-void repair_intersections(const BRepTraits& brep, Mesher& mesher, Refined& refined,
+template <class BrepTraits, class Mesher, class Refined, class FaceIndex, class Visitor>
+void repair_intersections(const BrepTraits& brep, Mesher& mesher, Refined& refined,
                           const std::vector<FaceIndex>& faces, std::vector<Face_mesh>& meshes,
                           Merged_mesh& merged, std::vector<std::size_t> groups,
                           std::size_t max_rounds, Visitor& visitor, Mesher_result& result) {
@@ -157,7 +157,7 @@ void repair_intersections(const BRepTraits& brep, Mesher& mesher, Refined& refin
     for (std::size_t v = 0; v < interior.size(); ++v)
       interior[v] = merged.vertex_entity[v].kind == Brep_entity::face;
     Intersection_analysis a =
-        Intersection_classifier<BRepTraits, std::vector<Vec3>,
+        Intersection_classifier<BrepTraits, std::vector<Vec3>,
                                 std::vector<std::array<std::uint32_t, 3>>, Refined>(
             brep, merged.points, merged.triangles, merged.triangle_face, groups, interior, refined)
             .run(round < max_rounds, [&](std::uint32_t f) { return mesher.guarded(FaceIndex(f)); });
@@ -209,10 +209,10 @@ void repair_intersections(const BRepTraits& brep, Mesher& mesher, Refined& refin
 // The thin-strip rule, in two rounds: the second measures the widths again on the finer
 // boundary the first gave, and refines where the first one's samples were too sparse. Then the
 // nodes across strips one row wide are made to alternate.
-template <class BRepTraits, class Mesher, class Refined, class FaceIndex>
-void refine_thin_faces(const BRepTraits& brep, Mesher& mesher, Refined& refined,
+template <class BrepTraits, class Mesher, class Refined, class FaceIndex>
+void refine_thin_faces(const BrepTraits& brep, Mesher& mesher, Refined& refined,
                        const std::vector<FaceIndex>& faces, Mesher_result& result) {
-  using Finder = Thin_strip_finder<BRepTraits, Refined>;
+  using Finder = Thin_strip_finder<BrepTraits, Refined>;
   std::vector<bool> thin(brep.number_of_faces(), false);
   for (int round = 0; round < 2; ++round) {
     std::vector<FaceIndex> reached;
@@ -255,47 +255,109 @@ void check_sizing(const Sizing& sizing) {
 /// does not throw: its report carries the reason and the other faces are meshed.
 ///
 /// \cgalNamedParamsBegin
-///   \cgalParamNBegin{front_priority} a model of `FrontPriority` (default `Old_sides_first()`).
-///     \cgalParamNEnd
-///   \cgalParamNBegin{ideal_point_method} `Ideal_point_method::improved` (default) or `standard`.
-///     \cgalParamNEnd
-///   \cgalParamNBegin{enhance} whether to swap and smooth (default `true`). \cgalParamNEnd
-///   \cgalParamNBegin{faces_to_mesh} a range of face ids (default: all). \cgalParamNEnd
-///   \cgalParamNBegin{maximum_number_of_triangles} refuse above this estimate (default 5e7).
-///     \cgalParamNEnd
-///   \cgalParamNBegin{vertex_point_map} the output mesh's point map. \cgalParamNEnd
-///   \cgalParamNBegin{face_patch_map} written: mesh face to B-rep face id. \cgalParamNEnd
-///   \cgalParamNBegin{edge_is_constrained_map} written: whether a mesh edge lies on a B-rep edge.
-///     \cgalParamNEnd
-///   \cgalParamNBegin{vertex_brep_entity_map} written: mesh vertex to `Brep_entity`. \cgalParamNEnd
-///   \cgalParamNBegin{skip_invalid_faces} report faces that validation finds unfit as
-///     `Face_status::invalid_brep` and mesh the others, instead of throwing (default `false`).
-///     \cgalParamNEnd
-///   \cgalParamNBegin{maximum_repair_rounds} how many times the faces around intersecting
-///     triangle pairs are meshed again with the size halved there (default 3; 0: the mesh is
-///     only checked; the intersections are then counted, not repaired). \cgalParamNEnd
-///   \cgalParamNBegin{face_groups} a range giving each face's body (e.g. its solid): triangles
-///     of different bodies may touch, as in an assembly, and are neither counted nor repaired
-///     (default: the faces joined through shared edges). \cgalParamNEnd
-///   \cgalParamNBegin{repair_intersections} `false`: no intersection check nor repair after
-///     the merge (default `true`). \cgalParamNEnd
-///   \cgalParamNBegin{refine_thin_faces} across faces narrower than the size, the size follows
-///     their width (at most twice the width across, in the size's metric), and the size along
-///     a face's boundary follows the face's own metric there (default `true`; `false` keeps the
-///     size, and slivers, across thin strips). \cgalParamNEnd
-///   \cgalParamNBegin{minimum_curvature_size} the smallest size the concave curvature of a
-///     free-form face may ask for (default 0: down to a tenth of the size). An automatic size,
-///     which follows the curvature down to its own floor, passes that floor: a groove narrower
-///     than the size beside it is then stepped over rather than followed by slivers. \cgalParamNEnd
-///   \cgalParamNBegin{visitor} a model of `AdvancingFrontMesherVisitor`. \cgalParamNEnd
-///   \cgalParamNBegin{verbose} print a summary to `std::cerr` (default `false`). \cgalParamNEnd
+///   \cgalParamNBegin{front_priority}
+///     \cgalParamDescription{the order in which front sides are advanced (a compile-time policy)}
+///     \cgalParamType{a model of `FrontPriority`}
+///     \cgalParamDefault{`Old_sides_first()`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{ideal_point_method}
+///     \cgalParamDescription{how the apex of a front side's triangle is placed}
+///     \cgalParamType{`Ideal_point_method`}
+///     \cgalParamDefault{`Ideal_point_method::improved`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{enhance}
+///     \cgalParamDescription{whether a face whose front closed is improved by swaps and smoothing}
+///     \cgalParamType{`bool`}
+///     \cgalParamDefault{`true`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{check_3d_everywhere}
+///     \cgalParamDescription{whether every candidate triangle is also checked in 3D (clearance from
+///     the front, no cut through the face's triangles), not only where the parametrization is
+///     distorted} \cgalParamType{`bool`} \cgalParamDefault{`false`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{faces_to_mesh}
+///     \cgalParamDescription{the faces to mesh; the others are reported as not meshed}
+///     \cgalParamType{a range of `std::size_t` face ids}
+///     \cgalParamDefault{all faces}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{maximum_number_of_triangles}
+///     \cgalParamDescription{the estimated triangle count above which meshing is refused with
+///     `std::length_error`} \cgalParamType{a number} \cgalParamDefault{`5e7`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{vertex_point_map}
+///     \cgalParamDescription{the output mesh's point map}
+///     \cgalParamType{a model of `WritablePropertyMap` from
+///     `boost::graph_traits<FaceGraph>::vertex_descriptor` to the mesh's point type}
+///     \cgalParamDefault{`get(CGAL::vertex_point, mesh)`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{face_patch_map}
+///     \cgalParamDescription{written: the B-rep face of each mesh face}
+///     \cgalParamType{a model of `WritablePropertyMap` from
+///     `boost::graph_traits<FaceGraph>::face_descriptor` to `std::size_t`} \cgalParamDefault{none
+///     (not written)}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{edge_is_constrained_map}
+///     \cgalParamDescription{written: whether a mesh edge lies on a B-rep edge}
+///     \cgalParamType{a model of `WritablePropertyMap` from
+///     `boost::graph_traits<FaceGraph>::edge_descriptor` to `bool`} \cgalParamDefault{none (not
+///     written)}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{vertex_brep_entity_map}
+///     \cgalParamDescription{written: the B-rep vertex, edge (with its parameter) or face (with its
+///     parameters) of each mesh vertex} \cgalParamType{a model of `WritablePropertyMap` from
+///     `boost::graph_traits<FaceGraph>::vertex_descriptor` to `Brep_entity`} \cgalParamDefault{none
+///     (not written)}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{skip_invalid_faces}
+///     \cgalParamDescription{whether faces that validation finds unfit are reported as
+///     `Face_status::invalid_brep` and the others meshed, instead of `Invalid_brep` being thrown}
+///     \cgalParamType{`bool`}
+///     \cgalParamDefault{`false`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{repair_intersections}
+///     \cgalParamDescription{whether the merged mesh is checked for intersecting triangles and
+///     repaired} \cgalParamType{`bool`} \cgalParamDefault{`true`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{maximum_repair_rounds}
+///     \cgalParamDescription{how many times the faces around intersecting triangle pairs are meshed
+///     again with the size halved there (0: the intersections are counted, not repaired)}
+///     \cgalParamType{`std::size_t`}
+///     \cgalParamDefault{`3`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{face_groups}
+///     \cgalParamDescription{each face's body (e.g. its solid): triangles of different bodies may
+///     touch, as in an assembly, and are neither counted nor repaired} \cgalParamType{a range of
+///     `std::size_t`, one per face} \cgalParamDefault{the faces joined through shared edges}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{refine_thin_faces}
+///     \cgalParamDescription{whether the size across faces narrower than it follows their width (at
+///     most twice the width across, in the size's metric) and the size along a face's boundary
+///     follows the face's own metric there (`false` keeps the size, and slivers, across thin
+///     strips)} \cgalParamType{`bool`} \cgalParamDefault{`true`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{minimum_curvature_size}
+///     \cgalParamDescription{the smallest size the concave curvature of a free-form face may ask
+///     for; an automatic size passes its own floor, so that a groove narrower than the size beside
+///     it is stepped over rather than followed by slivers} \cgalParamType{a number}
+///     \cgalParamDefault{`0` (down to a tenth of the size)}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{visitor}
+///     \cgalParamDescription{told of each step, and may stop the run}
+///     \cgalParamType{a model of `AdvancingFrontMesherVisitor`}
+///     \cgalParamDefault{`Default_mesher_visitor()` (does nothing)}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{verbose}
+///     \cgalParamDescription{whether a summary is printed to `std::cerr`}
+///     \cgalParamType{`bool`}
+///     \cgalParamDefault{`false`}
+///   \cgalParamNEnd
 /// \cgalNamedParamsEnd
-template <class BRepTraits, class Sizing, class FaceGraph,
-          class NamedParameters = parameters::Default,
+template <class BrepTraits, class Sizing, class FaceGraph,
+          class NamedParameters = parameters::Default_named_parameters,
           std::enable_if_t<!std::is_arithmetic<Sizing>::value, int> = 0>
-Mesher_result advancing_front_surface_mesh(const BRepTraits& brep, const Sizing& sizing,
-                                           FaceGraph& mesh,
-                                           const NamedParameters& np = parameters::Default()) {
+Mesher_result
+advancing_front_surface_mesh(const BrepTraits& brep, const Sizing& sizing, FaceGraph& mesh,
+                             const NamedParameters& np = parameters::default_values()) {
   using CGAL::parameters::choose_parameter;
   using CGAL::parameters::get_parameter;
   using CGAL::parameters::get_parameter_reference;
@@ -305,7 +367,7 @@ Mesher_result advancing_front_surface_mesh(const BRepTraits& brep, const Sizing&
   if (brep.number_of_faces() == 0)
     throw std::invalid_argument("the B-rep has no face to mesh");
   // The faces in id order, whatever order they were asked in: the mesh does not depend on it.
-  std::vector<typename BRepTraits::Face_index> faces;
+  std::vector<typename BrepTraits::Face_index> faces;
   if constexpr (!CGAL::parameters::is_default_parameter<NamedParameters,
                                                         internal_np::faces_to_mesh_t>::value) {
     for (std::size_t id : get_parameter(np, internal_np::faces_to_mesh)) {
@@ -313,7 +375,7 @@ Mesher_result advancing_front_surface_mesh(const BRepTraits& brep, const Sizing&
         throw std::invalid_argument("faces_to_mesh: no face " + std::to_string(id) +
                                     " (the B-rep has " + std::to_string(brep.number_of_faces()) +
                                     ")");
-      faces.push_back(typename BRepTraits::Face_index(id));
+      faces.push_back(typename BrepTraits::Face_index(id));
     }
     std::sort(faces.begin(), faces.end());
     faces.erase(std::unique(faces.begin(), faces.end()), faces.end());
@@ -325,7 +387,7 @@ Mesher_result advancing_front_surface_mesh(const BRepTraits& brep, const Sizing&
   internal::check_sizing(sizing);
   // A defect is accepted where it is below a fraction of the smallest size around it.
   Brep_validation_report validation =
-      internal::validate_faces(brep, faces, [&](const typename BRepTraits::Point_3& p) {
+      internal::validate_faces(brep, faces, [&](const typename BrepTraits::Point_3& p) {
         const double x = CGAL::to_double(p.x()), y = CGAL::to_double(p.y()),
                      z = CGAL::to_double(p.z());
         return internal::defect_acceptance *
@@ -364,14 +426,8 @@ Mesher_result advancing_front_surface_mesh(const BRepTraits& brep, const Sizing&
   Refined refined(sizing);
   refined.set_minimum_curvature_spacing(
       double(choose_parameter(get_parameter(np, internal_np::minimum_curvature_size), 0.0)));
-  using Mesher = Advancing_front_mesher<BRepTraits, Refined, Priority_t, Visitor_t>;
-  typename Mesher::Options opt;
-  opt.ideal_point = choose_parameter(get_parameter(np, internal_np::ideal_point_method),
-                                     Ideal_point_method::improved);
-  opt.enhance = choose_parameter(get_parameter(np, internal_np::enhance), true);
-  opt.check_3d_everywhere =
-      choose_parameter(get_parameter(np, internal_np::check_3d_everywhere), false);
-  Mesher mesher(brep, refined, priority, visitor, opt);
+  using Mesher = Advancing_front_mesher<BrepTraits, Refined, Priority_t, Visitor_t>;
+  Mesher mesher(brep, refined, priority, visitor, mesher_options(np));
 
   Mesher_result result;
   for (auto f : brep.faces()) {
@@ -463,10 +519,12 @@ Mesher_result advancing_front_surface_mesh(const BRepTraits& brep, const Sizing&
 }
 
 /// The same with a uniform target edge length `size`.
-template <class BRepTraits, class FaceGraph, class NamedParameters = parameters::Default>
-Mesher_result advancing_front_surface_mesh(const BRepTraits& brep, double size, FaceGraph& mesh,
-                                           const NamedParameters& np = parameters::Default()) {
-  using Kernel = typename CGAL::Kernel_traits<typename BRepTraits::Point_3>::Kernel;
+template <class BrepTraits, class FaceGraph,
+          class NamedParameters = parameters::Default_named_parameters>
+Mesher_result
+advancing_front_surface_mesh(const BrepTraits& brep, double size, FaceGraph& mesh,
+                             const NamedParameters& np = parameters::default_values()) {
+  using Kernel = typename CGAL::Kernel_traits<typename BrepTraits::Point_3>::Kernel;
   if (!(size > 0) || !std::isfinite(size)) {
     std::ostringstream os;
     os << "target edge length must be a positive number, got " << size;

@@ -11,6 +11,7 @@
 // a face's mesh depends only on that face, its boundary nodes and the size specification.
 
 #include <CGAL/Advancing_front_surface_mesher/Front_priority.h>
+#include <CGAL/Advancing_front_surface_mesher/Mesher_options.h>
 #include <CGAL/Advancing_front_surface_mesher/Mesher_result.h>
 #include <CGAL/Advancing_front_surface_mesher/Mesher_visitor.h>
 #include <CGAL/Advancing_front_surface_mesher/Sizing/Refinement_zone.h>
@@ -25,6 +26,7 @@
 #include <CGAL/Advancing_front_surface_mesher/internal/Initial_front.h>
 #include <CGAL/Advancing_front_surface_mesher/internal/Wedge_corners.h>
 
+#include <CGAL/assertions.h>
 #include <CGAL/boost/graph/Euler_operations.h>
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
@@ -73,31 +75,24 @@ struct Merged_mesh {
   std::vector<std::array<std::uint32_t, 3>> triangles;
   std::vector<std::uint32_t> triangle_face;
   std::unordered_set<std::uint64_t> brep_edges; // undirected vertex pairs lying on B-rep edges
-  static std::uint64_t edge_key(std::size_t a, std::size_t b) {
-    return a < b ? (std::uint64_t(a) << 32 | b) : (std::uint64_t(b) << 32 | a);
-  }
+  static std::uint64_t edge_key(std::size_t a, std::size_t b) { return internal::edge_key(a, b); }
 };
 
 /// \ingroup PkgAdvancingFrontSurfaceMesherRef
-/// The advancing-front surface mesher over a model of `BRepMeshingTraits_3` and of
+/// The advancing-front surface mesher over a model of `BrepMeshingTraits_3` and of
 /// `MeshSizeSpecification_3`, with a `FrontPriority` policy and a visitor.
-template <class BRepTraits, class Sizing, class Priority = Old_sides_first,
+template <class BrepTraits, class Sizing, class Priority = Old_sides_first,
           class Visitor = Default_mesher_visitor>
 class Advancing_front_mesher {
 public:
-  using Face_index = typename BRepTraits::Face_index;
-  using Geometry = internal::Face_geometry<BRepTraits, Sizing>;
+  using Face_index = typename BrepTraits::Face_index;
+  using Geometry = internal::Face_geometry<BrepTraits, Sizing>;
   using Face_mesh = internal::Face_mesh;
   using Front = std::vector<std::array<std::uint32_t, 2>>;
 
-  struct Options {
-    Ideal_point_method ideal_point = Ideal_point_method::improved;
-    bool enhance = true;
-    std::size_t max_steps = 0;        ///< per face; 0: from the face's expected triangle count
-    bool check_3d_everywhere = false; ///< the 3D check on every candidate, not only where distorted
-  };
+  using Options = Mesher_options;
 
-  Advancing_front_mesher(const BRepTraits& brep, const Sizing& sizing, const Priority& priority,
+  Advancing_front_mesher(const BrepTraits& brep, const Sizing& sizing, const Priority& priority,
                          Visitor& visitor, const Options& options)
       : m_brep(brep), m_sizing(sizing), m_priority(priority), m_visitor(visitor), m_opt(options) {}
 
@@ -139,7 +134,7 @@ public:
       t.push_back(d.t.back());
       std::vector<Vec3> points{d.points.front()};
       for (std::size_t k = 1; k + 1 < t.size(); ++k)
-        points.push_back(internal::to_vec3(m_brep.point(typename BRepTraits::Edge_index(e), t[k])));
+        points.push_back(internal::to_vec3(m_brep.point(typename BrepTraits::Edge_index(e), t[k])));
       points.push_back(d.points.back());
       d.t = std::move(t);
       d.points = std::move(points);
@@ -257,7 +252,7 @@ public:
   Front initial_front(Face_index f, Face_mesh& mesh) const {
     require_discretized();
     const Geometry g(m_brep, f, m_sizing);
-    return internal::Initial_front_builder<BRepTraits, Sizing>(g, m_num).build(mesh);
+    return internal::Initial_front_builder<BrepTraits, Sizing>(g, m_num).build(mesh);
   }
 
   /// Steps 3 and 4: triangulates the region bounded by `front` and enhances it.
@@ -278,10 +273,8 @@ public:
       rep.reason += ": their curves cross, halving the segments did not part them)";
     } else {
       // Scoped: the front's index and queues are gone before the enhancer allocates its own.
-      typename internal::Front_triangulator<Geometry, Priority, Visitor>::Options o;
-      o.method = m_opt.ideal_point;
-      o.max_steps = m_opt.max_steps;
-      o.check_3d_everywhere = m_opt.check_3d_everywhere || guarded(f);
+      Mesher_options o = m_opt;
+      o.check_3d_everywhere = o.check_3d_everywhere || guarded(f);
       internal::Front_triangulator<Geometry, Priority, Visitor> tri(g, m_priority, m_visitor, o,
                                                                     rep);
       rep.status = tri.run(mesh, front);
@@ -343,6 +336,7 @@ public:
   Merged_mesh merge(const std::vector<Face_index>& faces, const std::vector<Face_mesh>& meshes,
                     Mesher_result& result) const {
     require_discretized();
+    CGAL_precondition_msg(meshes.size() == faces.size(), "one face mesh per face");
     Merged_mesh out;
     for (auto v : m_brep.vertices()) {
       out.points.push_back(internal::to_vec3(m_brep.point(v)));
@@ -368,9 +362,14 @@ public:
       throw std::length_error("merge: more than 4 billion mesh vertices");
     for (std::size_t i = 0; i < faces.size(); ++i) {
       const Face_mesh& m = meshes[i];
+      CGAL_precondition_msg(m.boundary_nodes <= m.nodes.size(),
+                            "a face mesh's initial front is among its nodes");
       std::vector<std::size_t> id(m.nodes.size());
       for (std::size_t k = 0; k < m.nodes.size(); ++k) {
         if (k < m.boundary_nodes) {
+          // Boundary nodes are numbered once for all faces: shared edges meet by index.
+          CGAL_assertion_msg(m.nodes[k].vertex < m_num.total,
+                             "a boundary node carries its number in the boundary numbering");
           id[k] = m.nodes[k].vertex;
           continue;
         }
@@ -382,6 +381,7 @@ public:
       // Consecutive boundary nodes that are not both on a pole are B-rep edge pieces.
       const bool rev = m_brep.is_reversed(faces[i]);
       for (const internal::Triangle& t : m.triangles) {
+        CGAL_assertion(t[0] < id.size() && t[1] < id.size() && t[2] < id.size());
         std::array<std::uint32_t, 3> g{std::uint32_t(id[t[0]]), std::uint32_t(id[t[1]]),
                                        std::uint32_t(id[t[2]])};
         if (g[0] == g[1] || g[1] == g[2] || g[2] == g[0]) {
@@ -505,7 +505,7 @@ private:
   // Nodes per unit length along an edge where its faces' curvature asks for shorter triangles
   // than the size (a small fillet, a thin tube's seam): a boundary segment as long as the size
   // beside triangles a fraction of it fans slivers into the face.
-  auto density_along_faces(typename BRepTraits::Edge_index e,
+  auto density_along_faces(typename BrepTraits::Edge_index e,
                            std::vector<std::optional<Geometry>>& faces) const {
     for (auto c : m_brep.coedges(e)) {
       auto& g = faces[m_brep.face(c).id()];
@@ -529,7 +529,7 @@ private:
     };
   }
   // An edge of no face is not meshed: its ends only.
-  internal::Edge_discretization unused_edge(typename BRepTraits::Edge_index e) const {
+  internal::Edge_discretization unused_edge(typename BrepTraits::Edge_index e) const {
     const auto [t0, t1] = m_brep.parameter_range(e);
     internal::Edge_discretization d;
     d.t = {CGAL::to_double(t0), CGAL::to_double(t1)};
@@ -588,6 +588,7 @@ private:
         next += m_num.edges[e.id()].segments() - 1;
     }
     m_num.total = next;
+    CGAL_postcondition(m_num.edge_offset.size() == m_brep.number_of_edges());
   }
 
   // Calls found(face, edge, segment) for each segment of a face's initial front that crosses
@@ -599,7 +600,7 @@ private:
       std::vector<internal::Segment_source> source;
       const Geometry g(m_brep, f, m_sizing);
       const Front sides =
-          internal::Initial_front_builder<BRepTraits, Sizing>(g, m_num).build(mesh, &source);
+          internal::Initial_front_builder<BrepTraits, Sizing>(g, m_num).build(mesh, &source);
       for (std::size_t s : internal::crossing_sides(mesh.nodes, sides))
         if (source[s].edge != internal::Segment_source::none)
           found(f, source[s].edge, source[s].segment);
@@ -666,7 +667,7 @@ private:
   }
 
   // The edge's segments `k` (sorted) halved at their parameter midpoints, in one pass.
-  void split_edge_segments(typename BRepTraits::Edge_index e, const std::vector<std::size_t>& k) {
+  void split_edge_segments(typename BrepTraits::Edge_index e, const std::vector<std::size_t>& k) {
     internal::Edge_discretization& d = m_num.edges[e.id()];
     std::vector<double> t;
     std::vector<Vec3> points;
@@ -786,7 +787,7 @@ private:
 
   // Calls f(a, b) with the global node ids of each segment of B-rep edge e.
   template <class F>
-  void for_each_segment(typename BRepTraits::Edge_index e, F f) const {
+  void for_each_segment(typename BrepTraits::Edge_index e, F f) const {
     if (m_brep.is_degenerate(e))
       return;
     const std::size_t n = m_num.edges[e.id()].t.size();
@@ -836,7 +837,7 @@ private:
   // Each triangle (a, b, c) on edge ab becomes (a, mid, c) and (mid, b, c).
   void split_edge(Face_index f, Face_mesh& m, std::uint32_t a, std::uint32_t b) const {
     const Vec2 uv = 0.5 * (m.nodes[a].uv + m.nodes[b].uv);
-    const auto p = m_brep.point(f, typename BRepTraits::Point_2(uv.x(), uv.y()));
+    const auto p = m_brep.point(f, typename BrepTraits::Point_2(uv.x(), uv.y()));
     const std::uint32_t mid = std::uint32_t(m.nodes.size());
     m.nodes.push_back({uv, internal::to_vec3(p), internal::no_vertex, Vec3(0, 0, 0)});
     const std::size_t n = m.triangles.size();
@@ -871,7 +872,7 @@ public:
   double seconds_enhance() const { return m_seconds_enhance; }
 
 private:
-  const BRepTraits& m_brep;
+  const BrepTraits& m_brep;
   const Sizing& m_sizing;
   const Priority& m_priority;
   Visitor& m_visitor;

@@ -36,7 +36,7 @@ struct Coedge_tag {};
 struct Face_tag {};
 } // namespace internal
 
-/// The indices every model of `BRepMeshingTraits_3` in this package uses.
+/// The indices every model of `BrepMeshingTraits_3` in this package uses.
 using Brep_vertex_index = Brep_index<internal::Vertex_tag>;
 using Brep_edge_index = Brep_index<internal::Edge_tag>;
 using Brep_coedge_index = Brep_index<internal::Coedge_tag>;

@@ -5,7 +5,7 @@
 #ifndef CGAL_ADVANCING_FRONT_SURFACE_MESHER_BREP_VALIDATION_H
 #define CGAL_ADVANCING_FRONT_SURFACE_MESHER_BREP_VALIDATION_H
 
-// Checks that a B-rep, given through any model of BRepMeshingTraits_3, is fit to be meshed:
+// Checks that a B-rep, given through any model of BrepMeshingTraits_3, is fit to be meshed:
 // closed loops (in the topology and in each face's parameter plane), correctly oriented loops,
 // parameter curves on their edges, vertices on their curves, and at most two faces per edge.
 
@@ -397,24 +397,24 @@ private:
 /// B-rep is fit to be meshed. Gaps and deviations below `acceptance` (a length, 0 by default)
 /// pass whatever the entities' tolerances say: the mesher passes a small fraction of the
 /// smallest mesh size, below which a defect of the CAD cannot show in the mesh.
-template <class BRepTraits>
-Brep_validation_report validate_brep(const BRepTraits& traits, double acceptance = 0) {
-  return internal::Brep_validator<BRepTraits>(
-             traits, [acceptance](const typename BRepTraits::Point_3&) { return acceptance; })
+template <class BrepTraits>
+Brep_validation_report validate_brep(const BrepTraits& traits, double acceptance = 0) {
+  return internal::Brep_validator<BrepTraits>(
+             traits, [acceptance](const typename BrepTraits::Point_3&) { return acceptance; })
       .run();
 }
 
 /// As above, with an acceptance that depends on where the defect is (a fraction of the local
 /// mesh size, for a size that varies).
-template <class BRepTraits, class Acceptance>
-Brep_validation_report validate_brep_locally(const BRepTraits& traits,
+template <class BrepTraits, class Acceptance>
+Brep_validation_report validate_brep_locally(const BrepTraits& traits,
                                              const Acceptance& acceptance) {
-  return internal::Brep_validator<BRepTraits>(traits, acceptance).run();
+  return internal::Brep_validator<BrepTraits>(traits, acceptance).run();
 }
 
 /// Throws `Invalid_brep` with the whole report when validate_brep() finds a problem.
-template <class BRepTraits>
-void check_brep(const BRepTraits& traits) {
+template <class BrepTraits>
+void check_brep(const BrepTraits& traits) {
   Brep_validation_report r = validate_brep(traits);
   if (!r.is_valid())
     throw Invalid_brep(std::move(r));

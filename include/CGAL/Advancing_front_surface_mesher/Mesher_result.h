@@ -117,7 +117,39 @@ struct Face_report {
   std::size_t fallback_sides = 0;
   std::size_t fallback_nodes = 0;
   Ideal_point_statistics ideal_point;
+  /// Where and why the advancing front stopped short of closing, as data (`reason` says the
+  /// same in words): the rule that stopped it, the sides left open then, and for a stall the
+  /// start of the first open side in the parameter plane and in 3D.
+  struct Stall {
+    enum Rule {
+      none,              ///< the front closed, or was not run
+      no_valid_triangle, ///< a whole pass over the open sides formed no triangle
+      step_budget,       ///< more steps than the face's expected triangle count allows
+      work_budget,       ///< more candidate tests than the step budget allows
+      too_few_sides      ///< the initial front has fewer than three sides
+    } rule = none;
+    std::size_t open_sides = 0;
+    bool located = false; ///< whether `uv` and `point` are set
+    std::array<double, 2> uv{};
+    std::array<double, 3> point{};
+  } stall;
 };
+
+inline const char* to_string(Face_report::Stall::Rule r) {
+  switch (r) {
+  case Face_report::Stall::none:
+    return "none";
+  case Face_report::Stall::no_valid_triangle:
+    return "no valid triangle";
+  case Face_report::Stall::step_budget:
+    return "step budget";
+  case Face_report::Stall::work_budget:
+    return "work budget";
+  case Face_report::Stall::too_few_sides:
+    return "too few sides";
+  }
+  return "unknown";
+}
 
 /// Two faces at fault in the CAD itself, found where their meshes cut each other and no finer
 /// mesh can mend it: their surfaces cross inside both faces, or one lies on the other (a face

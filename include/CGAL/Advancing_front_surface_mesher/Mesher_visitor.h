@@ -24,8 +24,9 @@ struct Default_mesher_visitor {
   void on_triangle_created(FaceIndex, std::size_t, std::size_t, std::size_t) {}
   template <class FaceIndex>
   void on_front_size(FaceIndex, std::size_t /*step*/, std::size_t /*number_of_sides*/) {}
-  template <class FaceIndex, class Status>
-  void on_face_finished(FaceIndex, const Status&) {}
+  /// With the face's `Face_report`.
+  template <class FaceIndex, class Report>
+  void on_face_finished(FaceIndex, const Report&) {}
   void on_stage_finished(const char* /*stage*/, double /*seconds*/) {}
   /// Polled between faces and between front steps: returning true stops the mesher cleanly.
   bool stop_requested() const { return false; }

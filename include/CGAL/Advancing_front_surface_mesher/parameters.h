@@ -35,10 +35,14 @@ enum minimum_curvature_size_t { minimum_curvature_size };
 
 namespace parameters {
 
-using Default = CGAL::parameters::Default_named_parameters;
+// CGAL's: a call without named parameters passes `parameters::default_values()`.
+using CGAL::parameters::Default_named_parameters;
+using CGAL::parameters::default_values;
+/// Deprecated: `CGAL::Default` is another thing; use `Default_named_parameters`.
+using Default [[deprecated("use parameters::Default_named_parameters")]] = Default_named_parameters;
 
 #define CGAL_AFSM_NAMED_PARAMETER(NAME)                                                            \
-  template <class T, class Base = Default>                                                         \
+  template <class T, class Base = Default_named_parameters>                                        \
   CGAL::Named_function_parameters<T, internal_np::NAME##_t, Base> NAME(                            \
       const T& value, const Base& base = Base()) {                                                 \
     return CGAL::Named_function_parameters<T, internal_np::NAME##_t, Base>(value, base);           \

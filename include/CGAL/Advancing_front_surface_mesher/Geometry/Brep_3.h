@@ -24,7 +24,7 @@ namespace Advancing_front_surface_mesher {
 
 /// A boundary representation built from native curves and surfaces.
 ///
-/// Conventions (the same for every model of `BRepMeshingTraits_3`):
+/// Conventions (the same for every model of `BrepMeshingTraits_3`):
 /// - an edge has a parameter range [t_min, t_max], runs from its source vertex (at t_min) to its
 ///   target vertex (at t_max), and has a 3D curve unless it is degenerate (a pole);
 /// - a coedge is one use of an edge by a face: it carries the edge's parameter curve on that

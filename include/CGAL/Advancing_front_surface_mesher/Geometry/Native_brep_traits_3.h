@@ -6,6 +6,7 @@
 #define CGAL_ADVANCING_FRONT_SURFACE_MESHER_GEOMETRY_NATIVE_BREP_TRAITS_3_H
 
 #include <CGAL/Advancing_front_surface_mesher/Geometry/Brep_3.h>
+#include <CGAL/Advancing_front_surface_mesher/Geometry/internal/Brep_topology.h>
 #include <CGAL/Advancing_front_surface_mesher/Geometry/internal/Brep_traits_types.h>
 #include <CGAL/Advancing_front_surface_mesher/Utility/internal/Index_range.h>
 
@@ -20,83 +21,19 @@ namespace CGAL {
 namespace Advancing_front_surface_mesher {
 
 /// \ingroup PkgAdvancingFrontSurfaceMesherRef
-/// The model of `BRepMeshingTraits_3` over a native `Brep_3`. It refers to the B-rep, which must
+/// The model of `BrepMeshingTraits_3` over a native `Brep_3`. It refers to the B-rep, which must
 /// outlive it, and converts between the native Eigen coordinates and the kernel's points.
-/// \cgalModels{BRepMeshingTraits_3}
+/// \cgalModels{BrepMeshingTraits_3}
 template <class Kernel = CGAL::Exact_predicates_inexact_constructions_kernel>
-class Native_brep_traits_3 : public internal::Brep_traits_types<Kernel> {
-  using Base = internal::Brep_traits_types<Kernel>;
-
+class Native_brep_traits_3 : public internal::Brep_traits_types<Kernel>,
+                             public internal::Brep_topology {
 public:
-  using Base::to_point;
-  using Base::to_point2;
-  using Base::to_vec;
-  using Base::to_vector;
-  using typename Base::Coedge_index;
-  using typename Base::Coedge_range;
-  using typename Base::Curve_evaluation;
-  using typename Base::Curve_projection;
-  using typename Base::Edge_index;
-  using typename Base::Edge_range;
-  using typename Base::Face_index;
-  using typename Base::Face_range;
-  using typename Base::FT;
-  using typename Base::Point_2;
-  using typename Base::Point_3;
-  using typename Base::Surface_evaluation;
-  using typename Base::Surface_projection;
-  using typename Base::Vector_2;
-  using typename Base::Vector_3;
-  using typename Base::Vertex_index;
-  using typename Base::Vertex_range;
+  CGAL_AFSM_BREP_TRAITS_TYPES(Kernel)
 
-  explicit Native_brep_traits_3(const Brep_3& brep) : m_b(&brep) {}
+  explicit Native_brep_traits_3(const Brep_3& brep) : m_b(&brep) { read_topology(); }
   /// The traits refer to the B-rep: a temporary one would be gone before the first query.
   explicit Native_brep_traits_3(const Brep_3&&) = delete;
   const Brep_3& brep() const { return *m_b; }
-
-  // Topology
-  Vertex_range vertices() const { return Vertex_range(m_b->number_of_vertices()); }
-  Edge_range edges() const { return Edge_range(m_b->number_of_edges()); }
-  Face_range faces() const { return Face_range(m_b->number_of_faces()); }
-  std::size_t number_of_vertices() const { return m_b->number_of_vertices(); }
-  std::size_t number_of_edges() const { return m_b->number_of_edges(); }
-  std::size_t number_of_faces() const { return m_b->number_of_faces(); }
-
-  std::size_t number_of_loops(Face_index f) const { return m_b->face(f).loops.size(); }
-  const Coedge_range& loop(Face_index f, std::size_t i) const { return m_b->face(f).loops.at(i); }
-  const Coedge_range& coedges(Edge_index e) const { return m_b->edge(e).coedges; }
-  Edge_index edge(Coedge_index c) const { return m_b->coedge(c).edge; }
-  Face_index face(Coedge_index c) const { return m_b->coedge(c).face; }
-  bool is_reversed(Coedge_index c) const { return m_b->coedge(c).reversed; }
-  /// The vertex the loop leaves from along this coedge, and the one it arrives at.
-  Vertex_index start_vertex(Coedge_index c) const {
-    const auto& ce = m_b->coedge(c);
-    return ce.reversed ? m_b->edge(ce.edge).target : m_b->edge(ce.edge).source;
-  }
-  Vertex_index end_vertex(Coedge_index c) const {
-    const auto& ce = m_b->coedge(c);
-    return ce.reversed ? m_b->edge(ce.edge).source : m_b->edge(ce.edge).target;
-  }
-  /// The other use of a seam edge by the same face, if this coedge is on a seam.
-  std::optional<Coedge_index> seam_mate(Coedge_index c) const {
-    const auto& ce = m_b->coedge(c);
-    for (Coedge_index o : m_b->edge(ce.edge).coedges)
-      if (o != c && m_b->coedge(o).face == ce.face)
-        return o;
-    return std::nullopt;
-  }
-  bool is_seam(Coedge_index c) const { return seam_mate(c).has_value(); }
-  bool is_seam(Edge_index e, Face_index f) const {
-    int n = 0;
-    for (Coedge_index o : m_b->edge(e).coedges)
-      n += m_b->coedge(o).face == f;
-    return n >= 2;
-  }
-  bool is_degenerate(Edge_index e) const { return !m_b->edge(e).curve.has_value(); }
-  Vertex_index source(Edge_index e) const { return m_b->edge(e).source; }
-  Vertex_index target(Edge_index e) const { return m_b->edge(e).target; }
-  bool is_reversed(Face_index f) const { return m_b->face(f).reversed; }
 
   // Vertices
   Point_3 point(Vertex_index v) const { return to_point(m_b->vertex(v).point); }
@@ -199,6 +136,25 @@ public:
 
 private:
   using AFSM_projection = Advancing_front_surface_mesher::Surface_projection;
+
+  // The B-rep's topology, copied once into the table the queries read: coedges in their order
+  // in the B-rep, so that their indices and each edge's list of uses are the B-rep's.
+  void read_topology() {
+    set_number_of_vertices(m_b->number_of_vertices());
+    for (std::size_t i = 0; i < m_b->number_of_edges(); ++i) {
+      const Brep_3::Edge& ed = m_b->edge(Edge_index(i));
+      add_topology_edge(ed.source, ed.target, !ed.curve.has_value());
+    }
+    for (std::size_t i = 0; i < m_b->number_of_faces(); ++i)
+      add_topology_face(m_b->face(Face_index(i)).reversed);
+    for (std::size_t i = 0; i < m_b->number_of_coedges(); ++i) {
+      const Brep_3::Coedge& ce = m_b->coedge(Coedge_index(i));
+      add_topology_coedge(ce.edge, ce.face, ce.reversed);
+    }
+    for (std::size_t i = 0; i < m_b->number_of_faces(); ++i)
+      for (const auto& loop : m_b->face(Face_index(i)).loops)
+        add_topology_loop(Face_index(i), loop);
+  }
 
   const Surface& surface(Face_index f) const { return *m_b->face(f).surface; }
 

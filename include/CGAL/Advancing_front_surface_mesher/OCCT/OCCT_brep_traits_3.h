@@ -5,12 +5,13 @@
 #ifndef CGAL_ADVANCING_FRONT_SURFACE_MESHER_OCCT_OCCT_BREP_TRAITS_3_H
 #define CGAL_ADVANCING_FRONT_SURFACE_MESHER_OCCT_OCCT_BREP_TRAITS_3_H
 
-// The model of BRepMeshingTraits_3 over an OpenCASCADE shape: faces, edges and vertices indexed
+// The model of BrepMeshingTraits_3 over an OpenCASCADE shape: faces, edges and vertices indexed
 // once (TopTools_IndexedMapOfShape), loops read from the FORWARD-oriented face so that the face
 // lies on the left of every parameter curve (OpenCASCADE's convention, and ours), the original
 // orientation kept as `is_reversed(f)`. Evaluations go to the Geom curves and surfaces;
 // projection, arc length and its inverse reuse the package's generic algorithms.
 
+#include <CGAL/Advancing_front_surface_mesher/Geometry/internal/Brep_topology.h>
 #include <CGAL/Advancing_front_surface_mesher/Geometry/internal/Brep_traits_types.h>
 #include <CGAL/Advancing_front_surface_mesher/Geometry/internal/Curve_algorithms.h>
 #include <CGAL/Advancing_front_surface_mesher/Utility/internal/Index_range.h>
@@ -183,34 +184,13 @@ inline const char* occt_curve_type(const Handle(Geom_Curve) & c) {
 } // namespace internal
 
 /// \ingroup PkgAdvancingFrontSurfaceMesherRef
-/// The model of `BRepMeshingTraits_3` over a `TopoDS_Shape`.
-/// \cgalModels{BRepMeshingTraits_3}
+/// The model of `BrepMeshingTraits_3` over a `TopoDS_Shape`.
+/// \cgalModels{BrepMeshingTraits_3}
 template <class Kernel = CGAL::Exact_predicates_inexact_constructions_kernel>
-class OCCT_brep_traits_3 : public internal::Brep_traits_types<Kernel> {
-  using Base = internal::Brep_traits_types<Kernel>;
-
+class OCCT_brep_traits_3 : public internal::Brep_traits_types<Kernel>,
+                           public internal::Brep_topology {
 public:
-  using Base::to_point;
-  using Base::to_point2;
-  using Base::to_vec;
-  using Base::to_vector;
-  using typename Base::Coedge_index;
-  using typename Base::Coedge_range;
-  using typename Base::Curve_evaluation;
-  using typename Base::Curve_projection;
-  using typename Base::Edge_index;
-  using typename Base::Edge_range;
-  using typename Base::Face_index;
-  using typename Base::Face_range;
-  using typename Base::FT;
-  using typename Base::Point_2;
-  using typename Base::Point_3;
-  using typename Base::Surface_evaluation;
-  using typename Base::Surface_projection;
-  using typename Base::Vector_2;
-  using typename Base::Vector_3;
-  using typename Base::Vertex_index;
-  using typename Base::Vertex_range;
+  CGAL_AFSM_BREP_TRAITS_TYPES(Kernel)
 
   /// Indexes the faces, edges and vertices of `shape`. Throws `std::invalid_argument` naming
   /// the face when one has no surface or no parameter curve for one of its edges.
@@ -218,6 +198,7 @@ public:
     TopExp::MapShapes(shape, TopAbs_VERTEX, m_vmap);
     TopExp::MapShapes(shape, TopAbs_EDGE, m_emap);
     TopExp::MapShapes(shape, TopAbs_FACE, m_fmap);
+    set_number_of_vertices(std::size_t(m_vmap.Extent()));
     for (int i = 1; i <= m_vmap.Extent(); ++i)
       m_vertices.push_back({internal::to_vec(BRep_Tool::Pnt(TopoDS::Vertex(m_vmap(i)))),
                             BRep_Tool::Tolerance(TopoDS::Vertex(m_vmap(i)))});
@@ -231,48 +212,6 @@ public:
     }
   }
 
-  // Topology
-  Vertex_range vertices() const { return Vertex_range(m_vertices.size()); }
-  Edge_range edges() const { return Edge_range(m_edges.size()); }
-  Face_range faces() const { return Face_range(m_faces.size()); }
-  std::size_t number_of_vertices() const { return m_vertices.size(); }
-  std::size_t number_of_edges() const { return m_edges.size(); }
-  std::size_t number_of_faces() const { return m_faces.size(); }
-  std::size_t number_of_loops(Face_index f) const { return m_faces[f.id()].loops.size(); }
-  const Coedge_range& loop(Face_index f, std::size_t i) const {
-    return m_faces[f.id()].loops.at(i);
-  }
-  const Coedge_range& coedges(Edge_index e) const { return m_edges[e.id()].uses; }
-  Edge_index edge(Coedge_index c) const { return m_coedges[c.id()].edge; }
-  Face_index face(Coedge_index c) const { return m_coedges[c.id()].face; }
-  bool is_reversed(Coedge_index c) const { return m_coedges[c.id()].reversed; }
-  Vertex_index start_vertex(Coedge_index c) const {
-    const auto& ce = m_coedges[c.id()];
-    return ce.reversed ? m_edges[ce.edge.id()].target : m_edges[ce.edge.id()].source;
-  }
-  Vertex_index end_vertex(Coedge_index c) const {
-    const auto& ce = m_coedges[c.id()];
-    return ce.reversed ? m_edges[ce.edge.id()].source : m_edges[ce.edge.id()].target;
-  }
-  std::optional<Coedge_index> seam_mate(Coedge_index c) const {
-    const auto& ce = m_coedges[c.id()];
-    for (Coedge_index o : m_edges[ce.edge.id()].uses)
-      if (o != c && m_coedges[o.id()].face == ce.face)
-        return o;
-    return std::nullopt;
-  }
-  bool is_seam(Coedge_index c) const { return seam_mate(c).has_value(); }
-  bool is_seam(Edge_index e, Face_index f) const {
-    int n = 0;
-    for (Coedge_index o : m_edges[e.id()].uses)
-      n += m_coedges[o.id()].face == f;
-    return n >= 2;
-  }
-  bool is_degenerate(Edge_index e) const { return m_edges[e.id()].degenerate; }
-  Vertex_index source(Edge_index e) const { return m_edges[e.id()].source; }
-  Vertex_index target(Edge_index e) const { return m_edges[e.id()].target; }
-  bool is_reversed(Face_index f) const { return m_faces[f.id()].reversed; }
-
   // Vertices
   Point_3 point(Vertex_index v) const { return to_point(m_vertices[v.id()].point); }
   FT tolerance(Vertex_index v) const { return m_vertices[v.id()].tolerance; }
@@ -284,8 +223,8 @@ public:
   FT tolerance(Edge_index e) const { return m_edges[e.id()].tolerance; }
   Curve_evaluation evaluate(Edge_index e, FT t, int order = 0) const {
     const auto& ed = m_edges[e.id()];
-    if (ed.degenerate)
-      return {point(ed.source), Vector_3(0, 0, 0), Vector_3(0, 0, 0)};
+    if (is_degenerate(e))
+      return {point(source(e)), Vector_3(0, 0, 0), Vector_3(0, 0, 0)};
     const Curve_derivatives<3> d = ed.view.evaluate(t, order);
     return {to_point(d.point), to_vector(d.d1), to_vector(d.d2)};
   }
@@ -293,23 +232,23 @@ public:
   Curve_projection project(Edge_index e, const Point_3& p,
                            std::optional<FT> hint = std::nullopt) const {
     const auto& ed = m_edges[e.id()];
-    if (ed.degenerate)
-      return {true, hint ? ed.view.range.clamp(*hint) : ed.view.range.min, point(ed.source),
-              (to_vec(p) - m_vertices[ed.source.id()].point).norm()};
+    if (is_degenerate(e))
+      return {true, hint ? ed.view.range.clamp(*hint) : ed.view.range.min, point(source(e)),
+              (to_vec(p) - m_vertices[source(e).id()].point).norm()};
     const auto r = internal::project_on_curve<3>(ed.view, to_vec(p), hint);
     return {r.success, r.parameter, to_point(r.point), r.distance};
   }
   FT arc_length(Edge_index e, FT t0, FT t1) const {
     const auto& ed = m_edges[e.id()];
-    return ed.degenerate ? FT(0) : internal::arc_length(ed.view, t0, t1);
+    return is_degenerate(e) ? FT(0) : internal::arc_length(ed.view, t0, t1);
   }
   FT parameter_at_arc_length(Edge_index e, FT t0, FT s) const {
     const auto& ed = m_edges[e.id()];
-    return ed.degenerate ? t0 : internal::parameter_at_arc_length(ed.view, t0, s);
+    return is_degenerate(e) ? t0 : internal::parameter_at_arc_length(ed.view, t0, s);
   }
   std::string curve_type(Edge_index e) const {
     const auto& ed = m_edges[e.id()];
-    return ed.degenerate ? "degenerate" : internal::occt_curve_type(ed.view.c);
+    return is_degenerate(e) ? "degenerate" : internal::occt_curve_type(ed.view.c);
   }
 
   // Parameter curves
@@ -342,7 +281,7 @@ public:
   Point_3 point(Face_index f, const Point_2& uv) const { return evaluate(f, uv, 0).point; }
   Vector_3 normal(Face_index f, const Point_2& uv) const {
     const Vec3 n = internal::natural_normal(m_faces[f.id()].view, Vec2(uv.x(), uv.y()));
-    return to_vector(m_faces[f.id()].reversed ? Vec3(-n) : n);
+    return to_vector(is_reversed(f) ? Vec3(-n) : n);
   }
   Surface_projection project(Face_index f, const Point_3& p,
                              std::optional<Point_2> hint = std::nullopt) const {
@@ -371,53 +310,44 @@ private:
     Vec3 point;
     double tolerance;
   };
+  // The geometry of each entity, by index; the topology is Brep_topology's. An edge without a
+  // curve (`view.c` null) is degenerate: its image is its vertex.
   struct Edge {
     internal::Occt_curve_view view;
-    Vertex_index source, target;
-    bool degenerate;
     double tolerance;
-    std::vector<Coedge_index> uses;
   };
   struct Coedge {
-    Edge_index edge;
-    Face_index face;
-    bool reversed;
     Handle(Geom2d_Curve) pcurve;
   };
   struct Face {
     TopoDS_Face face;
     internal::Occt_surface_view view;
-    bool reversed;
     double tolerance, u_period, v_period;
-    std::vector<std::vector<Coedge_index>> loops;
   };
 
   void add_edge(const TopoDS_Edge& e, std::size_t id) {
     Edge ed;
     double t0 = 0, t1 = 0;
-    ed.degenerate = BRep_Tool::Degenerated(e);
     BRep_Tool::Range(e, t0, t1);
-    if (!ed.degenerate) {
+    // An edge without a 3D curve only exists on its faces: degenerate, like a pole's.
+    if (!BRep_Tool::Degenerated(e)) {
       double f, l;
       ed.view.c = BRep_Tool::Curve(e, f, l);
-      if (ed.view.c.IsNull())
-        ed.degenerate = true; // an edge without a 3D curve only exists on its faces
     }
     ed.view.range = {t0, t1};
     TopoDS_Vertex v0, v1;
     TopExp::Vertices(e, v0, v1);
     if (v0.IsNull() || v1.IsNull())
       throw std::invalid_argument("edge " + std::to_string(id) + ": no end vertex");
-    ed.source = Vertex_index(m_vmap.FindIndex(v0) - 1);
-    ed.target = Vertex_index(m_vmap.FindIndex(v1) - 1);
     ed.tolerance = BRep_Tool::Tolerance(e);
+    add_topology_edge(Vertex_index(m_vmap.FindIndex(v0) - 1),
+                      Vertex_index(m_vmap.FindIndex(v1) - 1), ed.view.c.IsNull());
     m_edges.push_back(std::move(ed));
   }
 
   void add_face(const TopoDS_Face& original, std::size_t id) {
     Face fc;
     fc.face = original;
-    fc.reversed = original.Orientation() == TopAbs_REVERSED;
     const TopoDS_Face f = TopoDS::Face(original.Oriented(TopAbs_FORWARD));
     fc.view.s = BRep_Tool::Surface(f);
     if (fc.view.s.IsNull())
@@ -430,7 +360,8 @@ private:
     fc.u_period = fc.view.u_periodic ? fc.view.s->UPeriod() : 0;
     fc.v_period = fc.view.v_periodic ? fc.view.s->VPeriod() : 0;
     fc.tolerance = BRep_Tool::Tolerance(f);
-    const Face_index fi(m_faces.size());
+    const Face_index fi = add_topology_face(original.Orientation() == TopAbs_REVERSED);
+    CGAL_assertion(fi.id() == m_faces.size());
     // BRepTools picks the wire of the largest box: on a closed surface (a sphere bounded by its
     // seam and poles, with a hole as large as the face) that may be a hole. ShapeAnalysis picks
     // the wire that its orientation makes the outer one.
@@ -465,18 +396,22 @@ private:
                                 " from the edge, now " +
                                 std::to_string(deviation(m_edges[ei], fc, pc)) + ")");
         }
-        const Coedge_index c(m_coedges.size());
-        m_coedges.push_back({Edge_index(ei), fi, e.Orientation() == TopAbs_REVERSED, pc});
-        m_edges[ei].uses.push_back(c);
-        loop.push_back(c);
+        loop.push_back(add_coedge(Edge_index(ei), fi, e.Orientation() == TopAbs_REVERSED, pc));
       }
       if (!loop.empty()) {
-        drop_spikes(fi, fc.loops.size(), loop);
+        drop_spikes(fi, number_of_loops(fi), loop);
         close_pole_gaps(fc, fi, loop);
-        fc.loops.push_back(std::move(loop));
+        add_topology_loop(fi, std::move(loop));
       }
     }
     m_faces.push_back(std::move(fc));
+  }
+
+  Coedge_index add_coedge(Edge_index e, Face_index f, bool reversed, Handle(Geom2d_Curve) pc) {
+    const Coedge_index c = add_topology_coedge(e, f, reversed);
+    CGAL_assertion(c.id() == m_coedges.size());
+    m_coedges.push_back({pc});
+    return c;
   }
 
   // Some writers store an edge's 3D curve that leaves the faces it bounds (a hook at a vertex,
@@ -485,18 +420,19 @@ private:
   // curves' images, at the same parameters, listed in repairs().
   void rebuild_curve_from_faces(Edge_index e) {
     Edge& ed = m_edges[e.id()];
-    if (ed.degenerate || ed.uses.empty())
+    const Coedge_range& uses = coedges(e);
+    if (is_degenerate(e) || uses.empty())
       return;
     constexpr int n = edge_samples;
     Handle(TColgp_HArray1OfPnt) mean = new TColgp_HArray1OfPnt(1, n + 1);
     Handle(TColStd_HArray1OfReal) ts = new TColStd_HArray1OfReal(1, n + 1);
-    std::vector<Vec3> images(ed.uses.size());
+    std::vector<Vec3> images(uses.size());
     double off = 0, spread = 0, length = 0;
     for (int k = 0; k <= n; ++k) {
       const double t = ed.view.range.min + ed.view.range.length() * k / n;
       Vec3 m = Vec3::Zero();
       for (std::size_t u = 0; u < images.size(); ++u)
-        m += images[u] = image(ed.uses[u], t);
+        m += images[u] = image(uses[u], t);
       m /= double(images.size());
       for (const Vec3& q : images)
         spread = std::max(spread, (q - m).norm());
@@ -509,7 +445,7 @@ private:
     }
     // The images must agree with each other far better than with the curve, and end at the
     // edge's vertices: then they, not the curve, are what the faces meet along.
-    const bool ends = ends_at_vertices(ed, mean->Value(1), mean->Value(n + 1));
+    const bool ends = ends_at_vertices(e, mean->Value(1), mean->Value(n + 1));
     if (!(off > 1e-2 * length) || !(off > 4 * spread) || !ends)
       return;
     try {
@@ -528,17 +464,17 @@ private:
   }
 
   Vec3 image(Coedge_index c, double t) const {
-    const Coedge& ce = m_coedges[c.id()];
-    const gp_Pnt2d uv = ce.pcurve->Value(t);
-    return internal::to_vec(m_faces[ce.face.id()].view.s->Value(uv.X(), uv.Y()));
+    const gp_Pnt2d uv = m_coedges[c.id()].pcurve->Value(t);
+    return internal::to_vec(m_faces[face(c).id()].view.s->Value(uv.X(), uv.Y()));
   }
 
-  bool ends_at_vertices(const Edge& ed, const gp_Pnt& a, const gp_Pnt& b) const {
+  bool ends_at_vertices(Edge_index e, const gp_Pnt& a, const gp_Pnt& b) const {
     const auto near = [&](const gp_Pnt& p, Vertex_index v) {
       const Vertex& vx = m_vertices[v.id()];
-      return (internal::to_vec(p) - vx.point).norm() <= std::max(vx.tolerance, ed.tolerance);
+      return (internal::to_vec(p) - vx.point).norm() <=
+             std::max(vx.tolerance, m_edges[e.id()].tolerance);
     };
-    return near(a, ed.source) && near(b, ed.target);
+    return near(a, source(e)) && near(b, target(e));
   }
 
   // A stretch of a loop that leaves a vertex and comes back to it without leaving the vertex's
@@ -580,7 +516,7 @@ private:
         kept.push_back(loop[i]);
         continue;
       }
-      auto& uses = m_edges[edge(loop[i]).id()].uses;
+      auto& uses = edge_coedges(edge(loop[i]));
       uses.erase(std::remove(uses.begin(), uses.end(), loop[i]), uses.end());
     }
     loop = std::move(kept);
@@ -590,7 +526,7 @@ private:
   // a point, but it spans its pole in the parameter plane.
   bool within(Edge_index e, const Vec3& p, double r) const {
     const Edge& ed = m_edges[e.id()];
-    if (ed.degenerate)
+    if (is_degenerate(e))
       return false;
     for (int k = 0; k <= 8; ++k) {
       const gp_Pnt q = ed.view.c->Value(ed.view.range.min + ed.view.range.length() * k / 8);
@@ -601,9 +537,8 @@ private:
   }
 
   gp_Pnt2d loop_end(Coedge_index c, bool at_start) const {
-    const Coedge& ce = m_coedges[c.id()];
-    const auto& r = m_edges[ce.edge.id()].view.range;
-    return ce.pcurve->Value(ce.reversed == at_start ? r.max : r.min);
+    const auto& r = m_edges[edge(c).id()].view.range;
+    return m_coedges[c.id()].pcurve->Value(is_reversed(c) == at_start ? r.max : r.min);
   }
 
   // Some CAD writers leave out the degenerate edge where a loop passes through a pole of its
@@ -622,17 +557,15 @@ private:
         continue;
       Edge ed;
       ed.view.range = {0, gap};
-      ed.source = ed.target = v;
-      ed.degenerate = true;
       ed.tolerance = m_vertices[v.id()].tolerance;
-      const Edge_index ei(m_edges.size());
-      const Coedge_index ci(m_coedges.size());
-      ed.uses.push_back(ci);
+      const Edge_index ei = add_topology_edge(v, v, true);
+      CGAL_assertion(ei.id() == m_edges.size());
       m_edges.push_back(std::move(ed));
-      m_coedges.push_back({ei, fi, false, new Geom2d_Line(a, gp_Dir2d(b.XY() - a.XY()))});
+      const Coedge_index ci =
+          add_coedge(ei, fi, false, new Geom2d_Line(a, gp_Dir2d(b.XY() - a.XY())));
       loop.insert(loop.begin() + std::ptrdiff_t(i) + 1, ci);
       m_repairs.push_back("face " + std::to_string(fi.id()) + " loop " +
-                          std::to_string(fc.loops.size()) + ": degenerate edge " +
+                          std::to_string(number_of_loops(fi)) + ": degenerate edge " +
                           std::to_string(ei.id()) + " added at vertex " + std::to_string(v.id()) +
                           ", where the loop passes through a pole of its surface (a jump of " +
                           std::to_string(gap) + " in the parameter plane)");
@@ -693,7 +626,7 @@ private:
   // it lies closer.
   static Handle(Geom2d_Curve)
       better_parameter_curve(const Edge& ed, const Face& fc, const Handle(Geom2d_Curve) & pc) {
-    if (ed.degenerate || ed.view.c.IsNull())
+    if (ed.view.c.IsNull())
       return pc;
     const double tol = 10 * std::max(ed.tolerance, fc.tolerance);
     const double off = deviation(ed, fc, pc);
@@ -738,33 +671,34 @@ private:
   // curve when that lies four times closer, listed in repairs().
   void mend_stray_parameter_curve(Edge_index e) {
     const Edge& ed = m_edges[e.id()];
-    if (ed.degenerate || ed.view.c.IsNull() || ed.uses.size() < 2)
+    const Coedge_range& uses = coedges(e);
+    if (ed.view.c.IsNull() || uses.size() < 2)
       return;
     std::size_t worst = 0;
     double worst_off = -1, others = 0;
-    for (std::size_t k = 0; k < ed.uses.size(); ++k) {
-      const Coedge& ce = m_coedges[ed.uses[k].id()];
-      const double d = deviation(ed, m_faces[ce.face.id()], ce.pcurve);
+    for (std::size_t k = 0; k < uses.size(); ++k) {
+      const double d = deviation(ed, m_faces[face(uses[k]).id()], m_coedges[uses[k].id()].pcurve);
       others = std::max(others, std::min(d, worst_off));
       if (d > worst_off) {
         worst = k;
         worst_off = d;
       }
     }
-    const Coedge_index c = ed.uses[worst];
+    const Coedge_index c = uses[worst];
     const double length = internal::arc_length(ed.view, ed.view.range.min, ed.view.range.max);
     if (!(worst_off > 1e-2 * length) || !(worst_off > 4 * others) || is_seam(c))
       return;
     Coedge& ce = m_coedges[c.id()];
+    const Face& fc = m_faces[face(c).id()];
     const Handle(Geom2d_Curve) pc =
-        closer_parameter_curve(ed, m_faces[ce.face.id()], ce.pcurve, worst_off / 4, worst_off / 40);
+        closer_parameter_curve(ed, fc, ce.pcurve, worst_off / 4, worst_off / 40);
     if (pc == ce.pcurve)
       return;
-    m_repairs.push_back("face " + std::to_string(ce.face.id()) + " edge " + std::to_string(e.id()) +
+    m_repairs.push_back("face " + std::to_string(face(c).id()) + " edge " + std::to_string(e.id()) +
                         ": parameter curve rebuilt from the edge's curve (it strayed " +
                         std::to_string(worst_off) + " from it, the edge's other faces " +
-                        std::to_string(others) + "; now " +
-                        std::to_string(deviation(ed, m_faces[ce.face.id()], pc)) + ")");
+                        std::to_string(others) + "; now " + std::to_string(deviation(ed, fc, pc)) +
+                        ")");
     ce.pcurve = pc;
   }
 

@@ -24,16 +24,16 @@ namespace CGAL {
 namespace Advancing_front_surface_mesher {
 namespace internal {
 
-template <class BRepTraits>
+template <class BrepTraits>
 struct Coincident_edge_pair {
-  typename BRepTraits::Edge_index a, b; ///< a bounds the first face, b the second
+  typename BrepTraits::Edge_index a, b; ///< a bounds the first face, b the second
   double distance = 0;                  ///< the largest distance found between the curves
 };
 
-template <class BRepTraits>
-std::vector<typename BRepTraits::Edge_index> face_edges(const BRepTraits& brep,
-                                                        typename BRepTraits::Face_index f) {
-  std::vector<typename BRepTraits::Edge_index> out;
+template <class BrepTraits>
+std::vector<typename BrepTraits::Edge_index> face_edges(const BrepTraits& brep,
+                                                        typename BrepTraits::Face_index f) {
+  std::vector<typename BrepTraits::Edge_index> out;
   for (std::size_t i = 0; i < brep.number_of_loops(f); ++i)
     for (const auto& c : brep.loop(f, i)) {
       const auto e = brep.edge(c);
@@ -45,9 +45,9 @@ std::vector<typename BRepTraits::Edge_index> face_edges(const BRepTraits& brep,
 
 /// The largest distance from a few points along edge `a` to edge `b`'s curve (infinite where a
 /// point has no foot on it).
-template <class BRepTraits>
-double curve_deviation(const BRepTraits& brep, typename BRepTraits::Edge_index a,
-                       typename BRepTraits::Edge_index b) {
+template <class BrepTraits>
+double curve_deviation(const BrepTraits& brep, typename BrepTraits::Edge_index a,
+                       typename BrepTraits::Edge_index b) {
   const auto range = brep.parameter_range(a);
   const double t0 = CGAL::to_double(range.first), t1 = CGAL::to_double(range.second);
   double worst = 0;
@@ -60,9 +60,9 @@ double curve_deviation(const BRepTraits& brep, typename BRepTraits::Edge_index a
   return worst;
 }
 
-template <class BRepTraits>
-bool same_ends(const BRepTraits& brep, typename BRepTraits::Edge_index a,
-               typename BRepTraits::Edge_index b, double eps) {
+template <class BrepTraits>
+bool same_ends(const BrepTraits& brep, typename BrepTraits::Edge_index a,
+               typename BrepTraits::Edge_index b, double eps) {
   const auto near = [&](auto v, auto w) {
     return CGAL::to_double(CGAL::squared_distance(brep.point(v), brep.point(w))) <= eps * eps;
   };
@@ -73,10 +73,10 @@ bool same_ends(const BRepTraits& brep, typename BRepTraits::Edge_index a,
 /// An edge of face f and an edge of face g, neither bounding both faces, whose curves lie within
 /// `eps` (or twice the larger of their tolerances) of one another end to end; the first such
 /// pair.
-template <class BRepTraits>
-std::optional<Coincident_edge_pair<BRepTraits>>
-coincident_edges(const BRepTraits& brep, typename BRepTraits::Face_index f,
-                 typename BRepTraits::Face_index g, double eps) {
+template <class BrepTraits>
+std::optional<Coincident_edge_pair<BrepTraits>>
+coincident_edges(const BrepTraits& brep, typename BrepTraits::Face_index f,
+                 typename BrepTraits::Face_index g, double eps) {
   const auto ef = face_edges(brep, f), eg = face_edges(brep, g);
   const auto in = [](const auto& edges, auto e) {
     return std::find(edges.begin(), edges.end(), e) != edges.end();
@@ -91,7 +91,7 @@ coincident_edges(const BRepTraits& brep, typename BRepTraits::Face_index f,
         continue;
       const double d = std::max(curve_deviation(brep, a, b), curve_deviation(brep, b, a));
       if (d <= reach)
-        return Coincident_edge_pair<BRepTraits>{a, b, d};
+        return Coincident_edge_pair<BrepTraits>{a, b, d};
     }
   }
   return std::nullopt;

@@ -11,6 +11,7 @@
 
 #include <CGAL/Advancing_front_surface_mesher/Types.h>
 #include <CGAL/Advancing_front_surface_mesher/Sizing/internal/Sizing_traits.h>
+#include <CGAL/Advancing_front_surface_mesher/internal/Triangle_quality.h>
 
 #include <CGAL/number_utils.h>
 
@@ -81,9 +82,9 @@ bool parameter_chord_strays(const Traits& tr, typename Traits::Coedge_index c,
   // Closer than the edge's tolerance is as close as the CAD says the curves are.
   const double limit = std::max(max_parameter_chord_stray * (pb - pa).norm(),
                                 CGAL::to_double(tr.tolerance(tr.edge(c))));
-  return segment_distance(image, image, pa, pb) > limit &&
-         std::min(segment_distance(image, image, pa, curve),
-                  segment_distance(image, image, curve, pb)) > limit;
+  return point_segment_distance(image, pa, pb) > limit &&
+         std::min(point_segment_distance(image, pa, curve),
+                  point_segment_distance(image, curve, pb)) > limit;
 }
 
 /// The largest angle a boundary segment may turn through: ten segments on a full circle.

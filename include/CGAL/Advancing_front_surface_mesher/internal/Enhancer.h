@@ -13,9 +13,8 @@
 // vertices) never move, and B-rep edges are never swapped: they have one triangle in the face.
 
 #include <CGAL/Advancing_front_surface_mesher/internal/Face_geometry.h>
-#include <CGAL/Advancing_front_surface_mesher/internal/Front_triangulator.h>
-
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Advancing_front_surface_mesher/internal/Face_mesh.h>
+#include <CGAL/Advancing_front_surface_mesher/internal/Triangle_quality.h>
 
 #include <algorithm>
 #include <array>
@@ -33,8 +32,6 @@ namespace internal {
 template <class Geometry>
 class Enhancer {
 public:
-  using K = CGAL::Exact_predicates_inexact_constructions_kernel;
-
   /// `anisotropic`: the face's metric is not isotropic somewhere, so shapes are judged in the
   /// metric at each triangle (the mean of its corners' metrics) rather than in plain 3D.
   Enhancer(const Geometry& g, Face_mesh& m, bool anisotropic = false)
@@ -108,9 +105,7 @@ public:
 
 private:
   bool left_turn(std::uint32_t a, std::uint32_t b, std::uint32_t c) const {
-    const Vec2 &A = m_m.nodes[a].uv, &B = m_m.nodes[b].uv, &C = m_m.nodes[c].uv;
-    return CGAL::orientation(K::Point_2(A.x(), A.y()), K::Point_2(B.x(), B.y()),
-                             K::Point_2(C.x(), C.y())) == CGAL::LEFT_TURN;
+    return internal::left_turn(m_m.nodes[a].uv, m_m.nodes[b].uv, m_m.nodes[c].uv);
   }
   // 3D quality, or -1 for a triangle folded against the surface normal.
   double quality(std::uint32_t a, std::uint32_t b, std::uint32_t c) const {
@@ -121,12 +116,11 @@ private:
       return -1;
     if (!m_anisotropic)
       return gamma_quality(na.point, nb.point, nc.point);
-    const Eigen::Matrix3d t = (m_metric[a] + m_metric[b] + m_metric[c]) / 3;
-    const Eigen::Matrix3d u = Eigen::LLT<Eigen::Matrix3d>(t).matrixU();
-    return gamma_quality(u * na.point, u * nb.point, u * nc.point);
+    return mapped_quality(na.point, nb.point, nc.point,
+                          (m_metric[a] + m_metric[b] + m_metric[c]) / 3);
   }
   bool same_vertex(std::uint32_t i, std::uint32_t j) const {
-    return m_m.nodes[i].vertex != no_vertex && m_m.nodes[i].vertex == m_m.nodes[j].vertex;
+    return internal::same_vertex(m_m.nodes[i], m_m.nodes[j]);
   }
   bool collapsed(const Triangle& t) const {
     return same_vertex(t[0], t[1]) || same_vertex(t[1], t[2]) || same_vertex(t[2], t[0]);
@@ -135,14 +129,10 @@ private:
   // a triangle good in shape that cuts through the inside.
   // A corner without a normal does not count, nor a triangle collapsed at a pole (by design).
   bool facing(std::uint32_t a, std::uint32_t b, std::uint32_t c) const {
-    const Vec3 &pa = m_m.nodes[a].point, &pb = m_m.nodes[b].point, &pc = m_m.nodes[c].point;
-    const Vec3 nt = (pb - pa).cross(pc - pa);
-    const double need = 0.1 * nt.norm();
-    auto ok = [&](std::uint32_t i) {
-      const Vec3& n = m_m.nodes[i].normal;
-      return !(n.squaredNorm() > 0.25) || nt.dot(n) > need;
-    };
-    return same_vertex(a, b) || same_vertex(b, c) || same_vertex(c, a) || (ok(a) && ok(b) && ok(c));
+    const Face_node &na = m_m.nodes[a], &nb = m_m.nodes[b], &nc = m_m.nodes[c];
+    const Vec3 nt = (nb.point - na.point).cross(nc.point - na.point);
+    return same_vertex(a, b) || same_vertex(b, c) || same_vertex(c, a) ||
+           faces_every_corner(nt, na, nb, nc, 0.1);
   }
   // The smallest cosine between the triangle's normal and its corners' surface normals (1 for
   // a degenerate triangle or corners without a normal).
@@ -155,15 +145,11 @@ private:
       return worst;
     for (std::uint32_t i : {a, b, c}) {
       const Vec3& n = m_m.nodes[i].normal;
-      if (n.squaredNorm() > 0.25)
+      if (has_normal(m_m.nodes[i]))
         worst = std::min(worst, nt.dot(n) / (len * n.norm()));
     }
     return worst;
   }
-  static std::uint64_t edge_key(std::uint32_t a, std::uint32_t b) {
-    return a < b ? (std::uint64_t(a) << 32 | b) : (std::uint64_t(b) << 32 | a);
-  }
-
   // A node's identity in 3D: the two copies of a seam node are one vertex.
   std::uint32_t identity(std::uint32_t i) const {
     const std::size_t v = m_m.nodes[i].vertex;

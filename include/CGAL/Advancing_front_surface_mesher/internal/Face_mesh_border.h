@@ -11,7 +11,7 @@
 // fallback's, or a triangle laid twice breaks it, and the merged mesh would show free edges
 // where the model has none.
 
-#include <CGAL/Advancing_front_surface_mesher/internal/Front_triangulator.h>
+#include <CGAL/Advancing_front_surface_mesher/internal/Face_mesh.h>
 
 #include <algorithm>
 #include <array>

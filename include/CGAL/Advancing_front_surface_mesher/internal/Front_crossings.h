@@ -11,7 +11,7 @@
 // front, so the edges are refined there first. Sides that share a node or a mesh vertex (at a
 // pole, where loops touch) meet by construction and do not count.
 
-#include <CGAL/Advancing_front_surface_mesher/internal/Front_triangulator.h>
+#include <CGAL/Advancing_front_surface_mesher/internal/Face_mesh.h>
 
 #include <CGAL/Box_intersection_d/Box_with_info_d.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>

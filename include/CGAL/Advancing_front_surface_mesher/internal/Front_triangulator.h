@@ -16,11 +16,16 @@
 // disagree on distorted parametrizations.
 
 #include <CGAL/Advancing_front_surface_mesher/Front_priority.h>
+#include <CGAL/Advancing_front_surface_mesher/Mesher_options.h>
 #include <CGAL/Advancing_front_surface_mesher/Mesher_result.h>
 #include <CGAL/Advancing_front_surface_mesher/internal/Ideal_point.h>
 #include <CGAL/Advancing_front_surface_mesher/Utility/internal/Triangle_hash_3.h>
+#include <CGAL/Advancing_front_surface_mesher/internal/Advancing_front.h>
+#include <CGAL/Advancing_front_surface_mesher/internal/Face_mesh.h>
+#include <CGAL/Advancing_front_surface_mesher/internal/Triangle_quality.h>
 #include <CGAL/Advancing_front_surface_mesher/internal/Uv_grid.h>
 
+#include <CGAL/assertions.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
 #include <Eigen/Dense>
@@ -42,91 +47,16 @@ namespace CGAL {
 namespace Advancing_front_surface_mesher {
 namespace internal {
 
-constexpr std::size_t no_vertex = std::numeric_limits<std::size_t>::max();
-constexpr std::uint32_t no_id = std::numeric_limits<std::uint32_t>::max();
-
-/// A node of a face mesh: parameters, 3D point, and the global mesh vertex for boundary nodes
-/// (interior nodes get theirs at the merge).
-struct Face_node {
-  Vec2 uv;
-  Vec3 point;
-  std::size_t vertex;
-  Vec3 normal; // the surface's natural unit normal there, kept for orientation checks
-};
-
-using Triangle = std::array<std::uint32_t, 3>;
-
-/// The key of the directed front side (a, b).
-inline std::uint64_t directed_key(std::uint32_t a, std::uint32_t b) {
-  return (std::uint64_t(a) << 32) | b;
-}
-
-/// Whether a, b, c turn left in the parameter plane (exact).
-inline bool left_turn(const Vec2& a, const Vec2& b, const Vec2& c) {
-  using Point = CGAL::Exact_predicates_inexact_constructions_kernel::Point_2;
-  return CGAL::orientation(Point(a.x(), a.y()), Point(b.x(), b.y()), Point(c.x(), c.y())) ==
-         CGAL::LEFT_TURN;
-}
-
-/// The mesh of one face in local node indices; triangles are counter-clockwise in parameter
-/// space. The first `boundary_nodes` nodes are the initial front's.
-struct Face_mesh {
-  std::vector<Face_node> nodes;
-  std::vector<Triangle> triangles;
-  std::size_t boundary_nodes = 0;
-};
-
-/// 3D shape quality 2 r_in / R_circ = 16 A^2 / (a b c (a + b + c)): 1 equilateral, 0 degenerate.
-inline double gamma_quality(const Vec3& a, const Vec3& b, const Vec3& c) {
-  const double la = (b - c).norm(), lb = (c - a).norm(), lc = (a - b).norm();
-  const double area2 = (b - a).cross(c - a).squaredNorm() / 4;
-  const double den = la * lb * lc * (la + lb + lc);
-  return den > 0 ? 16 * area2 / den : 0.0;
-}
-
-/// The best quality of a triangle with an angle `theta` (radians, at most 60 degrees): that
-/// of the isosceles one, sin^2 theta / ((1 + sin theta/2) sin theta/2).
-inline double best_quality_with_angle(double theta) {
-  const double h = std::sin(theta / 2), s = std::sin(theta);
-  return h > 0 ? s * s / ((1 + h) * h) : 0.0;
-}
-
-/// The gamma of an isosceles triangle whose height is `rho` times its base.
-inline double isosceles_quality(double rho) {
-  return best_quality_with_angle(2 * std::atan(0.5 / rho));
-}
-
-/// The angle at a of the triangle (a, b, c), in radians.
-inline double corner_angle(const Vec3& a, const Vec3& b, const Vec3& c) {
-  const Vec3 u = b - a, v = c - a;
-  return std::atan2(u.cross(v).norm(), u.dot(v));
-}
-
-/// The shape quality measured in a metric: that of the triangle mapped to the space where the
-/// metric is the identity (the plain 3D quality for an isotropic metric).
-inline double metric_quality(const Vec3& a, const Vec3& b, const Vec3& c, const Local_metric& lm) {
-  if (!lm.anisotropic)
-    return gamma_quality(a, b, c);
-  const Eigen::Matrix3d u = Eigen::LLT<Eigen::Matrix3d>(lm.xyz).matrixU();
-  return gamma_quality(u * a, u * b, u * c);
-}
-
 template <class Geometry, class Priority, class Visitor>
 class Front_triangulator {
 public:
   using Key = typename Priority::Key;
   using K = CGAL::Exact_predicates_inexact_constructions_kernel;
 
-  struct Options {
-    Ideal_point_method method = Ideal_point_method::improved;
-    std::size_t max_steps = 0;        // 0: derived from the initial front
-    bool check_3d_everywhere = false; // else only where the parametrization is distorted
-  };
-
-  Front_triangulator(const Geometry& g, const Priority& p, Visitor& v, const Options& o,
+  Front_triangulator(const Geometry& g, const Priority& p, Visitor& v, const Mesher_options& o,
                      Face_report& report)
       : m_g(g), m_priority(p), m_visitor(v), m_opt(o), m_report(report),
-        m_ideal(g, o.method, report.ideal_point) {}
+        m_ideal(g, o.ideal_point, report.ideal_point) {}
 
   /// Meshes the region bounded by `sides` (pairs of node indices of `mesh.nodes`, the region on
   /// their left) into `mesh.triangles`, adding interior nodes.
@@ -134,12 +64,12 @@ public:
     m_mesh = &mesh;
     if (sides.size() < 3) {
       m_report.reason = "the initial front has " + std::to_string(sides.size()) + " sides";
+      m_report.stall.rule = Face_report::Stall::too_few_sides;
+      m_report.stall.open_sides = sides.size();
       return Face_status::invalid_front;
     }
     setup_grid(sides);
-    m_degree.assign(mesh.nodes.size(), 0);
-    m_in.assign(mesh.nodes.size(), no_id);
-    m_out.assign(mesh.nodes.size(), no_id);
+    m_front.reset_nodes(mesh.nodes.size());
     for (std::uint32_t i = 0; i < mesh.nodes.size(); ++i)
       m_grid.insert_node(i, mesh.nodes[i].uv);
     for (const auto& s : sides)
@@ -165,17 +95,11 @@ public:
   }
 
   /// The front sides still open, each with the region to close on its left.
-  std::vector<std::array<std::uint32_t, 2>> remaining_sides() const {
-    std::vector<std::array<std::uint32_t, 2>> r;
-    for (const Side& s : m_sides)
-      if (s.alive)
-        r.push_back({s.a, s.b});
-    return r;
-  }
+  std::vector<std::array<std::uint32_t, 2>> remaining_sides() const { return m_front.live_sides(); }
 
 private:
   // Steps until the front is closed, the budget is spent or no side advances in a whole pass
-  // (a stall: the sides left are in m_deferred).
+  // (a stall: the sides left are deferred).
   Face_status advance_front() {
     // Steps cost more where the front is tangled (candidates by the hundred, 3D tests): the
     // work they do is bounded too, by what forty candidates a step would cost (a front grading
@@ -184,11 +108,13 @@ private:
     // the same place on any machine.
     const std::size_t max_work = 40 * m_max_steps;
     std::size_t progress_mark = m_mesh->triangles.size();
-    while (m_alive_sides > 0) {
+    while (!m_front.empty()) {
       if (m_visitor.stop_requested())
         return Face_status::stopped;
-      if (m_heap.empty()) {
-        if (m_deferred.empty())
+      // A side is queued at most once: when created or re-queued.
+      const std::optional<std::uint32_t> next = m_front.pop();
+      if (!next) {
+        if (!m_front.has_deferred())
           break;
         if (m_mesh->triangles.size() == progress_mark) {
           describe_stall();
@@ -198,47 +124,41 @@ private:
         requeue_deferred();
         continue;
       }
-      if (m_heap.size() > 4 * m_alive_sides + 1024)
-        compact_heap();
-      const auto [key, sid] = m_heap.top();
-      m_heap.pop();
-      if (!m_sides[sid].alive)
-        continue; // a side is in the heap at most once: pushed when created or re-queued
+      const std::uint32_t sid = *next;
       if (++m_steps > m_max_steps) {
         m_report.reason = "more than " + std::to_string(m_max_steps) + " steps";
+        stopped_by(Face_report::Stall::step_budget);
         return Face_status::step_limit;
       }
       if (m_work > max_work) {
         m_report.reason = "more than " + std::to_string(max_work) + " candidate tests in " +
                           std::to_string(m_steps) + " steps";
+        stopped_by(Face_report::Stall::work_budget);
         return Face_status::step_limit;
       }
+      // The side's metric and ideal point are the same at every level; the candidates are
+      // gathered again as the search widens.
+      const Step st = prepare_step(sid);
       bool done = false;
       for (int level = 0; level < 3 && !done; ++level) {
-        done = advance(sid, level);
+        gather_candidates(st, levels[level].search * st.r);
+        done = try_candidates(st, level);
         if (!done && level == 0)
           ++m_report.relaxations;
       }
       if (!done && (done = close_small_hole(sid)))
         ++m_report.relaxations;
       if (!done)
-        m_deferred.push_back(sid);
-      m_visitor.on_front_size(m_g.face(), m_mesh->triangles.size(), m_alive_sides);
+        m_front.defer(sid);
+      m_visitor.on_front_size(m_g.face(), m_mesh->triangles.size(), m_front.size());
     }
-    return m_alive_sides == 0 ? Face_status::meshed : Face_status::front_stalled;
+    CGAL_expensive_assertion(m_front.is_valid());
+    return m_front.empty() ? Face_status::meshed : Face_status::front_stalled;
   }
 
   void requeue_deferred() {
-    for (std::uint32_t s : m_deferred)
-      if (m_sides[s].alive)
-        push(s);
-    m_deferred.clear();
+    m_front.requeue_deferred([this](std::uint32_t s) { return key(s); });
   }
-
-  struct Side {
-    std::uint32_t a, b;
-    bool alive;
-  };
   // Search radius, minimum quality, minimum cosine with the surface normal (of the corners'
   // sum, and at each corner), and the clearance of a new node from front sides and from front
   // nodes (fractions of the apex distance).
@@ -301,110 +221,90 @@ private:
     return n;
   }
 
-  // Sides closed by a neighbour's triangle stay queued until popped (lazy deletion); dropping
-  // them now and then keeps the queue near the front's size instead of the mesh's.
-  void compact_heap() {
-    std::vector<std::pair<Key, std::uint32_t>> live;
-    live.reserve(m_alive_sides);
-    while (!m_heap.empty()) {
-      if (m_sides[m_heap.top().second].alive)
-        live.push_back(m_heap.top());
-      m_heap.pop();
-    }
-    m_heap = decltype(m_heap)(std::greater<std::pair<Key, std::uint32_t>>(), std::move(live));
-  }
-
-  void push(std::uint32_t sid) {
-    Side& s = m_sides[sid];
+  Key key(std::uint32_t sid) const {
+    const auto& s = m_front.side(sid);
     const Vec3& pa = node(s.a).point;
     const Vec3& pb = node(s.b).point;
     const double length = (pa - pb).norm();
     const double target = m_g.spacing(0.5 * (pa + pb));
-    m_heap.push({m_priority(Front_side_info{length, target, m_steps, sid}), sid});
+    return m_priority(Front_side_info{length, target, m_steps, sid});
   }
 
   void add_side(std::uint32_t a, std::uint32_t b) {
-    const std::uint32_t id = std::uint32_t(m_sides.size());
-    m_sides.push_back({a, b, true});
-    m_map[directed_key(a, b)] = id;
-    ++m_degree[a];
-    ++m_degree[b];
-    m_out[a] = id;
-    m_in[b] = id;
+    const std::uint32_t id = m_front.add(a, b);
     const Vec2 &pa = node(a).uv, &pb = node(b).uv;
     m_grid.insert_side(id, pa.cwiseMin(pb), pa.cwiseMax(pb));
-    ++m_alive_sides;
-    m_report.peak_front_size = std::max(m_report.peak_front_size, m_alive_sides);
-    push(id);
+    m_report.peak_front_size = std::max(m_report.peak_front_size, m_front.size());
+    m_front.queue(id, key(id));
   }
 
-  void kill_side(std::uint32_t id) {
-    Side& s = m_sides[id];
-    s.alive = false;
-    m_map.erase(directed_key(s.a, s.b));
-    --m_degree[s.a];
-    --m_degree[s.b];
-    if (m_out[s.a] == id)
-      m_out[s.a] = no_id;
-    if (m_in[s.b] == id)
-      m_in[s.b] = no_id;
-    --m_alive_sides;
-  }
+  std::uint32_t find_side(std::uint32_t a, std::uint32_t b) const { return m_front.find(a, b); }
+  bool on_front(std::uint32_t i) const { return m_front.on_front(i); }
+  bool alive(std::uint32_t s) const { return m_front.alive(s); }
 
-  std::uint32_t find_side(std::uint32_t a, std::uint32_t b) const {
-    auto it = m_map.find(directed_key(a, b));
-    return it == m_map.end() ? no_id : it->second;
-  }
+  // What advancing a side needs at every level: its ends and neighbours along the front, the
+  // metric at its middle, the apex distance and the ideal point.
+  struct Step {
+    std::uint32_t sid, a, b, prev, next;
+    Vec2 mid;
+    Local_metric lm;
+    double r; // apex distance, in metric units
+    Ideal_point ip;
+    bool ideal_ok;
+    Vec2 centre; // of the candidate search: the ideal point, or the side's middle
+  };
 
-  // Tries to form a triangle on side `sid` with the criteria of `level`.
-  bool advance(std::uint32_t sid, int level) {
-    const Level lv = levels[level];
-    const std::uint32_t a = m_sides[sid].a, b = m_sides[sid].b;
-    const Face_node &na = node(a), &nb = node(b);
+  Step prepare_step(std::uint32_t sid) {
+    Step st;
+    st.sid = sid;
+    st.a = m_front.side(sid).a;
+    st.b = m_front.side(sid).b;
+    // The side's neighbours along the front close corners: always candidates, whatever their
+    // distance.
+    st.prev = m_front.previous_node(sid);
+    st.next = m_front.next_node(sid);
+    const Face_node &na = node(st.a), &nb = node(st.b);
     const Vec2 d = nb.uv - na.uv;
-    const Vec2 mid = 0.5 * (na.uv + nb.uv);
+    st.mid = 0.5 * (na.uv + nb.uv);
     const double h = m_g.spacing(0.5 * (na.point + nb.point));
     const Vec2 inward(-d.y(), d.x());
     // A side on a pole has no length in 3D: its metric is taken half a target length into the
     // face, where the triangle will be, and its apex is one target length away.
     const bool on_pole = !((nb.point - na.point).norm() > 1e-9 * h);
-    const Local_metric lm =
-        on_pole ? m_g.local_metric(m_g.at_distance(mid, inward, na.point, 0.5 * h), inward)
-                : m_g.local_metric(mid, inward);
-    const Eigen::Matrix2d& m = lm.uv;
-    m_report.anisotropic_sides += lm.anisotropic;
+    st.lm = on_pole ? m_g.local_metric(m_g.at_distance(st.mid, inward, na.point, 0.5 * h), inward)
+                    : m_g.local_metric(st.mid, inward);
+    m_report.anisotropic_sides += st.lm.anisotropic;
     // Lengths from here on are in the metric: the target length is 1. The apex distance is
     // halfway between the target and the side's own length (an isosceles triangle closer to
     // equilateral than one with legs of the target length), kept within what the side allows.
     const Vec3 side = nb.point - na.point;
-    const double chord = std::sqrt(std::max(side.dot(lm.xyz * side), 0.0));
-    const double r =
-        on_pole ? 1.0 : std::min(std::max(0.5 * (1.0 + chord), 0.55 * chord), 2.0 * chord);
-    const Ideal_point ip = m_ideal({na.uv, nb.uv, na.point, nb.point, r, lm.xyz}, m);
+    const double chord = std::sqrt(std::max(side.dot(st.lm.xyz * side), 0.0));
+    st.r = on_pole ? 1.0 : std::min(std::max(0.5 * (1.0 + chord), 0.55 * chord), 2.0 * chord);
+    st.ip = m_ideal({na.uv, nb.uv, na.point, nb.point, st.r, st.lm.xyz}, st.lm.uv);
+    st.ideal_ok = st.ip.uv.allFinite();
+    st.centre = st.ideal_ok ? st.ip.uv : st.mid;
+    return st;
+  }
 
-    // Candidates: front nodes near the ideal point, in metric distance.
-    const Eigen::Matrix2d mi = m.inverse();
-    const double reach = lv.search * r;
+  double metric_distance(const Step& st, const Vec2& p) const {
+    const Vec2 x = p - st.centre;
+    return std::sqrt(std::max(x.dot(st.lm.uv * x), 0.0));
+  }
+
+  // Fills m_cand with the front nodes within `reach` metric units of the search centre (the
+  // nearest max_candidates of them) and the side's neighbours, nearest first.
+  void gather_candidates(const Step& st, double reach) {
+    const Eigen::Matrix2d mi = st.lm.uv.inverse();
     const Vec2 ext(reach * std::sqrt(std::max(mi(0, 0), 0.0)),
                    reach * std::sqrt(std::max(mi(1, 1), 0.0)));
     std::vector<std::pair<double, std::uint32_t>>& cand = m_cand;
     cand.clear();
-    auto metric_dist = [&](const Vec2& p, const Vec2& q) {
-      const Vec2 x = p - q;
-      return std::sqrt(std::max(x.dot(m * x), 0.0));
-    };
-    const bool ideal_ok = ip.uv.allFinite();
-    const Vec2 centre = ideal_ok ? ip.uv : mid;
     m_grid.for_nodes(
-        centre - ext, centre + ext, [&](std::uint32_t i) { return m_degree[i] > 0; },
+        st.centre - ext, st.centre + ext, [&](std::uint32_t i) { return on_front(i); },
         [&](std::uint32_t i) {
-          if (i != a && i != b)
-            cand.push_back({metric_dist(node(i).uv, centre), i});
+          if (i != st.a && i != st.b)
+            cand.push_back({metric_distance(st, node(i).uv), i});
         });
-    // The side's neighbours along the front close corners: always candidates, whatever their
-    // distance.
-    const std::uint32_t prev = m_in[a] != no_id ? m_sides[m_in[a]].a : no_id;
-    const std::uint32_t next = m_out[b] != no_id ? m_sides[m_out[b]].b : no_id;
     // A front tangled in the parameter plane (a face whose parameter curves overlap) can put
     // thousands of nodes in the search box: the nearest ones are enough, in O(n).
     m_work += cand.size();
@@ -412,11 +312,20 @@ private:
       std::nth_element(cand.begin(), cand.begin() + max_candidates, cand.end());
       cand.resize(max_candidates);
     }
-    for (std::uint32_t i : {prev, next})
-      if (i != no_id && i != a && i != b)
-        cand.push_back({metric_dist(node(i).uv, centre), i});
+    for (std::uint32_t i : {st.prev, st.next})
+      if (i != no_id && i != st.a && i != st.b)
+        cand.push_back({metric_distance(st, node(i).uv), i});
     std::sort(cand.begin(), cand.end());
     cand.erase(std::unique(cand.begin(), cand.end()), cand.end());
+  }
+
+  // Tries to form a triangle on the step's side with the criteria of `level`: the gathered
+  // candidates nearest first, a new node at the ideal point in their ranking.
+  bool try_candidates(const Step& st, int level) {
+    const Level lv = levels[level];
+    const std::uint32_t a = st.a, b = st.b, sid = st.sid, prev = st.prev, next = st.next;
+    const Local_metric& lm = st.lm;
+    const double r = st.r, reach = lv.search * r;
     // The new point competes as if it were at half the target distance from the ideal point:
     // existing nodes closer than that are preferred to creating a node next to them.
     const double new_rank = 0.5 * r;
@@ -427,11 +336,11 @@ private:
       commit(sid, prev);
       return true;
     }
-    bool tried_new = !ideal_ok || (three_sides && level < 2);
-    for (const auto& [dist, i] : cand) {
+    bool tried_new = !st.ideal_ok || (three_sides && level < 2);
+    for (const auto& [dist, i] : m_cand) {
       if (!tried_new && dist > new_rank) {
         tried_new = true;
-        if (try_new(sid, ip, lm, r, lv))
+        if (try_new(sid, st.ip, lm, r, lv))
           return true;
       }
       if (dist > reach && i != prev && i != next)
@@ -444,13 +353,13 @@ private:
       }
       ++m_report.rejected_candidates;
     }
-    if (!tried_new && try_new(sid, ip, lm, r, lv))
+    if (!tried_new && try_new(sid, st.ip, lm, r, lv))
       return true;
-    if (level == 2 && ideal_ok) {
+    if (level == 2 && st.ideal_ok) {
       // Last resort: lower apexes on the way from the side to the ideal point.
       for (double f : {0.6, 0.35}) {
-        Ideal_point q = ip;
-        q.uv = mid + f * (ip.uv - mid);
+        Ideal_point q = st.ip;
+        q.uv = st.mid + f * (st.ip.uv - st.mid);
         q.point = m_g.point(q.uv);
         if (try_new(sid, q, lm, r, lv))
           return true;
@@ -467,7 +376,7 @@ private:
   // while a side facing coarser ones has its own new node ranked first, and overriding the
   // choice there puts nodes in the taper of sharp wedges.
   bool split_strip(std::uint32_t sid, std::uint32_t c, const Local_metric& lm, const Level& lv) {
-    const Face_node &na = node(m_sides[sid].a), &nb = node(m_sides[sid].b);
+    const Face_node &na = node(m_front.side(sid).a), &nb = node(m_front.side(sid).b);
     const Eigen::Matrix3d u = Eigen::LLT<Eigen::Matrix3d>(lm.xyz).matrixU();
     const Vec3 ab = u * (nb.point - na.point), ac = u * (node(c).point - na.point);
     const double c1 = ab.norm(), c2 = mean_side_length(c, u);
@@ -491,9 +400,9 @@ private:
   double mean_side_length(std::uint32_t c, const Eigen::Matrix3d& u) const {
     double sum = 0;
     int n = 0;
-    for (std::uint32_t s : {m_in[c], m_out[c]})
+    for (std::uint32_t s : {m_front.side_in(c), m_front.side_out(c)})
       if (s != no_id) {
-        sum += (u * (node(m_sides[s].b).point - node(m_sides[s].a).point)).norm();
+        sum += (u * (node(m_front.side(s).b).point - node(m_front.side(s).a).point)).norm();
         ++n;
       }
     return n > 0 ? sum / n : 0.0;
@@ -505,19 +414,15 @@ private:
       return false;
     const std::uint32_t c = std::uint32_t(m_mesh->nodes.size());
     m_mesh->nodes.push_back({ip.uv, ip.point, no_vertex, m_g.natural_normal(ip.uv)});
-    m_degree.push_back(0);
-    m_in.push_back(no_id);
-    m_out.push_back(no_id);
-    if (valid(m_sides[sid].a, m_sides[sid].b, c, lv, lm, r, true)) {
+    m_front.push_node();
+    if (valid(m_front.side(sid).a, m_front.side(sid).b, c, lv, lm, r, true)) {
       m_grid.insert_node(c, ip.uv);
       commit(sid, c);
       return true;
     }
     ++m_report.rejected_candidates;
     m_mesh->nodes.pop_back();
-    m_degree.pop_back();
-    m_in.pop_back();
-    m_out.pop_back();
+    m_front.pop_node();
     return false;
   }
 
@@ -565,7 +470,7 @@ private:
   }
 
   bool same_vertex(std::uint32_t i, std::uint32_t j) const {
-    return node(i).vertex != no_vertex && node(i).vertex == node(j).vertex;
+    return internal::same_vertex(node(i), node(j));
   }
 
   bool valid(std::uint32_t a, std::uint32_t b, std::uint32_t c, const Level& lv,
@@ -594,14 +499,10 @@ private:
       };
       if (nt.dot(ns) < lv.cos_normal * ntn * ns.norm() && !steps_over())
         return false;
-      // And at each corner: a triangle across a thin cylinder has corners whose normals cancel
-      // out while it cuts through the inside (spanning 140 degrees of a tube, 70 at each
-      // corner, it is fat in 3D). A corner without a normal (a pole) does not count.
-      for (std::uint32_t i : {a, b, c}) {
-        const Vec3& n = node(i).normal;
-        if (n.squaredNorm() > 0.25 && nt.dot(n) < lv.corner_cos_normal * ntn && !steps_over())
-          return false;
-      }
+      // And at each corner (spanning 140 degrees of a tube, 70 at each corner, a triangle is
+      // fat in 3D).
+      if (!faces_every_corner(nt, node(a), node(b), node(c), lv.corner_cos_normal) && !steps_over())
+        return false;
       // A front corner sharper than the bar allows is closed by nothing better than its
       // isosceles triangle: one nearly as good passes (any later triangle there is worse).
       // A loop of three sides is its triangle, whatever its sharpest corner.
@@ -733,7 +634,7 @@ private:
     const Vec2 lo = A.cwiseMin(B).cwiseMin(C), hi = A.cwiseMax(B).cwiseMax(C);
     bool clear = true;
     m_grid.for_nodes(
-        lo, hi, [&](std::uint32_t i) { return m_degree[i] > 0; },
+        lo, hi, [&](std::uint32_t i) { return on_front(i); },
         [&](std::uint32_t i) {
           if (!clear || i == a || i == b || i == c)
             return;
@@ -748,41 +649,32 @@ private:
     if (!clear)
       return false;
     m_grid.for_sides(
-        lo, hi, [&](std::uint32_t s) { return m_sides[s].alive; },
+        lo, hi, [&](std::uint32_t s) { return alive(s); },
         [&](std::uint32_t s) {
           if (!clear)
             return;
-          const std::uint32_t p = m_sides[s].a, q = m_sides[s].b;
+          const std::uint32_t p = m_front.side(s).a, q = m_front.side(s).b;
           if ((!ac_closes && crosses(a, c, p, q)) || (!cb_closes && crosses(c, b, p, q)))
             clear = false;
         });
     return clear;
   }
 
-  // The number of sides of the front loop through side `sid`, counted up to `limit`.
-  std::size_t loop_length(std::uint32_t sid, std::size_t limit) const {
-    std::size_t n = 1;
-    for (std::uint32_t s = m_out[m_sides[sid].b]; s != no_id && s != sid && n <= limit;
-         s = m_out[m_sides[s].b])
-      ++n;
-    return n;
-  }
-
   // A hole of a few sides left when every level failed (the size-relative clearances cannot be
   // met in it) is closed from its own nodes under the topological checks, the best-shaped
   // triangle first among those that face the surface's way at every corner.
   bool close_small_hole(std::uint32_t sid) {
-    if (loop_length(sid, m_hole_limit) > m_hole_limit)
+    if (m_front.loop_length(sid, m_hole_limit) > m_hole_limit)
       return false;
-    const std::uint32_t a = m_sides[sid].a, b = m_sides[sid].b;
+    const std::uint32_t a = m_front.side(sid).a, b = m_front.side(sid).b;
     std::uint32_t best = no_id;
     double best_score = -std::numeric_limits<double>::infinity();
-    for (std::uint32_t s = m_out[b]; s != no_id && s != sid; s = m_out[m_sides[s].b]) {
-      const std::uint32_t c = m_sides[s].b;
+    m_front.for_loop_after(sid, [&](std::uint32_t s) {
+      const std::uint32_t c = m_front.side(s).b;
       if (c == a || c == b || !left_turn(node(a).uv, node(b).uv, node(c).uv))
-        continue;
+        return;
       if (!topologically_valid(a, b, c, find_side(c, a) != no_id, find_side(b, c) != no_id))
-        continue;
+        return;
       // Closing triangles are the long ones of a mesh: those that cut nothing in 3D first
       // (refusing the others would only hand the hole to the fallback, which is blind in 3D).
       ++m_report.checks_3d;
@@ -793,7 +685,7 @@ private:
         best_score = score;
         best = c;
       }
-    }
+    });
     if (best == no_id)
       return false;
     commit(sid, best);
@@ -824,11 +716,11 @@ private:
     bool ok = true;
     ++m_report.checks_3d;
     m_grid.for_sides(
-        lo - pad, hi + pad, [&](std::uint32_t s) { return m_sides[s].alive; },
+        lo - pad, hi + pad, [&](std::uint32_t s) { return alive(s); },
         [&](std::uint32_t s) {
           if (!ok)
             return;
-          const std::uint32_t p = m_sides[s].a, q = m_sides[s].b;
+          const std::uint32_t p = m_front.side(s).a, q = m_front.side(s).b;
           auto too_close = [&](std::uint32_t i, std::uint32_t j) {
             // Sides meeting the edge at a node, or at the same mesh vertex (a pole, a seam), touch
             // it by construction.
@@ -876,10 +768,6 @@ private:
                      Vec2(std::sqrt(std::max(mi(0, 0), 0.0)), std::sqrt(std::max(mi(1, 1), 0.0)));
     return {lo - ext, hi + ext};
   }
-  // A point's distance to a segment: the segment distance from a degenerate one.
-  static double point_segment_distance(const Vec3& x, const Vec3& p, const Vec3& q) {
-    return segment_distance(x, x, p, q);
-  }
 
   // No front node next to the new edge (i, j).
   // An edge that closes a front corner (its triangle's other two sides are on the front) is
@@ -893,7 +781,7 @@ private:
     const auto [lo, hi] = search_box(I.cwiseMin(J), I.cwiseMax(J), lm, need, in_3d);
     bool ok = true;
     m_grid.for_nodes(
-        lo, hi, [&](std::uint32_t k) { return m_degree[k] > 0; },
+        lo, hi, [&](std::uint32_t k) { return on_front(k); },
         [&](std::uint32_t k) {
           // In 3D the other copies of a seam node are the node itself.
           if (ok && k != i && k != j && !(in_3d && (same_vertex(k, i) || same_vertex(k, j))) &&
@@ -922,7 +810,7 @@ private:
     const auto [lo, hi] = search_box(C, C, lm, std::max(need, need_node), in_3d);
     bool ok = true;
     m_grid.for_nodes(
-        lo, hi, [&](std::uint32_t i) { return m_degree[i] > 0; },
+        lo, hi, [&](std::uint32_t i) { return on_front(i); },
         [&](std::uint32_t i) {
           if (ok && i != c && (mapped(sp, i) - Cn).norm() < need_node)
             ok = false;
@@ -930,45 +818,61 @@ private:
     if (!ok)
       return false;
     m_grid.for_sides(
-        lo, hi, [&](std::uint32_t s) { return m_sides[s].alive; },
+        lo, hi, [&](std::uint32_t s) { return alive(s); },
         [&](std::uint32_t s) {
-          if (ok &&
-              point_segment_distance(Cn, mapped(sp, m_sides[s].a), mapped(sp, m_sides[s].b)) < need)
+          if (ok && point_segment_distance(Cn, mapped(sp, m_front.side(s).a),
+                                           mapped(sp, m_front.side(s).b)) < need)
             ok = false;
         });
     return ok;
   }
 
   void commit(std::uint32_t sid, std::uint32_t c) {
-    const std::uint32_t a = m_sides[sid].a, b = m_sides[sid].b;
+    const std::uint32_t a = m_front.side(sid).a, b = m_front.side(sid).b;
+    // Every rule that forms a triangle tests this: the region lies on the side's left.
+    CGAL_assertion(c != a && c != b && left_turn(node(a).uv, node(b).uv, node(c).uv));
     m_mesh->triangles.push_back({a, b, c});
     if (m_tri_indexed)
       index_triangle(std::uint32_t(m_mesh->triangles.size() - 1));
-    kill_side(sid);
+    m_front.kill(sid);
     if (const std::uint32_t s = find_side(c, a); s != no_id)
-      kill_side(s);
+      m_front.kill(s);
     else
       add_side(a, c);
     if (const std::uint32_t s = find_side(b, c); s != no_id)
-      kill_side(s);
+      m_front.kill(s);
     else
       add_side(c, b);
+    // No side of the new triangle faces it any more: each was closed or replaced.
+    CGAL_assertion(find_side(a, b) == no_id && find_side(c, a) == no_id &&
+                   find_side(b, c) == no_id);
     m_visitor.on_triangle_created(m_g.face(), a, b, c);
+  }
+
+  void stopped_by(Face_report::Stall::Rule rule) {
+    m_report.stall = {};
+    m_report.stall.rule = rule;
+    m_report.stall.open_sides = m_front.size();
   }
 
   void describe_stall() {
     std::size_t open = 0;
-    const Side* first = nullptr;
-    for (std::uint32_t s : m_deferred)
-      if (m_sides[s].alive) {
+    std::uint32_t first = no_id;
+    for (std::uint32_t s : m_front.deferred())
+      if (alive(s)) {
         ++open;
-        if (!first)
-          first = &m_sides[s];
+        if (first == no_id)
+          first = s;
       }
+    stopped_by(Face_report::Stall::no_valid_triangle);
+    m_report.stall.open_sides = open;
     std::ostringstream os;
     os << open << " front sides could not be closed";
-    if (first) {
-      const Face_node& n = node(first->a);
+    if (first != no_id) {
+      const Face_node& n = node(m_front.side(first).a);
+      m_report.stall.located = true;
+      m_report.stall.uv = {n.uv.x(), n.uv.y()};
+      m_report.stall.point = {n.point.x(), n.point.y(), n.point.z()};
       os << ", the first at (u, v) = (" << n.uv.x() << ", " << n.uv.y() << "), xyz = ("
          << n.point.x() << ", " << n.point.y() << ", " << n.point.z() << ")";
     }
@@ -978,25 +882,17 @@ private:
   const Geometry& m_g;
   const Priority& m_priority;
   Visitor& m_visitor;
-  Options m_opt;
+  Mesher_options m_opt;
   Face_report& m_report;
   Ideal_point_solver<Geometry> m_ideal;
   Face_mesh* m_mesh = nullptr;
   Uv_grid m_grid;
-  std::vector<Side> m_sides;
-  std::unordered_map<std::uint64_t, std::uint32_t> m_map;
-  std::vector<int> m_degree;
-  std::vector<std::uint32_t> m_in, m_out;
-  std::priority_queue<std::pair<Key, std::uint32_t>, std::vector<std::pair<Key, std::uint32_t>>,
-                      std::greater<std::pair<Key, std::uint32_t>>>
-      m_heap;
+  Advancing_front<Key> m_front;
   std::vector<std::pair<double, std::uint32_t>> m_cand; // reused: no allocation per step
-  std::size_t m_alive_sides = 0;
   std::size_t m_steps = 0;
   std::size_t m_max_steps = 0;
-  std::vector<std::uint32_t> m_deferred; // sides no level could advance in this pass
-  std::size_t m_work = 0;                // candidates gathered and triangles tested in 3D
-  double m_side_length = 1;              // the initial front's mean side length in 3D
+  std::size_t m_work = 0;   // candidates gathered and triangles tested in 3D
+  double m_side_length = 1; // the initial front's mean side length in 3D
   Triangle_hash_3 m_tri_index;
   bool m_tri_indexed = false;
 };

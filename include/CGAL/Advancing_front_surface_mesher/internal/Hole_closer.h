@@ -13,7 +13,9 @@
 // triangles are counter-clockwise in the parameter plane as the front's are. The front sides
 // must come out as edges (no side split, none crossed), or the holes are left as they were.
 
-#include <CGAL/Advancing_front_surface_mesher/internal/Front_triangulator.h>
+#include <CGAL/Advancing_front_surface_mesher/internal/Advancing_front.h>
+#include <CGAL/Advancing_front_surface_mesher/internal/Face_mesh.h>
+#include <CGAL/Advancing_front_surface_mesher/internal/Triangle_quality.h>
 
 #include <CGAL/Constrained_Delaunay_triangulation_2.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>

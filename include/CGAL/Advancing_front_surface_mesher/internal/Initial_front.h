@@ -13,7 +13,7 @@
 
 #include <CGAL/Advancing_front_surface_mesher/internal/Curve_discretizer.h>
 #include <CGAL/Advancing_front_surface_mesher/internal/Face_geometry.h>
-#include <CGAL/Advancing_front_surface_mesher/internal/Front_triangulator.h>
+#include <CGAL/Advancing_front_surface_mesher/internal/Face_mesh.h>
 #include <CGAL/Advancing_front_surface_mesher/Utility/internal/Union_find.h>
 
 #include <CGAL/number_utils.h>

@@ -52,14 +52,14 @@ struct Intersection_analysis {
 /// What the intersecting pairs of a mesh (`points`, `triangles`, the CAD face of each) say.
 /// New zones halve the current size of `sizing` (a `Locally_refined_mesh_size_3`) around the
 /// pairs a finer mesh can mend.
-template <class BRepTraits, class Points, class Triangles, class Refined>
+template <class BrepTraits, class Points, class Triangles, class Refined>
 class Intersection_classifier {
-  using Point_3 = typename BRepTraits::Point_3;
+  using Point_3 = typename BrepTraits::Point_3;
 
 public:
   /// `group[f]`: the body of CAD face f; pairs between bodies are contacts of an assembly.
   /// `interior[v]`: whether vertex v lies inside its face (not on a B-rep edge or vertex).
-  Intersection_classifier(const BRepTraits& brep, const Points& points, const Triangles& triangles,
+  Intersection_classifier(const BrepTraits& brep, const Points& points, const Triangles& triangles,
                           const std::vector<std::uint32_t>& triangle_face,
                           const std::vector<std::size_t>& group, const std::vector<bool>& interior,
                           const Refined& sizing)
@@ -151,9 +151,9 @@ private:
     const auto& q = m_t[near];
     const Vec3 c = centroid(near);
     const double reach = longest_side(near);
-    const typename BRepTraits::Face_index face(g);
+    const typename BrepTraits::Face_index face(g);
     const bool same_face = m_face[t] == g;
-    std::optional<typename BRepTraits::Point_2> sheet;
+    std::optional<typename BrepTraits::Point_2> sheet;
     if (same_face) {
       const auto inside =
           std::find_if(q.begin(), q.end(), [&](std::uint32_t v) { return m_interior[v]; });
@@ -302,8 +302,8 @@ private:
   }
   // From the centroid's foot on the surface to the centroid.
   std::optional<Vec3> sag_vector(std::size_t t) const {
-    const typename BRepTraits::Face_index f(m_face[t]);
-    const std::optional<typename BRepTraits::Point_2> corner = parameters(m_t[t][0], m_face[t]);
+    const typename BrepTraits::Face_index f(m_face[t]);
+    const std::optional<typename BrepTraits::Point_2> corner = parameters(m_t[t][0], m_face[t]);
     if (!corner)
       return std::nullopt;
     const Vec3 c = centroid(t);
@@ -317,14 +317,14 @@ private:
   // triangles). The search without a hint is the costly one: it starts from the parameters
   // found last on the face, and a foot off the vertex (which lies on its face's surface)
   // means another basin, searched for without hint.
-  std::optional<typename BRepTraits::Point_2> parameters(std::uint32_t v, std::uint32_t f) const {
+  std::optional<typename BrepTraits::Point_2> parameters(std::uint32_t v, std::uint32_t f) const {
     const std::uint64_t key = std::uint64_t(v) << 32 | f;
     const auto it = m_parameters.find(key);
     if (it != m_parameters.end())
       return it->second;
     const auto& p = m_p[v];
     const Point_3 q(p.x(), p.y(), p.z());
-    std::optional<typename BRepTraits::Point_2> uv;
+    std::optional<typename BrepTraits::Point_2> uv;
     const auto last = m_last_parameters.find(f);
     if (last != m_last_parameters.end()) {
       const auto r = m_brep.project(face(f), q, last->second);
@@ -571,11 +571,11 @@ private:
            (m_brep.is_v_periodic(f) || (v >= b.v.min - mv && v <= b.v.max + mv));
   }
 
-  static typename BRepTraits::Face_index face(std::uint32_t f) {
-    return typename BRepTraits::Face_index(f);
+  static typename BrepTraits::Face_index face(std::uint32_t f) {
+    return typename BrepTraits::Face_index(f);
   }
 
-  const BRepTraits& m_brep;
+  const BrepTraits& m_brep;
   const Points& m_p;
   const Triangles& m_t;
   const std::vector<std::uint32_t>& m_face;
@@ -583,9 +583,9 @@ private:
   const std::vector<bool>& m_interior;
   const Refined& m_sizing;
   std::unordered_map<std::uint32_t, std::vector<std::uint32_t>> m_vertex_faces;
-  mutable std::unordered_map<std::uint64_t, std::optional<typename BRepTraits::Point_2>>
+  mutable std::unordered_map<std::uint64_t, std::optional<typename BrepTraits::Point_2>>
       m_parameters;
-  mutable std::unordered_map<std::uint32_t, typename BRepTraits::Point_2> m_last_parameters;
+  mutable std::unordered_map<std::uint32_t, typename BrepTraits::Point_2> m_last_parameters;
 };
 
 } // namespace internal

@@ -5,12 +5,11 @@
 #ifndef CGAL_ADVANCING_FRONT_SURFACE_MESHER_GEOMETRY_INTERNAL_BREP_TRAITS_TYPES_H
 #define CGAL_ADVANCING_FRONT_SURFACE_MESHER_GEOMETRY_INTERNAL_BREP_TRAITS_TYPES_H
 
-// The types every model of BRepMeshingTraits_3 in this package shares: the kernel's points and
-// vectors, the typed entity indices, their ranges, and the evaluation and projection results.
+// The types every model of BrepMeshingTraits_3 in this package shares: the kernel's points and
+// vectors and the evaluation and projection results (the entity indices and their ranges are
+// Brep_topology's).
 
-#include <CGAL/Advancing_front_surface_mesher/Brep_index.h>
 #include <CGAL/Advancing_front_surface_mesher/Types.h>
-#include <CGAL/Advancing_front_surface_mesher/Utility/internal/Index_range.h>
 
 #include <CGAL/number_utils.h>
 
@@ -28,15 +27,6 @@ struct Brep_traits_types {
   using Vector_3 = typename Kernel::Vector_3;
   using Point_2 = typename Kernel::Point_2;
   using Vector_2 = typename Kernel::Vector_2;
-
-  using Vertex_index = Brep_vertex_index;
-  using Edge_index = Brep_edge_index;
-  using Coedge_index = Brep_coedge_index;
-  using Face_index = Brep_face_index;
-  using Vertex_range = Index_range<Vertex_index>;
-  using Edge_range = Index_range<Edge_index>;
-  using Face_range = Index_range<Face_index>;
-  using Coedge_range = std::vector<Coedge_index>;
 
   struct Curve_evaluation {
     Point_3 point;
@@ -74,5 +64,23 @@ struct Brep_traits_types {
 } // namespace internal
 } // namespace Advancing_front_surface_mesher
 } // namespace CGAL
+
+// The names a traits class deriving from Brep_traits_types<Kernel> uses unqualified: the base
+// depends on the template parameter, so its members need a using-declaration in each class.
+#define CGAL_AFSM_BREP_TRAITS_TYPES(Kernel)                                                        \
+  using Types = ::CGAL::Advancing_front_surface_mesher::internal::Brep_traits_types<Kernel>;       \
+  using Types::to_point;                                                                           \
+  using Types::to_point2;                                                                          \
+  using Types::to_vec;                                                                             \
+  using Types::to_vector;                                                                          \
+  using typename Types::Curve_evaluation;                                                          \
+  using typename Types::Curve_projection;                                                          \
+  using typename Types::FT;                                                                        \
+  using typename Types::Point_2;                                                                   \
+  using typename Types::Point_3;                                                                   \
+  using typename Types::Surface_evaluation;                                                        \
+  using typename Types::Surface_projection;                                                        \
+  using typename Types::Vector_2;                                                                  \
+  using typename Types::Vector_3;
 
 #endif

@@ -9,6 +9,7 @@
 // type provides domain(), breakpoints() (span ends, where derivatives may jump) and
 // evaluate(t, order).
 
+#include <CGAL/Advancing_front_surface_mesher/Geometry/internal/Newton_descent.h>
 #include <CGAL/Advancing_front_surface_mesher/Types.h>
 
 #include <boost/math/quadrature/gauss_kronrod.hpp>
@@ -51,28 +52,14 @@ Curve_projection<D> newton_project_on_curve(const Curve& c, const Vec<D>& p, dou
       fp = speed2; // Gauss-Newton keeps the step a descent direction
     if (!(fp > 0))
       break;
-    double step = -f / fp;
-    bool improved = false;
-    for (int h = 0; h < 30; ++h) {
-      const double tn = dom.clamp(t + step);
-      Curve_derivatives<D> en = c.evaluate(tn, 2);
-      const double d2n = (en.point - p).squaredNorm();
-      if (d2n <= dist2) {
-        const double moved = std::abs(tn - t) * std::sqrt(speed2);
-        t = tn;
-        e = en;
-        dist2 = d2n;
-        improved = true;
-        if (moved <= 1e-15 * scale) {
-          r.success = true;
-          it = 1000;
-        }
-        break;
-      }
-      step *= 0.5;
-    }
-    if (!improved) {
-      // No step decreases the distance: t is a minimum up to rounding.
+    const Descent d = descend(
+        t, e, dist2, -f / fp, 30, p, [&](double x) { return dom.clamp(x); },
+        [&](double x) { return c.evaluate(x, 2); },
+        [&](double tn, const Curve_derivatives<D>&) {
+          return std::abs(tn - t) * std::sqrt(speed2);
+        },
+        1e-15 * scale);
+    if (d != Descent::improved) {
       r.success = true;
       break;
     }

@@ -9,6 +9,7 @@
 // bounds(), is_u_periodic(), is_v_periodic(), u_breakpoints(), v_breakpoints() and
 // evaluate(uv, order).
 
+#include <CGAL/Advancing_front_surface_mesher/Geometry/internal/Newton_descent.h>
 #include <CGAL/Advancing_front_surface_mesher/Types.h>
 
 #include <Eigen/Dense>
@@ -116,27 +117,11 @@ Surface_projection newton_project_on_surface(const Surface& s, const Vec3& p, Ve
       if (!solve(m))
         break;
     }
-    bool improved = false;
-    for (int hh = 0; hh < 40; ++hh) {
-      const Vec2 un = clamp(uv + step);
-      Surface_derivatives en = s.evaluate(un, 2);
-      const double d2n = (en.point - p).squaredNorm();
-      if (d2n <= dist2) {
-        const double moved = (en.point - e.point).norm();
-        uv = un;
-        e = en;
-        dist2 = d2n;
-        improved = true;
-        if (moved <= 1e-15 * scale) {
-          r.success = true;
-          it = 1000;
-        }
-        break;
-      }
-      step *= 0.5;
-    }
-    if (!improved) {
-      // No step along a descent direction lowers the distance: a minimum up to rounding.
+    const Descent d = descend(
+        uv, e, dist2, step, 40, p, clamp, [&](const Vec2& x) { return s.evaluate(x, 2); },
+        [&](const Vec2&, const Surface_derivatives& en) { return (en.point - e.point).norm(); },
+        1e-15 * scale);
+    if (d != Descent::improved) {
       r.success = true;
       break;
     }

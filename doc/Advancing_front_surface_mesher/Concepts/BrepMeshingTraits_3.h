@@ -5,7 +5,7 @@
 \ingroup PkgAdvancingFrontSurfaceMesherConcepts
 \cgalConcept
 
-The concept `BRepMeshingTraits_3` describes what the mesher needs to know of a boundary
+The concept `BrepMeshingTraits_3` (named `BRepMeshingTraits_3` before release 0.2) describes what the mesher needs to know of a boundary
 representation: its topology (faces, their loops of oriented edges, edges, vertices) and its
 geometry (the 3D curve of every edge, the parameter curve of every edge on every face that uses
 it, and the surface of every face). It is the "geometry definition" of the ST++ paper (section 2),
@@ -15,7 +15,7 @@ A model is an object, not a set of functors: like `MeshDomain_3` in `Mesh_3`, it
 queries about one B-rep it refers to, so its queries are member functions. The algorithms
 never ask which kind of curve or surface they hold.
 
-\section BRepMeshingTraits_3Conventions Conventions
+\section BrepMeshingTraits_3Conventions Conventions
 
 - An edge has a parameter range [t0, t1]; it runs from its source vertex (at t0) to its target
   vertex (at t1). A degenerate edge (a pole, a collapsed side) has no length in 3D: its points
@@ -39,7 +39,7 @@ never ask which kind of curve or surface they hold.
 \cgalHasModels{CGAL::Advancing_front_surface_mesher::OCCT_brep_traits_3}
 \cgalHasModelsEnd
 */
-class BRepMeshingTraits_3 {
+class BrepMeshingTraits_3 {
 public:
   /// \name Types
   /// @{
@@ -132,9 +132,9 @@ public:
 
   /// \name Surfaces
   /// @{
-  /// The parameter box of the face's loops (`.u` and `.v` intervals with `min`, `max`,
-  /// `length()`).
-  unspecified_type parameter_bounds(Face_index f) const;
+  /// The parameter box of the face's loops: a `CGAL::Advancing_front_surface_mesher::Parameter_box`
+  /// (`Types.h`), whose `u` and `v` are `Interval`s with `min`, `max` and `length()`.
+  Parameter_box parameter_bounds(Face_index f) const;
   bool is_u_periodic(Face_index f) const;
   bool is_v_periodic(Face_index f) const;
   FT u_period(Face_index f) const;
