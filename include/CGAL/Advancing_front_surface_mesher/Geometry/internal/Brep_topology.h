@@ -88,11 +88,6 @@ protected:
     m_edges.push_back({source, target, degenerate, {}});
     return Edge_index(m_edges.size() - 1);
   }
-  void set_degenerate(Edge_index e, bool degenerate) { m_edges[e.id()].degenerate = degenerate; }
-  void set_ends(Edge_index e, Vertex_index source, Vertex_index target) {
-    m_edges[e.id()].source = source;
-    m_edges[e.id()].target = target;
-  }
   Face_index add_topology_face(bool reversed) {
     m_faces.push_back({reversed, {}});
     return Face_index(m_faces.size() - 1);
@@ -105,13 +100,12 @@ protected:
     m_edges[e.id()].coedges.push_back(c);
     return c;
   }
-  /// Gives up the last coedges made for `e` after `keep` of them (a loop dropped while read).
+  /// The uses of edge `e`, to edit while reading (a stretch of a loop dropped as a spike).
   Coedge_range& edge_coedges(Edge_index e) { return m_edges[e.id()].coedges; }
   void add_topology_loop(Face_index f, Coedge_range loop) {
     CGAL_precondition(f.id() < m_faces.size());
     m_faces[f.id()].loops.push_back(std::move(loop));
   }
-  std::size_t number_of_coedges() const { return m_coedges.size(); }
 
 private:
   struct Edge {
