@@ -583,3 +583,30 @@ TEST_CASE("a locally refined size's pruned search gives the smallest factor of a
     REQUIRE(s.min_spacing(b) == g);
   }
 }
+
+TEST_CASE("a background grid's size on a shared facet does not depend on the query before it",
+          "[sizing][determinism]") {
+  // Two tetrahedra on the facet x + y + z = 1. Point location starts from the tetrahedron the
+  // last query found: on the facet either side holds the point, and the two interpolations
+  // differ in the last bits. A face's mesh must not depend on the faces meshed before it.
+  const std::vector<Grid::Node> nodes{{P(0, 0, 0), 0.3, {}},
+                                      {P(1, 0, 0), 0.7, {}},
+                                      {P(0, 1, 0), 1.1, {}},
+                                      {P(0, 0, 1), 0.45, {}},
+                                      {P(1, 1, 1), 2.9, {}}};
+  const Grid g(nodes, {{0, 1, 2, 3}, {1, 2, 3, 4}}, 5.0);
+  const P in_first(0.1, 0.1, 0.1), in_second(0.6, 0.6, 0.6);
+  CGAL::Random rnd(11);
+  int checked = 0;
+  for (int q = 0; q < 500; ++q) {
+    const double a = rnd.get_double(0.05, 0.9), b = rnd.get_double(0.05, 0.95 - a);
+    const P on_facet(a, b, 1 - a - b);
+    (void)g.spacing(in_first);
+    const double after_first = CGAL::to_double(g.spacing(on_facet));
+    (void)g.spacing(in_second);
+    const double after_second = CGAL::to_double(g.spacing(on_facet));
+    REQUIRE(after_first == after_second); // bit for bit
+    checked += after_first > 0;
+  }
+  CHECK(checked == 500);
+}

@@ -36,7 +36,8 @@ namespace Advancing_front_surface_mesher {
 /// constant `outside_size` applies, isotropic.
 ///
 /// Point location tries the tetrahedron found last first (an atomic hint: consecutive queries
-/// of a front are close), then walks from a tetrahedron found in a grid of their boxes. Node values
+/// of a front are close) where the point lies well inside it, then walks from a tetrahedron
+/// found in a grid of their boxes: the size at a point does not depend on earlier queries. Node values
 /// can be changed at run time; `version()` and `changed_since()` give the region that changed.
 /// \cgalModels{MeshSizeSpecification_3}
 template <class Kernel>
@@ -336,19 +337,24 @@ private:
     return m_start[(c[2] * m_cells[1] + c[1]) * m_cells[0] + c[0]];
   }
 
-  // Barycentric coordinates of x in t; true when all are >= -eps.
-  bool inside(std::size_t t, const Eigen::Vector3d& x, std::array<double, 4>& w) const {
+  // Barycentric coordinates of x in t; true when all are at least `eps` (by default a point a
+  // rounding error outside counts as inside).
+  bool inside(std::size_t t, const Eigen::Vector3d& x, std::array<double, 4>& w,
+              double eps = -1e-12) const {
     const Frame& f = m_frame[t];
     const Eigen::Vector3d l = f.inverse * (x - f.origin);
     w = {1 - l.x() - l.y() - l.z(), l.x(), l.y(), l.z()};
-    constexpr double eps = 1e-12;
-    return w[0] >= -eps && w[1] >= -eps && w[2] >= -eps && w[3] >= -eps;
+    return w[0] >= eps && w[1] >= eps && w[2] >= eps && w[3] >= eps;
   }
 
   std::size_t locate(const Point_3& p, std::array<double, 4>& w) const {
     const Eigen::Vector3d x(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
+    // The hint is taken only where x lies inside it by a margin: on or near a facet both sides
+    // hold x and their interpolations differ in the last bits, so there the tetrahedron is the
+    // walk's from x's start cell, a function of x alone. A face's mesh then does not depend on
+    // the queries made before it (the faces meshed before, on this thread or process).
     const std::size_t hint = m_hint.load(std::memory_order_relaxed);
-    if (hint < m_tets.size() && inside(hint, x, w))
+    if (hint < m_tets.size() && inside(hint, x, w, hint_margin))
       return hint;
     // A walk from the tetrahedron at the centre of x's start cell (a few steps), then every
     // tetrahedron whose box holds x (the walk can leave a non-convex grid).
@@ -381,6 +387,8 @@ private:
   std::array<std::size_t, 3> m_cells{0, 0, 0};
   std::vector<std::size_t> m_start; // a tetrahedron near each start cell's centre
   mutable std::atomic<std::size_t> m_hint{0};
+  // Far above the barycentric rounding of neighbours whose sizes differ by up to 1000 times.
+  static constexpr double hint_margin = 1e-9;
   internal::Change_log m_changes;
 };
 
