@@ -269,16 +269,14 @@ if(AFSM_WITH_OCCT)
   afsm_case(time_limit_reached ${wing} EXIT 3 ARGS --size 5 --time-limit 0.01
             MESSAGE "time limit of 0.01 s reached")
   # Faces the limit stops are named on one line, not one failure each. The limit must fall
-  # after the reading (in a child process) and inside the first face's front, which polls it:
-  # 3 s in an optimized build; 8 s in the sanitizer build, whose reading ends past 3 s (the
-  # first face's front then runs to about 11 s).
-  if(AFSM_SANITIZE)
-    set(stop_limit 8)
-  else()
-    set(stop_limit 3)
-  endif()
-  afsm_case(time_limit_stopped_faces ${wing} EXIT 3 ARGS --size 2 --time-limit ${stop_limit}
+  # after the reading (in a child process) and inside the first face's front, which polls it.
+  # Not in the sanitizer build: there the reading's child ended past 3 s, and in one run of two
+  # alone past 8 s, so no limit is sure to fall inside the front.
+  afsm_case(time_limit_stopped_faces ${wing} EXIT 3 ARGS --size 2 --time-limit 3
             MESSAGE "STOPPED: [1-4] faces not meshed, the run was at its time limit before they were done: faces [0-3]")
+  if(AFSM_SANITIZE)
+    set_tests_properties(afsm_time_limit_stopped_faces PROPERTIES LABELS "")
+  endif()
   afsm_case(auto_group_no_face ${wing} EXIT 1 MESSAGE "no face 99" ARGS --auto --group faces=99)
   afsm_case(auto_group_no_name ${data}/two_parts.step EXIT 1
             MESSAGE "no solid or face is named 'Wheel[*]'" ARGS --auto --group names=Wheel*)
