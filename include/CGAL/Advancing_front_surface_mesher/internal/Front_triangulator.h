@@ -34,12 +34,9 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
-#include <functional>
 #include <limits>
-#include <queue>
 #include <sstream>
 #include <string>
-#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -234,7 +231,7 @@ private:
     const std::uint32_t id = m_front.add(a, b);
     const Vec2 &pa = node(a).uv, &pb = node(b).uv;
     m_grid.insert_side(id, pa.cwiseMin(pb), pa.cwiseMax(pb));
-    m_report.peak_front_size = std::max(m_report.peak_front_size, m_front.size());
+    m_report.peak_front_size = std::max(m_report.peak_front_size, m_front.peak_size());
     m_front.queue(id, key(id));
   }
 
